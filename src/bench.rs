@@ -1,0 +1,56 @@
+//! Throughput measurements behind `spinlab bench` (single thread, wall clock).
+
+use std::time::{Duration, Instant};
+
+use crate::physics::{simulate, Model, ServeSpec, SimError};
+
+/// The result of timing one model.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Throughput {
+    /// Serves simulated per second of wall time.
+    pub serves_per_s: f64,
+    /// Serves simulated.
+    pub serves: u64,
+    /// Samples per serve (steps plus events).
+    pub samples_per_serve: usize,
+}
+
+/// Simulates `spec` under `model` repeatedly for at least `budget` and reports the rate.
+pub fn serves_per_second(
+    spec: &ServeSpec,
+    model: &Model,
+    budget: Duration,
+) -> Result<Throughput, SimError> {
+    // Warm up caches and the branch predictor.
+    let warm = simulate(spec, model)?;
+    let start = Instant::now();
+    let mut serves = 0u64;
+    while start.elapsed() < budget {
+        for _ in 0..64 {
+            let t = simulate(spec, model)?;
+            std::hint::black_box(&t);
+        }
+        serves += 64;
+    }
+    let elapsed = start.elapsed().as_secs_f64();
+    Ok(Throughput {
+        serves_per_s: serves as f64 / elapsed,
+        serves,
+        samples_per_serve: warm.samples.len(),
+    })
+}
+
+/// A one-line description of this machine: CPU model and logical cores.
+pub fn machine_description() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|s| s.trim().to_string())
+        })
+        .unwrap_or_else(|| std::env::consts::ARCH.to_string());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!("{cpu}, {cores} logical cores, {}", std::env::consts::OS)
+}

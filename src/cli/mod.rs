@@ -1,0 +1,87 @@
+//! The command line: subcommands run headless; no subcommand will open the window.
+
+mod bench;
+mod cpr;
+mod serve_args;
+mod simulate;
+mod trajectory;
+mod validate;
+
+use clap::{Parser, Subcommand};
+
+pub use serve_args::{ModelArgs, ServeArgs};
+
+/// SpinLab: tennis-serve physics, validated against published measurements.
+#[derive(Parser, Debug)]
+#[command(name = "spinlab", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Simulate one serve and print its summary (net, bounces, call).
+    Simulate(simulate::SimulateArgs),
+    /// Print one serve's trajectory as CSV: t,x,y,z,vx,vy,vz,wx,wy,wz,phase (SI).
+    Trajectory(trajectory::TrajectoryArgs),
+    /// Run the published validation cases and compare (exit 1 on a failure).
+    Validate(validate::ValidateArgs),
+    /// Simulate the ITF Court Pace Rating test on a surface.
+    Cpr(cpr::CprArgs),
+    /// Measure simulation throughput on this machine.
+    Bench(bench::BenchArgs),
+    /// List the shipped serve presets.
+    Presets,
+}
+
+/// An error in what the user asked for: exit code 2.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);
+
+/// A [`UsageError`] as an `anyhow::Error`.
+pub fn usage(message: impl Into<String>) -> anyhow::Error {
+    UsageError(message.into()).into()
+}
+
+/// Whether an error is the user's input (exit 2) rather than the program's or the system's.
+pub fn is_usage_error(error: &anyhow::Error) -> bool {
+    use spinlab::physics::{InputError, SimError};
+    use spinlab::serve_file::ServeFileError;
+    error.chain().any(|cause| {
+        cause.is::<UsageError>()
+            || cause.is::<InputError>()
+            || matches!(cause.downcast_ref::<SimError>(), Some(SimError::Input(_)))
+            || matches!(
+                cause.downcast_ref::<ServeFileError>(),
+                Some(e) if !matches!(e, ServeFileError::Io { .. })
+            )
+            || matches!(cause.downcast_ref::<ServeFileError>(), Some(ServeFileError::Io { source, .. }) if source.kind() == std::io::ErrorKind::NotFound)
+    })
+}
+
+/// Runs a parsed command line.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        None => {
+            use clap::CommandFactory;
+            Cli::command().print_help()?;
+            println!();
+            Ok(())
+        }
+        Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Trajectory(args)) => trajectory::run(&args),
+        Some(Command::Validate(args)) => validate::run(&args),
+        Some(Command::Cpr(args)) => cpr::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Presets) => {
+            for name in spinlab::serve_file::presets::names() {
+                let serve = spinlab::serve_file::presets::layer(name)?;
+                println!("{name:<22} {}", serve.description.unwrap_or_default());
+            }
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! `spinlab validate`: the published cases, measured against ours.
+
+use clap::Args;
+
+use spinlab::validation::all_cases;
+
+/// Flags of `spinlab validate`.
+#[derive(Args, Debug)]
+pub struct ValidateArgs {
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &ValidateArgs) -> anyhow::Result<()> {
+    let cases = all_cases()?;
+    let failed = cases.iter().filter(|c| !c.pass).count();
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&cases)?);
+    } else {
+        println!(
+            "{:<4} {:<78} {:>14} {:>12} {:>16}",
+            "", "case", "measured", "SpinLab", "tolerance"
+        );
+        for c in &cases {
+            println!(
+                "{:<4} {:<78} {:>14} {:>12} {:>16}",
+                if c.pass { "pass" } else { "FAIL" },
+                c.name,
+                c.measured,
+                c.ours,
+                c.tolerance
+            );
+            println!("     source: {}", c.source);
+        }
+        println!("{} passed, {} failed", cases.len() - failed, failed);
+    }
+    if failed > 0 {
+        anyhow::bail!("{failed} validation case(s) outside their tolerance");
+    }
+    Ok(())
+}

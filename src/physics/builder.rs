@@ -1,0 +1,125 @@
+//! What both stepping loops share: recording samples, classifying the net crossing, and
+//! finishing a trajectory with its call.
+
+use glam::DVec3;
+
+use super::ball::Ball;
+use super::call::{call_bounce, call_net, call_no_bounce, BoxSide};
+use super::court::{net_cord_height_m, NET_POST_HALF_WIDTH_M, NET_POST_HEIGHT_M, NET_POST_X_M};
+use super::integrate::State;
+use super::trajectory::{Bounce, End, EndReason, NetCrossing, NetOutcome, Sample, Trajectory};
+
+/// Accumulates a trajectory while a loop steps.
+pub struct Builder {
+    samples: Vec<Sample>,
+    record_steps: bool,
+    /// See [`Trajectory::net`].
+    pub net: Option<NetCrossing>,
+    /// See [`Trajectory::bounces`].
+    pub bounces: Vec<Bounce>,
+    /// Highest centre so far (m).
+    pub peak_height_m: f64,
+    /// Highest centre after the first bounce (m).
+    pub peak_after_bounce_m: Option<f64>,
+    box_side: BoxSide,
+}
+
+impl Builder {
+    /// Starts a trajectory at `state`, served from lateral position `state.p.x`.
+    pub fn new(state: &State, record_steps: bool, expected_steps: usize) -> Self {
+        let mut samples = Vec::with_capacity(if record_steps { expected_steps + 8 } else { 8 });
+        samples.push(sample(0.0, state, 1, false));
+        Self {
+            samples,
+            record_steps,
+            net: None,
+            bounces: Vec::with_capacity(2),
+            peak_height_m: state.p.z,
+            peak_after_bounce_m: None,
+            box_side: BoxSide::for_server_x(state.p.x),
+        }
+    }
+
+    /// Records a state on the step grid (kept only when recording steps).
+    #[inline]
+    pub fn step(&mut self, t_s: f64, state: &State, phase: u8) {
+        self.note_height(state.p.z, phase);
+        if self.record_steps {
+            self.samples.push(sample(t_s, state, phase, false));
+        }
+    }
+
+    /// Records an event state (always kept).
+    pub fn event(&mut self, t_s: f64, state: &State, phase: u8) {
+        self.note_height(state.p.z, phase);
+        self.samples.push(sample(t_s, state, phase, true));
+    }
+
+    /// Takes a height reached inside a step into the peaks.
+    #[inline]
+    pub fn note_height(&mut self, z_m: f64, phase: u8) {
+        self.peak_height_m = self.peak_height_m.max(z_m);
+        if phase == 2 {
+            self.peak_after_bounce_m = Some(self.peak_after_bounce_m.map_or(z_m, |p| p.max(z_m)));
+        }
+    }
+
+    /// Ends the trajectory and makes the call.
+    pub fn finish(self, reason: EndReason, t_s: f64, position_m: DVec3, ball: &Ball) -> Trajectory {
+        let call = if reason == EndReason::Net {
+            call_net(self.box_side)
+        } else if let Some(first) = self.bounces.first() {
+            call_bounce(self.box_side, first, ball)
+        } else {
+            call_no_bounce(self.box_side)
+        };
+        Trajectory {
+            samples: self.samples,
+            net: self.net,
+            bounces: self.bounces,
+            end: End {
+                reason,
+                t_s,
+                position_m,
+            },
+            peak_height_m: self.peak_height_m,
+            peak_after_bounce_m: self.peak_after_bounce_m,
+            call,
+        }
+    }
+}
+
+fn sample(t_s: f64, s: &State, phase: u8, event: bool) -> Sample {
+    Sample {
+        t_s,
+        position_m: s.p,
+        // Adding 0.0 turns a −0.0 into 0.0, so printed states read cleanly.
+        velocity_mps: s.v + DVec3::ZERO,
+        spin_rad_s: s.w + DVec3::ZERO,
+        phase,
+        event,
+    }
+}
+
+/// What a ball with centre at (`x_m`, `z_m`) in the net plane meets there.
+pub fn classify_net_crossing(t_s: f64, x_m: f64, z_m: f64, radius_m: f64) -> NetCrossing {
+    let ax = x_m.abs();
+    let clearance_m = net_cord_height_m(x_m).map(|h| z_m - radius_m - h);
+    let post_reach = NET_POST_HALF_WIDTH_M + radius_m;
+    let outcome = if (ax - NET_POST_X_M).abs() <= post_reach && z_m - radius_m < NET_POST_HEIGHT_M {
+        NetOutcome::Post
+    } else if ax > NET_POST_X_M {
+        NetOutcome::OutsidePost
+    } else if clearance_m.is_some_and(|c| c < 0.0) {
+        NetOutcome::Net
+    } else {
+        NetOutcome::Clear
+    };
+    NetCrossing {
+        t_s,
+        x_m,
+        z_m,
+        clearance_m,
+        outcome,
+    }
+}

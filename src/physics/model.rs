@@ -1,0 +1,124 @@
+//! A complete model: aerodynamics, bounce, surface, air, ball, gravity and stepping.
+
+use serde::{Deserialize, Serialize};
+
+use super::aero::{AeroModel, AeroParams, SPIN_DECAY_PER_M};
+use super::air::Air;
+use super::ball::Ball;
+use super::bounce::BounceModel;
+use super::error::{check_range, InputError};
+use super::surface::Surface;
+
+/// Standard gravity used by the validated models (m/s²).
+pub const GRAVITY_MPS2: f64 = 9.81;
+/// The seed program's gravity (m/s²).
+pub const SEED_GRAVITY_MPS2: f64 = 9.8;
+
+/// How the flight is stepped and how events are found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Stepping {
+    /// Fixed-step RK4 with events located inside the step (to well under 1 µs): contact when
+    /// the bottom of the ball meets the court, the net plane, the sagging cord.
+    #[default]
+    EventLocated,
+    /// The seed program's loop: contact when the ball's centre is at or below the court on a
+    /// step, no interpolation, restart 1 cm up, and its flat net test (PHYSICS.md §4).
+    Seed,
+}
+
+/// Everything about the world a serve flies through, except the serve itself.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Model {
+    /// Drag and lift model.
+    pub aero: AeroModel,
+    /// Bounce model.
+    pub bounce: BounceModel,
+    /// Court surface (used by the `cross` bounce).
+    pub surface: Surface,
+    /// Air density and wind.
+    pub air: Air,
+    /// A fixed drag coefficient replacing the aero model's (ball wear; PHYSICS.md §2 lists
+    /// 0.507 new in free flight, 0.579 new and 0.603 used from Hawk-Eye fits).
+    pub drag_coefficient: Option<f64>,
+    /// Integration step (s).
+    pub dt_s: f64,
+    /// Gravity (m/s²).
+    pub gravity_mps2: f64,
+    /// The ball.
+    pub ball: Ball,
+    /// Stepping and event detection.
+    pub stepping: Stepping,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self::validated()
+    }
+}
+
+impl Model {
+    /// The validated model: `cross2020` flight, `cross` bounce on a hard court, dt = 1 ms.
+    pub fn validated() -> Self {
+        Self {
+            aero: AeroModel::Cross2020,
+            bounce: BounceModel::Cross,
+            surface: Surface::hard(),
+            air: Air::default(),
+            drag_coefficient: None,
+            dt_s: 1e-3,
+            gravity_mps2: GRAVITY_MPS2,
+            ball: Ball::default(),
+            stepping: Stepping::EventLocated,
+        }
+    }
+
+    /// Everything the seed program did: its aero and bounce models, g = 9.8, its stepping.
+    pub fn seed() -> Self {
+        Self {
+            aero: AeroModel::Seed,
+            bounce: BounceModel::Seed,
+            gravity_mps2: SEED_GRAVITY_MPS2,
+            stepping: Stepping::Seed,
+            ..Self::validated()
+        }
+    }
+
+    /// Checks every parameter against its accepted range.
+    pub fn check(&self) -> Result<(), InputError> {
+        check_range("dt_ms", self.dt_s * 1e3, 0.001, 10.0, "ms")?;
+        if let Some(cd) = self.drag_coefficient {
+            check_range("cd", cd, 0.1, 1.5, "")?;
+        }
+        check_range("gravity_mps2", self.gravity_mps2, 0.0, 30.0, "m/s²")?;
+        check_range("ball.mass_kg", self.ball.mass_kg, 0.01, 1.0, "kg")?;
+        check_range("ball.radius_m", self.ball.radius_m, 0.01, 0.2, "m")?;
+        check_range(
+            "ball.inertia_factor",
+            self.ball.inertia_factor,
+            0.1,
+            1.0,
+            "",
+        )?;
+        self.surface.check()?;
+        self.air.check()
+    }
+
+    /// The flight parameters resolved for stepping.
+    pub fn aero_params(&self) -> AeroParams {
+        AeroParams {
+            model: self.aero,
+            k_per_m: self.air.density_kg_m3 * self.ball.area_m2() / (2.0 * self.ball.mass_kg),
+            radius_m: self.ball.radius_m,
+            drag_override: self.drag_coefficient,
+            gravity_mps2: self.gravity_mps2,
+            wind_mps: self.air.wind_mps,
+            spin_decay_per_m: if self.aero.spin_decays() {
+                SPIN_DECAY_PER_M
+            } else {
+                0.0
+            },
+        }
+    }
+}

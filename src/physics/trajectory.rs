@@ -1,0 +1,226 @@
+//! A simulated serve: its samples, its events and its call.
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use super::call::Call;
+
+/// The ball's state at one instant.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// Time since contact with the racket (s).
+    pub t_s: f64,
+    /// Ball centre (m).
+    pub position_m: DVec3,
+    /// Velocity (m/s).
+    pub velocity_mps: DVec3,
+    /// Physical angular velocity ω (rad/s).
+    pub spin_rad_s: DVec3,
+    /// 1 before the first bounce, 2 between the first and second, and so on.
+    pub phase: u8,
+    /// True for an event row (net plane, contact in, state out), false on the step grid.
+    pub event: bool,
+}
+
+/// How the slip of the contact point ended during a bounce.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BounceRegime {
+    /// The ball slid throughout the impact.
+    Slide,
+    /// Friction stopped the slip: the ball gripped (and left rolling, or overspinning).
+    Grip,
+    /// The seed's ad-hoc model, which has no regimes.
+    Seed,
+}
+
+impl BounceRegime {
+    /// Lower-case name, as in the JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            BounceRegime::Slide => "slide",
+            BounceRegime::Grip => "grip",
+            BounceRegime::Seed => "seed",
+        }
+    }
+}
+
+/// One bounce: the state arriving and the state leaving.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Bounce {
+    /// Time of contact (s).
+    pub t_s: f64,
+    /// Ball centre at contact (m); the contact point is below it on the court.
+    pub position_m: DVec3,
+    /// Velocity arriving (m/s).
+    pub velocity_in_mps: DVec3,
+    /// Velocity leaving (m/s).
+    pub velocity_out_mps: DVec3,
+    /// Spin arriving (rad/s).
+    pub spin_in_rad_s: DVec3,
+    /// Spin leaving (rad/s).
+    pub spin_out_rad_s: DVec3,
+    /// Slide or grip.
+    pub regime: BounceRegime,
+}
+
+impl Bounce {
+    /// The angle of descent below the horizontal as the ball arrives (degrees).
+    pub fn incidence_deg(&self) -> f64 {
+        let v = self.velocity_in_mps;
+        (-v.z).atan2(v.truncate().length()).to_degrees()
+    }
+
+    /// The angle above the horizontal as the ball leaves (degrees).
+    pub fn rebound_deg(&self) -> f64 {
+        let v = self.velocity_out_mps;
+        v.z.atan2(v.truncate().length()).to_degrees()
+    }
+
+    /// How far the horizontal heading turned at the bounce (degrees; positive = toward +x
+    /// for a ball travelling +y).
+    pub fn heading_change_deg(&self) -> f64 {
+        let h_in = self.velocity_in_mps.x.atan2(self.velocity_in_mps.y);
+        let h_out = self.velocity_out_mps.x.atan2(self.velocity_out_mps.y);
+        (h_out - h_in).to_degrees()
+    }
+}
+
+/// What happened where the ball crossed the net plane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NetOutcome {
+    /// Over the cord.
+    Clear,
+    /// Into the net (the bottom of the ball below the cord).
+    Net,
+    /// Into a net post.
+    Post,
+    /// Past the net outside the posts.
+    OutsidePost,
+}
+
+/// The ball at the net plane (y = 11.885 m).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NetCrossing {
+    /// Time (s).
+    pub t_s: f64,
+    /// Lateral position of the centre (m).
+    pub x_m: f64,
+    /// Height of the centre (m).
+    pub z_m: f64,
+    /// Bottom of the ball above the cord at x (m); `None` outside the posts.
+    pub clearance_m: Option<f64>,
+    /// Over, into the net or post, or outside the posts.
+    pub outcome: NetOutcome,
+}
+
+/// Why a trajectory ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EndReason {
+    /// The first bounce, for simulations asked to stop there.
+    FirstBounce,
+    /// The second bounce.
+    SecondBounce,
+    /// The ball hit the net (or a post).
+    Net,
+    /// Still flying at the time cap.
+    TimeCap,
+}
+
+impl EndReason {
+    /// Snake-case name, as in the JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            EndReason::FirstBounce => "first_bounce",
+            EndReason::SecondBounce => "second_bounce",
+            EndReason::Net => "net",
+            EndReason::TimeCap => "time_cap",
+        }
+    }
+}
+
+/// The end of a trajectory.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct End {
+    /// Why it ended.
+    pub reason: EndReason,
+    /// When (s).
+    pub t_s: f64,
+    /// Ball centre then (m).
+    pub position_m: DVec3,
+}
+
+/// A simulated serve.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Trajectory {
+    /// States on the step grid and at every event, in time order (events only, when the
+    /// simulation was asked not to record steps).
+    pub samples: Vec<Sample>,
+    /// The first crossing of the net plane, if the ball reached it.
+    pub net: Option<NetCrossing>,
+    /// Every bounce, in order.
+    pub bounces: Vec<Bounce>,
+    /// How it ended.
+    pub end: End,
+    /// Highest centre height over the whole trajectory (m).
+    pub peak_height_m: f64,
+    /// Highest centre height between the first and second bounce (m).
+    pub peak_after_bounce_m: Option<f64>,
+    /// The line call of the first bounce.
+    pub call: Call,
+}
+
+impl Trajectory {
+    /// The first bounce, if there was one.
+    pub fn first_bounce(&self) -> Option<&Bounce> {
+        self.bounces.first()
+    }
+
+    /// Flight time to the first bounce (s).
+    pub fn flight_time_s(&self) -> Option<f64> {
+        self.first_bounce().map(|b| b.t_s)
+    }
+
+    /// The state at time `t_s`, interpolated (cubic Hermite on position, linear on spin)
+    /// between stored samples; clamped to the trajectory's time span.
+    pub fn state_at(&self, t_s: f64) -> Option<Sample> {
+        let first = *self.samples.first()?;
+        let last = *self.samples.last()?;
+        if t_s <= first.t_s {
+            return Some(first);
+        }
+        if t_s >= last.t_s {
+            return Some(last);
+        }
+        // The last sample at or before t: with an event pair at the same time, the later one.
+        let i = self
+            .samples
+            .partition_point(|s| s.t_s <= t_s)
+            .saturating_sub(1);
+        let a = self.samples[i];
+        let b = self.samples[(i + 1).min(self.samples.len() - 1)];
+        let h = b.t_s - a.t_s;
+        if h <= 0.0 {
+            return Some(a);
+        }
+        let s = (t_s - a.t_s) / h;
+        let (p, v) = super::integrate::hermite(
+            a.position_m,
+            a.velocity_mps,
+            b.position_m,
+            b.velocity_mps,
+            h,
+            s,
+        );
+        Some(Sample {
+            t_s,
+            position_m: p,
+            velocity_mps: v,
+            spin_rad_s: a.spin_rad_s.lerp(b.spin_rad_s, s),
+            phase: a.phase,
+            event: false,
+        })
+    }
+}

@@ -1,0 +1,577 @@
+//! One layer of serve and model settings (a preset, a file, or the flags), in people's units.
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use super::{NamedServe, ServeFileError};
+use crate::physics::aero::AeroModel;
+use crate::physics::air::{density_from_weather, Air};
+use crate::physics::bounce::BounceModel;
+use crate::physics::error::check_range;
+use crate::physics::surface::SURFACE_PRESETS;
+use crate::physics::units::{kmh_to_mps, mph_to_mps, rpm_to_rad_s};
+use crate::physics::{InputError, Launch, LaunchAngles, Model, ServeSpec, Surface};
+
+/// Serve settings; every field optional, so layers can override one another.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ServeLayer {
+    /// Name of the serve.
+    pub name: Option<String>,
+    /// One line on what the serve is.
+    pub description: Option<String>,
+    /// Ball centre at contact (m).
+    pub position_m: Option<[f64; 3]>,
+    /// Launch speed (km/h).
+    pub speed_kmh: Option<f64>,
+    /// Launch speed (m/s).
+    pub speed_mps: Option<f64>,
+    /// Launch speed (mph).
+    pub speed_mph: Option<f64>,
+    /// Elevation above the horizontal (degrees; negative = downward).
+    pub elevation_deg: Option<f64>,
+    /// Azimuth from straight down the court toward +x (degrees).
+    pub azimuth_deg: Option<f64>,
+    /// Topspin (rpm).
+    pub topspin_rpm: Option<f64>,
+    /// Sidespin (rpm; positive = counter-clockwise from above).
+    pub sidespin_rpm: Option<f64>,
+    /// Gyro spin about the launch direction (rpm).
+    pub gyro_rpm: Option<f64>,
+    /// Raw velocity (m/s), instead of speed and angles.
+    pub velocity_mps: Option<[f64; 3]>,
+    /// Raw physical angular velocity (rad/s), instead of the launch-frame spins.
+    pub spin_rad_s: Option<[f64; 3]>,
+    /// Model settings.
+    pub model: Option<ModelLayer>,
+}
+
+/// Model settings; every field optional.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ModelLayer {
+    /// `validated` or `seed`: the base every other field modifies.
+    pub model: Option<String>,
+    /// `cross2020`, `stepanek1988` or `seed`.
+    pub aero: Option<String>,
+    /// `cross` or `seed`.
+    pub bounce: Option<String>,
+    /// `hard`, `clay`, `grass` or `itf-lab`.
+    pub surface: Option<String>,
+    /// Custom sliding friction.
+    pub mu: Option<f64>,
+    /// Custom normal restitution.
+    pub e_y: Option<f64>,
+    /// Custom tangential restitution.
+    pub e_x: Option<f64>,
+    /// Fixed drag coefficient (ball wear).
+    pub cd: Option<f64>,
+    /// Step (ms).
+    pub dt_ms: Option<f64>,
+    /// Air density (kg/m³).
+    pub air_density_kg_m3: Option<f64>,
+    /// Air temperature (°C), for the density.
+    pub temperature_c: Option<f64>,
+    /// Altitude (m), for the density.
+    pub altitude_m: Option<f64>,
+    /// Relative humidity (%), for the density.
+    pub humidity_percent: Option<f64>,
+    /// Wind (m/s, world frame).
+    pub wind_mps: Option<[f64; 3]>,
+}
+
+/// How errors name a field: as a file key or as a command-line flag.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Naming {
+    /// `speed_kmh`.
+    FileKey,
+    /// `--speed-kmh`.
+    Flag,
+}
+
+impl Naming {
+    /// The name of `key` (a file key) in this style.
+    pub fn name(self, key: &str) -> String {
+        match self {
+            Naming::FileKey => key.to_string(),
+            Naming::Flag => {
+                let flag = match key {
+                    "position_m" => "position",
+                    "velocity_mps" => "velocity",
+                    "spin_rad_s" => "spin",
+                    "wind_mps" => "wind",
+                    "air_density_kg_m3" => "air-density",
+                    other => other,
+                };
+                format!("--{}", flag.replace('_', "-"))
+            }
+        }
+    }
+}
+
+fn range(
+    naming: Naming,
+    key: &str,
+    value: Option<f64>,
+    min: f64,
+    max: f64,
+    unit: &str,
+) -> Result<(), InputError> {
+    match value {
+        Some(v) => check_range(&naming.name(key), v, min, max, unit),
+        None => Ok(()),
+    }
+}
+
+fn range3(
+    naming: Naming,
+    key: &str,
+    value: Option<[f64; 3]>,
+    limits: [(f64, f64); 3],
+    unit: &str,
+) -> Result<(), InputError> {
+    if let Some(v) = value {
+        for (i, (c, (min, max))) in v.iter().zip(limits).enumerate() {
+            let name = format!("{}[{}]", naming.name(key), ["x", "y", "z"][i]);
+            check_range(&name, *c, min, max, unit)?;
+        }
+    }
+    Ok(())
+}
+
+fn one_of(
+    naming: Naming,
+    key: &str,
+    value: &Option<String>,
+    accepted: &[&str],
+) -> Result<(), InputError> {
+    match value {
+        Some(v) if !accepted.contains(&v.as_str()) => {
+            Err(InputError::new(naming.name(key), v, accepted.join(", ")))
+        }
+        _ => Ok(()),
+    }
+}
+
+const MAX_KMH: f64 = 300.0;
+
+impl ServeLayer {
+    /// Parses a TOML serve file's text; `path` names it in errors.
+    pub fn parse(text: &str, path: &str) -> Result<Self, ServeFileError> {
+        let layer: ServeLayer = toml::from_str(text).map_err(|e| ServeFileError::Parse {
+            path: path.to_string(),
+            message: one_line(&e.to_string()),
+        })?;
+        layer.check(Naming::FileKey).map_err(|source| {
+            let key = source
+                .field
+                .split('[')
+                .next()
+                .unwrap_or_default()
+                .to_string();
+            ServeFileError::FileValue {
+                path: path.to_string(),
+                line: line_of_key(text, &key).unwrap_or(1),
+                source,
+            }
+        })?;
+        Ok(layer)
+    }
+
+    /// Checks every given value against its accepted range, in its own unit.
+    pub fn check(&self, naming: Naming) -> Result<(), InputError> {
+        range3(
+            naming,
+            "position_m",
+            self.position_m,
+            [(-10.0, 10.0), (-10.0, 23.77), (0.05, 5.0)],
+            "m",
+        )?;
+        let speeds = [self.speed_kmh, self.speed_mps, self.speed_mph]
+            .iter()
+            .filter(|s| s.is_some())
+            .count();
+        if speeds > 1 {
+            return Err(InputError::new(
+                naming.name("speed_kmh"),
+                "several speeds",
+                "one of speed_kmh, speed_mps, speed_mph",
+            ));
+        }
+        range(naming, "speed_kmh", self.speed_kmh, 1.0, MAX_KMH, "km/h")?;
+        range(
+            naming,
+            "speed_mps",
+            self.speed_mps,
+            kmh_to_mps(1.0),
+            kmh_to_mps(MAX_KMH),
+            "m/s",
+        )?;
+        range(naming, "speed_mph", self.speed_mph, 0.6, 186.0, "mph")?;
+        range(
+            naming,
+            "elevation_deg",
+            self.elevation_deg,
+            -90.0,
+            90.0,
+            "°",
+        )?;
+        range(naming, "azimuth_deg", self.azimuth_deg, -90.0, 90.0, "°")?;
+        for key in ["topspin_rpm", "sidespin_rpm", "gyro_rpm"] {
+            let value = match key {
+                "topspin_rpm" => self.topspin_rpm,
+                "sidespin_rpm" => self.sidespin_rpm,
+                _ => self.gyro_rpm,
+            };
+            range(naming, key, value, -10_000.0, 10_000.0, "rpm")?;
+        }
+        let v_max = kmh_to_mps(MAX_KMH);
+        range3(
+            naming,
+            "velocity_mps",
+            self.velocity_mps,
+            [(-v_max, v_max); 3],
+            "m/s",
+        )?;
+        let w_max = rpm_to_rad_s(10_000.0);
+        range3(
+            naming,
+            "spin_rad_s",
+            self.spin_rad_s,
+            [(-w_max, w_max); 3],
+            "rad/s",
+        )?;
+        if let Some(m) = &self.model {
+            m.check(naming)?;
+        }
+        Ok(())
+    }
+
+    fn has_speed_or_angles(&self) -> bool {
+        self.speed_kmh.is_some()
+            || self.speed_mps.is_some()
+            || self.speed_mph.is_some()
+            || self.elevation_deg.is_some()
+            || self.azimuth_deg.is_some()
+    }
+
+    fn has_frame_spin(&self) -> bool {
+        self.topspin_rpm.is_some() || self.sidespin_rpm.is_some() || self.gyro_rpm.is_some()
+    }
+
+    /// This layer with every field that `upper` sets replaced by `upper`'s. Setting a raw
+    /// velocity drops the speed and angles below, and setting speed or angles drops a raw
+    /// velocity below (likewise spin vectors and launch-frame spins).
+    pub fn overridden_by(&self, upper: &ServeLayer) -> ServeLayer {
+        let mut out = self.clone();
+        if upper.velocity_mps.is_some() {
+            (
+                out.speed_kmh,
+                out.speed_mps,
+                out.speed_mph,
+                out.elevation_deg,
+                out.azimuth_deg,
+            ) = (None, None, None, None, None);
+        }
+        if upper.has_speed_or_angles() {
+            out.velocity_mps = None;
+        }
+        if upper.speed_kmh.is_some() || upper.speed_mps.is_some() || upper.speed_mph.is_some() {
+            (out.speed_kmh, out.speed_mps, out.speed_mph) = (None, None, None);
+        }
+        if upper.spin_rad_s.is_some() {
+            (out.topspin_rpm, out.sidespin_rpm, out.gyro_rpm) = (None, None, None);
+        }
+        if upper.has_frame_spin() {
+            out.spin_rad_s = None;
+        }
+        macro_rules! take {
+            ($($f:ident),*) => { $( if upper.$f.is_some() { out.$f = upper.$f.clone(); } )* };
+        }
+        take!(
+            name,
+            description,
+            position_m,
+            speed_kmh,
+            speed_mps,
+            speed_mph,
+            elevation_deg,
+            azimuth_deg,
+            topspin_rpm,
+            sidespin_rpm,
+            gyro_rpm,
+            velocity_mps,
+            spin_rad_s
+        );
+        out.model = match (&self.model, &upper.model) {
+            (Some(lower), Some(upper)) => Some(lower.overridden_by(upper)),
+            (lower, upper) => upper.clone().or_else(|| lower.clone()),
+        };
+        out
+    }
+
+    /// The serve and model this layer describes. Launch-frame spins default to 0; speed and
+    /// angles must be given unless raw vectors are.
+    pub fn resolve(&self) -> Result<NamedServe, InputError> {
+        self.check(Naming::FileKey)?;
+        let missing = |key: &str| InputError::new(key, "nothing", "a value (or velocity_mps)");
+        let p = self.position_m.ok_or_else(|| missing("position_m"))?;
+        let angles = if self.velocity_mps.is_none() || self.spin_rad_s.is_none() {
+            let speed_mps = self
+                .speed_mps
+                .or(self.speed_kmh.map(kmh_to_mps))
+                .or(self.speed_mph.map(mph_to_mps));
+            Some(LaunchAngles {
+                speed_mps: match (speed_mps, self.velocity_mps) {
+                    (Some(s), _) => s,
+                    (None, Some(v)) => DVec3::from(v).length(),
+                    (None, None) => return Err(missing("speed_kmh")),
+                },
+                elevation_rad: self.elevation_deg.unwrap_or(0.0).to_radians(),
+                azimuth_rad: self.azimuth_deg.unwrap_or(0.0).to_radians(),
+                topspin_rad_s: rpm_to_rad_s(self.topspin_rpm.unwrap_or(0.0)),
+                sidespin_rad_s: rpm_to_rad_s(self.sidespin_rpm.unwrap_or(0.0)),
+                gyro_rad_s: rpm_to_rad_s(self.gyro_rpm.unwrap_or(0.0)),
+            })
+        } else {
+            None
+        };
+        let launch = match (self.velocity_mps, self.spin_rad_s, angles) {
+            (None, None, Some(a)) => Launch::Angles(a),
+            (v, w, a) => {
+                let from_angles = a.map(|a| a.vectors());
+                Launch::Vectors {
+                    velocity_mps: v
+                        .map(DVec3::from)
+                        .or(from_angles.map(|f| f.0))
+                        .unwrap_or_default(),
+                    spin_rad_s: w
+                        .map(DVec3::from)
+                        .or(from_angles.map(|f| f.1))
+                        .unwrap_or_default(),
+                }
+            }
+        };
+        let spec = ServeSpec {
+            position_m: DVec3::from(p),
+            launch,
+        };
+        spec.check()?;
+        let model = self.model.clone().unwrap_or_default().resolve()?;
+        Ok(NamedServe {
+            name: self.name.clone().unwrap_or_else(|| "custom".to_string()),
+            spec,
+            model,
+        })
+    }
+}
+
+impl ModelLayer {
+    /// Checks every given value, in its own unit.
+    pub fn check(&self, naming: Naming) -> Result<(), InputError> {
+        one_of(naming, "model", &self.model, &["validated", "seed"])?;
+        one_of(
+            naming,
+            "aero",
+            &self.aero,
+            &["cross2020", "stepanek1988", "seed"],
+        )?;
+        one_of(naming, "bounce", &self.bounce, &["cross", "seed"])?;
+        one_of(naming, "surface", &self.surface, &SURFACE_PRESETS)?;
+        range(naming, "mu", self.mu, 0.0, 2.0, "")?;
+        range(naming, "e_y", self.e_y, 0.1, 1.0, "")?;
+        range(naming, "e_x", self.e_x, 0.0, 1.0, "")?;
+        range(naming, "cd", self.cd, 0.1, 1.5, "")?;
+        range(naming, "dt_ms", self.dt_ms, 0.001, 10.0, "ms")?;
+        range(
+            naming,
+            "air_density_kg_m3",
+            self.air_density_kg_m3,
+            0.5,
+            1.5,
+            "kg/m³",
+        )?;
+        range(
+            naming,
+            "temperature_c",
+            self.temperature_c,
+            -30.0,
+            50.0,
+            "°C",
+        )?;
+        range(naming, "altitude_m", self.altitude_m, -500.0, 5000.0, "m")?;
+        range(
+            naming,
+            "humidity_percent",
+            self.humidity_percent,
+            0.0,
+            100.0,
+            "%",
+        )?;
+        range3(naming, "wind_mps", self.wind_mps, [(-30.0, 30.0); 3], "m/s")
+    }
+
+    /// This layer with every field `upper` sets replaced by `upper`'s.
+    pub fn overridden_by(&self, upper: &ModelLayer) -> ModelLayer {
+        let mut out = self.clone();
+        if upper.model.is_some() {
+            // A new base model: settings below it belonged to the old one.
+            out = ModelLayer::default();
+        }
+        if upper.air_density_kg_m3.is_some() {
+            (out.temperature_c, out.altitude_m, out.humidity_percent) = (None, None, None);
+        }
+        if upper.temperature_c.is_some()
+            || upper.altitude_m.is_some()
+            || upper.humidity_percent.is_some()
+        {
+            out.air_density_kg_m3 = None;
+        }
+        macro_rules! take {
+            ($($f:ident),*) => { $( if upper.$f.is_some() { out.$f = upper.$f.clone(); } )* };
+        }
+        take!(
+            model,
+            aero,
+            bounce,
+            surface,
+            mu,
+            e_y,
+            e_x,
+            cd,
+            dt_ms,
+            air_density_kg_m3,
+            temperature_c,
+            altitude_m,
+            humidity_percent,
+            wind_mps
+        );
+        out
+    }
+
+    /// The model this layer describes.
+    pub fn resolve(&self) -> Result<Model, InputError> {
+        self.check(Naming::FileKey)?;
+        let mut model = match self.model.as_deref() {
+            Some("seed") => Model::seed(),
+            _ => Model::validated(),
+        };
+        if let Some(a) = &self.aero {
+            model.aero = AeroModel::from_name(a)
+                .ok_or_else(|| InputError::new("aero", a, "cross2020, stepanek1988, seed"))?;
+        }
+        if let Some(b) = &self.bounce {
+            model.bounce = BounceModel::from_name(b)
+                .ok_or_else(|| InputError::new("bounce", b, "cross, seed"))?;
+        }
+        if let Some(s) = &self.surface {
+            model.surface = Surface::from_name(s)
+                .ok_or_else(|| InputError::new("surface", s, SURFACE_PRESETS.join(", ")))?;
+        }
+        if self.mu.is_some() || self.e_y.is_some() || self.e_x.is_some() {
+            let base = &model.surface;
+            model.surface = Surface::custom(
+                self.mu.unwrap_or(base.mu),
+                self.e_y.unwrap_or(base.e_y),
+                self.e_x.unwrap_or(base.e_x),
+            );
+        }
+        model.drag_coefficient = self.cd.or(model.drag_coefficient);
+        if let Some(dt) = self.dt_ms {
+            model.dt_s = dt * 1e-3;
+        }
+        let weather = self.temperature_c.is_some()
+            || self.altitude_m.is_some()
+            || self.humidity_percent.is_some();
+        let density = match self.air_density_kg_m3 {
+            Some(d) => d,
+            None if weather => density_from_weather(
+                self.temperature_c.unwrap_or(20.0),
+                self.altitude_m.unwrap_or(0.0),
+                self.humidity_percent.unwrap_or(50.0) / 100.0,
+            )?,
+            None => model.air.density_kg_m3,
+        };
+        model.air = Air {
+            density_kg_m3: density,
+            wind_mps: self.wind_mps.map(DVec3::from).unwrap_or(model.air.wind_mps),
+        };
+        model.check()?;
+        Ok(model)
+    }
+}
+
+/// The 1-based line where `key = …` is first written in `text`.
+fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    text.lines()
+        .position(|line| {
+            let line = line.trim_start();
+            line.strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        })
+        .map(|i| i + 1)
+}
+
+/// The parser's multi-line message folded into one line.
+fn one_line(message: &str) -> String {
+    message
+        .lines()
+        .map(str::trim)
+        .filter(|l| {
+            !l.is_empty() && *l != "|" && !l.chars().all(|c| c == '|' || c == '^' || c == ' ')
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_misspelt_field_is_refused_with_its_line() {
+        let err = ServeLayer::parse("speed_kmh = 180\nelevaton_deg = -4\n", "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("line 2") && err.contains("elevaton_deg"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn an_out_of_range_value_names_its_field_line_and_range() {
+        let err = ServeLayer::parse("name = \"x\"\n\nspeed_kmh = 900\n", "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            err,
+            "s.toml:3: speed_kmh: 900 is out of range; accepted 1 to 300 km/h"
+        );
+        let err = ServeLayer::parse("[model]\nsurface = \"ice\"\n", "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(err.starts_with("s.toml:2: surface: ice"), "{err}");
+    }
+
+    #[test]
+    fn a_raw_velocity_replaces_speed_and_angles_below_it() {
+        let base = ServeLayer {
+            position_m: Some([0.5, 0.0, 2.8]),
+            speed_kmh: Some(180.0),
+            elevation_deg: Some(-4.0),
+            ..Default::default()
+        };
+        let upper = ServeLayer {
+            velocity_mps: Some([0.0, 40.0, -2.0]),
+            ..Default::default()
+        };
+        let merged = base.overridden_by(&upper);
+        assert_eq!((merged.speed_kmh, merged.elevation_deg), (None, None));
+        let serve = merged.resolve().unwrap();
+        assert_eq!(
+            serve.spec.initial_velocity_and_spin().0,
+            DVec3::new(0.0, 40.0, -2.0)
+        );
+    }
+}

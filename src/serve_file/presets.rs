@@ -1,0 +1,71 @@
+//! The serve presets shipped in `assets/serves/`, embedded in the binary.
+
+use super::{ServeFileError, ServeLayer};
+
+/// (name, TOML text) of every preset, in the order `spinlab presets` lists them.
+const PRESETS: [(&str, &str); 11] = [
+    ("flat", include_str!("../../assets/serves/flat.toml")),
+    ("slice", include_str!("../../assets/serves/slice.toml")),
+    ("kick", include_str!("../../assets/serves/kick.toml")),
+    ("topspin", include_str!("../../assets/serves/topspin.toml")),
+    (
+        "second-serve",
+        include_str!("../../assets/serves/second-serve.toml"),
+    ),
+    (
+        "seed-topspin",
+        include_str!("../../assets/serves/seed-topspin.toml"),
+    ),
+    (
+        "seed-slice",
+        include_str!("../../assets/serves/seed-slice.toml"),
+    ),
+    (
+        "seed-kick",
+        include_str!("../../assets/serves/seed-kick.toml"),
+    ),
+    (
+        "seed-test3-topspin",
+        include_str!("../../assets/serves/seed-test3-topspin.toml"),
+    ),
+    (
+        "seed-test3-flat",
+        include_str!("../../assets/serves/seed-test3-flat.toml"),
+    ),
+    (
+        "seed-test3-backspin",
+        include_str!("../../assets/serves/seed-test3-backspin.toml"),
+    ),
+];
+
+/// The preset names.
+pub fn names() -> Vec<&'static str> {
+    PRESETS.iter().map(|(n, _)| *n).collect()
+}
+
+/// The layer of the preset called `name`.
+pub fn layer(name: &str) -> Result<ServeLayer, ServeFileError> {
+    let (_, text) = PRESETS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .ok_or_else(|| ServeFileError::UnknownPreset(name.to_string()))?;
+    ServeLayer::parse(text, &format!("assets/serves/{name}.toml"))
+}
+
+/// The preset `name`, resolved.
+pub fn serve(name: &str) -> Result<super::NamedServe, ServeFileError> {
+    super::resolve(&[layer(name)?])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_parses_and_resolves() {
+        for name in names() {
+            let serve = serve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(serve.name, name);
+        }
+    }
+}
