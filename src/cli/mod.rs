@@ -4,6 +4,7 @@ mod bench;
 mod cpr;
 mod serve_args;
 mod simulate;
+mod snapshot;
 mod trajectory;
 mod validate;
 
@@ -30,6 +31,8 @@ pub enum Command {
     Validate(validate::ValidateArgs),
     /// Simulate the ITF Court Pace Rating test on a surface.
     Cpr(cpr::CprArgs),
+    /// Draw serves offscreen to a PNG (no window needed).
+    Snapshot(snapshot::SnapshotArgs),
     /// Measure simulation throughput on this machine.
     Bench(bench::BenchArgs),
     /// List the shipped serve presets.
@@ -75,6 +78,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Trajectory(args)) => trajectory::run(&args),
         Some(Command::Validate(args)) => validate::run(&args),
         Some(Command::Cpr(args)) => cpr::run(&args),
+        Some(Command::Snapshot(args)) => snapshot::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Presets) => {
             for name in spinlab::serve_file::presets::names() {

@@ -1,0 +1,94 @@
+// Ball pipeline: instanced unit spheres placed by world_from_ball (translation, the spin's
+// rotation, the drawn radius), optic yellow felt with a white seam drawn from the ball's own
+// coordinates, lit by the sun with a soft sheen.
+
+struct Frame {
+    clip_from_world: mat4x4<f32>,
+    world_from_clip: mat4x4<f32>,
+    camera_position_m: vec4<f32>,
+    sun_direction: vec4<f32>,
+    viewport_px: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) world_from_ball_0: vec4<f32>,
+    @location(2) world_from_ball_1: vec4<f32>,
+    @location(3) world_from_ball_2: vec4<f32>,
+    @location(4) world_from_ball_3: vec4<f32>,
+    @location(5) felt_colour: vec4<f32>,
+    @location(6) seam_colour: vec4<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) ball_position: vec3<f32>,
+    @location(1) world_normal: vec3<f32>,
+    @location(2) world_position_m: vec3<f32>,
+    @location(3) felt_colour: vec4<f32>,
+    @location(4) seam_colour: vec4<f32>,
+};
+
+@vertex
+fn vs_main(in: VertexIn) -> VertexOut {
+    let world_from_ball = mat4x4<f32>(
+        in.world_from_ball_0,
+        in.world_from_ball_1,
+        in.world_from_ball_2,
+        in.world_from_ball_3,
+    );
+    let world = world_from_ball * vec4<f32>(in.position, 1.0);
+    var out: VertexOut;
+    out.clip = frame.clip_from_world * world;
+    out.ball_position = in.position;
+    // Uniform scale: the rotation part carries normals.
+    out.world_normal = (world_from_ball * vec4<f32>(in.position, 0.0)).xyz;
+    out.world_position_m = world.xyz;
+    out.felt_colour = in.felt_colour;
+    out.seam_colour = in.seam_colour;
+    return out;
+}
+
+const PI: f32 = 3.14159265;
+// The seam as the classic two-lobed curve on the unit sphere:
+// (a cos t + b cos 3t, a sin t - b sin 3t, 2 sqrt(ab) sin 2t) with a + b = 1.
+const SEAM_A: f32 = 0.75;
+const SEAM_B: f32 = 0.25;
+const SEAM_SAMPLES: i32 = 128;
+// Half the seam's width as an angle on the ball (rad); the real seam is about 4 mm of a
+// 33.5 mm radius, drawn a little wider so it survives the distance.
+const SEAM_HALF_WIDTH_RAD: f32 = 0.085;
+
+fn seam_point(t: f32) -> vec3<f32> {
+    let c = 2.0 * sqrt(SEAM_A * SEAM_B);
+    return vec3<f32>(
+        SEAM_A * cos(t) + SEAM_B * cos(3.0 * t),
+        SEAM_A * sin(t) - SEAM_B * sin(3.0 * t),
+        c * sin(2.0 * t),
+    );
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    let p = normalize(in.ball_position);
+    var best = -1.0;
+    for (var i = 0; i < SEAM_SAMPLES; i = i + 1) {
+        let t = 2.0 * PI * f32(i) / f32(SEAM_SAMPLES);
+        best = max(best, dot(p, seam_point(t)));
+    }
+    let angle = acos(clamp(best, -1.0, 1.0));
+    let seam = 1.0 - smoothstep(SEAM_HALF_WIDTH_RAD * 0.7, SEAM_HALF_WIDTH_RAD, angle);
+    let base = mix(in.felt_colour.rgb, in.seam_colour.rgb, seam);
+
+    let n = normalize(in.world_normal);
+    let sun = frame.sun_direction.xyz;
+    let diffuse = max(dot(n, sun), 0.0);
+    let to_eye = normalize(frame.camera_position_m.xyz - in.world_position_m);
+    let half_vector = normalize(sun + to_eye);
+    // Felt is rough: a broad, weak highlight.
+    let sheen = 0.12 * pow(max(dot(n, half_vector), 0.0), 8.0);
+    let ambient = 0.35 + 0.15 * n.z;
+    return vec4<f32>(base * (ambient + 0.7 * diffuse) + vec3<f32>(sheen), 1.0);
+}

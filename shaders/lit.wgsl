@@ -1,0 +1,47 @@
+// Lit pipeline: opaque geometry with vertex colours (court, surround, posts, sticks), lit
+// in linear space by a sun plus a sky ambient term.
+
+struct Frame {
+    clip_from_world: mat4x4<f32>,
+    world_from_clip: mat4x4<f32>,
+    camera_position_m: vec4<f32>,
+    sun_direction: vec4<f32>,
+    viewport_px: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+struct VertexIn {
+    @location(0) position_m: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) colour: vec4<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) normal: vec3<f32>,
+    @location(1) colour: vec4<f32>,
+};
+
+@vertex
+fn vs_main(in: VertexIn) -> VertexOut {
+    var out: VertexOut;
+    out.clip = frame.clip_from_world * vec4<f32>(in.position_m, 1.0);
+    out.normal = in.normal;
+    out.colour = in.colour;
+    return out;
+}
+
+// Ambient 0.45 plus 0.6 of the sun's cosine: an upward-facing surface under the default
+// sun (60 degrees high) comes out at its base colour.
+fn lighting(normal: vec3<f32>) -> f32 {
+    let n = normalize(normal);
+    let sun = max(dot(n, frame.sun_direction.xyz), 0.0);
+    let sky = 0.5 + 0.5 * n.z;
+    return 0.3 + 0.15 * sky + 0.6 * sun;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(in.colour.rgb * lighting(in.normal), in.colour.a);
+}

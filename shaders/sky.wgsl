@@ -1,0 +1,47 @@
+// Sky pipeline: a full-screen triangle coloured by the height of each pixel's view ray,
+// pale at the horizon, blue at the zenith; below the horizon the stadium floor's colour.
+
+struct Frame {
+    clip_from_world: mat4x4<f32>,
+    world_from_clip: mat4x4<f32>,
+    camera_position_m: vec4<f32>,
+    sun_direction: vec4<f32>,
+    viewport_px: vec4<f32>,
+};
+
+struct Sky {
+    zenith: vec4<f32>,
+    horizon: vec4<f32>,
+    ground: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(1) var<uniform> sky: Sky;
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) ndc: vec2<f32>,
+};
+
+@vertex
+fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
+    // Three vertices covering the screen: (-1,-1), (3,-1), (-1,3).
+    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(index & 2u) * 2.0 - 1.0;
+    var out: VertexOut;
+    out.clip = vec4<f32>(x, y, 0.0, 1.0);
+    out.ndc = vec2<f32>(x, y);
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    let far = frame.world_from_clip * vec4<f32>(in.ndc, 1.0, 1.0);
+    let ray = normalize(far.xyz / far.w - frame.camera_position_m.xyz);
+    let up = ray.z;
+    if (up < 0.0) {
+        return vec4<f32>(sky.ground.rgb, 1.0);
+    }
+    let t = pow(clamp(up, 0.0, 1.0), 0.45);
+    return vec4<f32>(mix(sky.horizon.rgb, sky.zenith.rgb, t), 1.0);
+}

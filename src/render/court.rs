@@ -1,0 +1,224 @@
+//! The court: surface, surround and apron as lit ground quads coloured by surface, and
+//! every line as a thin strip at its ITF width (`physics::court` holds the dimensions).
+//!
+//! Lines sit 3 mm above the surface so depth testing keeps them on top. A 5 cm line far
+//! down the court at a grazing angle covers well under a pixel, and MSAA alone would let it
+//! flicker away; the strip shader therefore widens every strip to at least
+//! [`super::renderer::MIN_STRIP_WIDTH_PX`] on screen, in its own plane, so lines stay
+//! continuous at any distance while near lines keep their true width.
+
+use glam::{Vec2, Vec3};
+
+use crate::physics::court as itf;
+
+use super::gpu_types::{LitVertex, StripVertex};
+use super::mesh::Mesh;
+use super::palette::{self, linear_rgba};
+use super::scene::SurfaceLook;
+
+/// Height of the lines above the court surface (m).
+pub const LINE_LIFT_M: f32 = 0.003;
+
+/// Run-off beside the doubles sidelines (m; ITF recommends 3.66 m).
+pub const SIDE_RUNOFF_M: f32 = 3.66;
+/// Run-off behind each baseline (m; ITF recommends 6.40 m).
+pub const BACK_RUNOFF_M: f32 = 6.40;
+/// Half the size of the stadium floor around the surround (m).
+const APRON_HALF_EXTENT_M: f32 = 80.0;
+
+/// The ground: apron, surround and the court inside the doubles lines, with per-vertex
+/// colours for the grass wear.
+pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
+    let half_doubles = itf::DOUBLES_HALF_WIDTH_M as f32;
+    let far = itf::FAR_BASELINE_Y_M as f32;
+    let surround_min = Vec2::new(-half_doubles - SIDE_RUNOFF_M, -BACK_RUNOFF_M);
+    let surround_max = Vec2::new(half_doubles + SIDE_RUNOFF_M, far + BACK_RUNOFF_M);
+    let mut mesh = Mesh::default();
+
+    // The apron: four rectangles around the surround (never overlapping it, so there is
+    // nothing to z-fight at a distance).
+    let apron = linear_rgba(palette::APRON_SRGB, 1.0);
+    let centre_y = far * 0.5;
+    let lo = Vec2::new(-APRON_HALF_EXTENT_M, centre_y - APRON_HALF_EXTENT_M);
+    let hi = Vec2::new(APRON_HALF_EXTENT_M, centre_y + APRON_HALF_EXTENT_M);
+    mesh.push_ground_rect([lo.x, lo.y], [hi.x, surround_min.y], 0.0, apron);
+    mesh.push_ground_rect([lo.x, surround_max.y], [hi.x, hi.y], 0.0, apron);
+    mesh.push_ground_rect([lo.x, surround_min.y], [surround_min.x, surround_max.y], 0.0, apron);
+    mesh.push_ground_rect([surround_max.x, surround_min.y], [hi.x, surround_max.y], 0.0, apron);
+
+    // Surround and court on one grid whose breaks include the doubles lines' outer edges,
+    // so each cell is wholly inside or outside the court.
+    let xs = breaks(surround_min.x, surround_max.x, &[-half_doubles, half_doubles], 0.75);
+    let ys = breaks(surround_min.y, surround_max.y, &[0.0, far], 0.5);
+    for (j, y_pair) in ys.windows(2).enumerate() {
+        for x_pair in xs.windows(2) {
+            let centre = Vec2::new(
+                0.5 * (x_pair[0] + x_pair[1]),
+                0.5 * (y_pair[0] + y_pair[1]),
+            );
+            let inside = centre.x.abs() <= half_doubles && (0.0..=far).contains(&centre.y);
+            let v = |x: f32, y: f32| LitVertex {
+                position_m: [x, y, 0.0],
+                normal: [0.0, 0.0, 1.0],
+                colour: ground_colour(look, Vec2::new(x, y), inside, j),
+            };
+            mesh.push_quad(
+                v(x_pair[0], y_pair[0]),
+                v(x_pair[1], y_pair[0]),
+                v(x_pair[1], y_pair[1]),
+                v(x_pair[0], y_pair[1]),
+            );
+        }
+    }
+    mesh
+}
+
+/// Sorted grid coordinates from `lo` to `hi` at most `step` apart, including `must`.
+fn breaks(lo: f32, hi: f32, must: &[f32], step: f32) -> Vec<f32> {
+    let n = ((hi - lo) / step).ceil() as usize;
+    let mut out: Vec<f32> = (0..=n).map(|i| lo + (hi - lo) * i as f32 / n as f32).collect();
+    out.extend(must.iter().copied().filter(|m| *m > lo && *m < hi));
+    out.sort_by(f32::total_cmp);
+    out.dedup_by(|a, b| (*a - *b).abs() < 1e-3);
+    out
+}
+
+/// The ground colour at a vertex: `inside` the doubles court or not, `row` of the grid (for
+/// the grass's mowing stripes).
+fn ground_colour(look: SurfaceLook, p: Vec2, inside: bool, row: usize) -> [f32; 4] {
+    match look {
+        SurfaceLook::Hard => linear_rgba(
+            if inside {
+                palette::HARD_INSIDE_SRGB
+            } else {
+                palette::HARD_SURROUND_SRGB
+            },
+            1.0,
+        ),
+        SurfaceLook::Clay => linear_rgba(
+            if inside {
+                palette::CLAY_INSIDE_SRGB
+            } else {
+                palette::CLAY_SURROUND_SRGB
+            },
+            1.0,
+        ),
+        SurfaceLook::Grass => {
+            // Mowing stripes about 2 m wide across the court, ±5 % brightness.
+            let stripe = if (row / 4) % 2 == 0 { 1.05 } else { 0.95 };
+            let grass = palette::scaled(linear_rgba(palette::GRASS_SRGB, 1.0), stripe);
+            // Worn where the players stand: around the centre, just behind each baseline.
+            let far = itf::FAR_BASELINE_Y_M as f32;
+            let wear_at = |y_centre: f32| {
+                let dy = (p.y - y_centre) / 1.8;
+                let dx = p.x / 3.0;
+                (-(dx * dx + dy * dy)).exp()
+            };
+            let wear = wear_at(-0.8).max(wear_at(far + 0.8));
+            palette::mix(grass, linear_rgba(palette::GRASS_WORN_SRGB, 1.0), 0.9 * wear)
+        }
+    }
+}
+
+/// Every court line (ITF: dimensions to the outer edges; baselines 10 cm, other lines and
+/// the centre mark 5 cm), as strips.
+pub fn lines_mesh() -> Mesh<StripVertex> {
+    let half_doubles = itf::DOUBLES_HALF_WIDTH_M as f32;
+    let half_singles = itf::SINGLES_HALF_WIDTH_M as f32;
+    let far = itf::FAR_BASELINE_Y_M as f32;
+    let near_service = itf::NEAR_SERVICE_LINE_Y_M as f32;
+    let far_service = itf::FAR_SERVICE_LINE_Y_M as f32;
+    let line = itf::LINE_WIDTH_M as f32;
+    let base = itf::BASELINE_WIDTH_M as f32;
+    let centre_line = itf::CENTRE_SERVICE_LINE_WIDTH_M as f32;
+    let mark = itf::CENTRE_MARK_LENGTH_M as f32;
+    let mut mesh = Mesh::default();
+    let colour = linear_rgba(palette::LINE_WHITE_SRGB, 1.0);
+    let mut add = |a: Vec2, b: Vec2, width: f32| push_ground_strip(&mut mesh, a, b, width, colour);
+
+    // Baselines: outer edges on y = 0 and y = 23.77; they span the doubles width.
+    add(
+        Vec2::new(-half_doubles, base * 0.5),
+        Vec2::new(half_doubles, base * 0.5),
+        base,
+    );
+    add(
+        Vec2::new(-half_doubles, far - base * 0.5),
+        Vec2::new(half_doubles, far - base * 0.5),
+        base,
+    );
+    // Sidelines, doubles and singles, outer edges at their half widths.
+    for (half, w) in [(half_doubles, line), (half_singles, line)] {
+        for sign in [-1.0f32, 1.0] {
+            let x = sign * (half - w * 0.5);
+            add(Vec2::new(x, 0.0), Vec2::new(x, far), w);
+        }
+    }
+    // Service lines: outer edge (away from the net) at 5.485 and 18.285, singles width.
+    add(
+        Vec2::new(-half_singles, near_service + line * 0.5),
+        Vec2::new(half_singles, near_service + line * 0.5),
+        line,
+    );
+    add(
+        Vec2::new(-half_singles, far_service - line * 0.5),
+        Vec2::new(half_singles, far_service - line * 0.5),
+        line,
+    );
+    // Centre service line, from service line to service line.
+    add(
+        Vec2::new(0.0, near_service),
+        Vec2::new(0.0, far_service),
+        centre_line,
+    );
+    // Centre marks: 10 cm into the court from the inner edge of each baseline.
+    add(Vec2::new(0.0, base), Vec2::new(0.0, base + mark), centre_line);
+    add(
+        Vec2::new(0.0, far - base - mark),
+        Vec2::new(0.0, far - base),
+        centre_line,
+    );
+    mesh
+}
+
+/// A straight strip on the court from `a` to `b` (its centre line) of `width_m`.
+fn push_ground_strip(mesh: &mut Mesh<StripVertex>, a: Vec2, b: Vec2, width_m: f32, colour: [f32; 4]) {
+    let along = (b - a).normalize_or_zero();
+    let side = Vec3::new(-along.y, along.x, 0.0) * (width_m * 0.5);
+    let v = |p: Vec2, s: Vec3| StripVertex {
+        centre_m: [p.x, p.y, LINE_LIFT_M],
+        side_m: s.to_array(),
+        colour,
+    };
+    mesh.push_quad(v(a, -side), v(b, -side), v(b, side), v(a, side));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_cover_their_itf_extent() {
+        // The outermost line geometry must reach exactly the doubles width and the baselines.
+        let mesh = lines_mesh();
+        let mut max_x: f32 = 0.0;
+        let mut max_y: f32 = 0.0;
+        let mut min_y: f32 = 1.0;
+        for v in &mesh.vertices {
+            let p = Vec3::from(v.centre_m) + Vec3::from(v.side_m);
+            max_x = max_x.max(p.x.abs());
+            max_y = max_y.max(p.y);
+            min_y = min_y.min(p.y);
+        }
+        assert!((max_x - 5.485).abs() < 1e-4, "{max_x}");
+        assert!((max_y - 23.77).abs() < 1e-4, "{max_y}");
+        assert!(min_y.abs() < 1e-4, "{min_y}");
+    }
+
+    #[test]
+    fn grid_breaks_fall_on_the_doubles_lines() {
+        let xs = breaks(-9.145, 9.145, &[-5.485, 5.485], 0.75);
+        assert!(xs.iter().any(|x| (x - 5.485).abs() < 1e-5));
+        assert!(xs.windows(2).all(|w| w[1] > w[0]));
+    }
+}

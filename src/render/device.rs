@@ -1,0 +1,115 @@
+//! The wgpu instance, adapter, device and queue, headless (no window, no display).
+//!
+//! The instance is built from the environment (`WGPU_BACKEND`, `WGPU_ADAPTER_NAME`, ...), so a
+//! test or CI can pick Vulkan (lavapipe) or GL (llvmpipe). With no GPU, Mesa's CPU
+//! rasterizers appear as adapters of type `Cpu` and are used like any other.
+
+use super::error::RenderError;
+
+/// An open device and what it can do.
+pub struct Gpu {
+    /// The instance the adapter came from.
+    pub instance: wgpu::Instance,
+    /// The adapter.
+    pub adapter: wgpu::Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+    /// The adapter's name, backend and type.
+    pub adapter_info: wgpu::AdapterInfo,
+}
+
+impl Gpu {
+    /// Opens the best adapter the environment allows, without a window.
+    pub fn headless() -> Result<Self, RenderError> {
+        pollster::block_on(Self::headless_async())
+    }
+
+    async fn headless_async() -> Result<Self, RenderError> {
+        let backend = std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "unset".into());
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle().with_env());
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::from_env()
+                    .unwrap_or(wgpu::PowerPreference::HighPerformance),
+                force_fallback_adapter: false,
+                compatible_surface: None,
+                apply_limit_buckets: false,
+            })
+            .await
+            .map_err(|e| RenderError::NoAdapter {
+                backend: backend.clone(),
+                detail: e.to_string(),
+            })?;
+        let adapter_info = adapter.get_info();
+        // The adapter's own limits, so the largest picture it can draw is allowed.
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("spinlab"),
+                required_limits: adapter.limits(),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| RenderError::Device {
+                adapter: adapter_info.name.clone(),
+                detail: e.to_string(),
+            })?;
+        Ok(Self {
+            instance,
+            adapter,
+            device,
+            queue,
+            adapter_info,
+        })
+    }
+
+    /// "name (backend, device type)", e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan, Cpu)".
+    pub fn adapter_description(&self) -> String {
+        format!(
+            "{} ({:?}, {:?})",
+            self.adapter_info.name, self.adapter_info.backend, self.adapter_info.device_type
+        )
+    }
+
+    /// The largest width or height of a 2D texture (px).
+    pub fn max_texture_side_px(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
+
+    /// Checks that a picture of `size_px` can be drawn here.
+    pub fn check_size(&self, size_px: [u32; 2]) -> Result<(), RenderError> {
+        let max = self.max_texture_side_px();
+        let error = |reason: String| RenderError::Size {
+            width_px: size_px[0],
+            height_px: size_px[1],
+            reason,
+        };
+        if size_px[0] == 0 || size_px[1] == 0 {
+            return Err(error("width and height must be at least 1 px".into()));
+        }
+        if size_px[0] > max || size_px[1] > max {
+            return Err(error(format!(
+                "this device draws at most {max} px on a side"
+            )));
+        }
+        Ok(())
+    }
+
+    /// The MSAA sample count used: 4 where the adapter supports it for both the colour and
+    /// the depth format, else 1 (no antialiasing). lavapipe and llvmpipe-GL both offer 4.
+    pub fn msaa_samples(&self) -> u32 {
+        let supports = |format: wgpu::TextureFormat| {
+            self.adapter
+                .get_texture_format_features(format)
+                .flags
+                .sample_count_supported(4)
+        };
+        if supports(super::TARGET_FORMAT) && supports(super::DEPTH_FORMAT) {
+            4
+        } else {
+            1
+        }
+    }
+}

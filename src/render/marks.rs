@@ -1,0 +1,76 @@
+//! Marks on the court, alpha-blended: each ball's shadow (the sun straight overhead, so it
+//! sits under the ball at its drawn size) and, Hawk-Eye style, the footprint ellipse of each
+//! serve's first bounce at its true size from [`crate::physics::Footprint`].
+
+use glam::{Vec2, Vec3};
+
+use super::ball::ball_states;
+use super::gpu_types::{BlendVertex, PATTERN_DISC};
+use super::mesh::Mesh;
+use super::palette::linear_rgba;
+use super::scene::Scene;
+
+/// Height of the shadows above the court (m): over the lines.
+pub const SHADOW_LIFT_M: f32 = 0.005;
+/// Height of the bounce marks above the court (m): over the shadows.
+pub const MARK_LIFT_M: f32 = 0.007;
+/// Opacity of a bounce mark.
+pub const MARK_ALPHA: f32 = 0.92;
+
+/// An ellipse as a quad whose `uv` runs −1..1, for the disc pattern.
+pub fn push_ellipse(
+    mesh: &mut Mesh<BlendVertex>,
+    centre: Vec3,
+    half_axis_a: Vec3,
+    half_axis_b: Vec3,
+    colour: [f32; 4],
+) {
+    let v = |sa: f32, sb: f32| BlendVertex {
+        position_m: (centre + half_axis_a * sa + half_axis_b * sb).to_array(),
+        pattern: PATTERN_DISC,
+        uv: [sa, sb],
+        padding: [0.0; 2],
+        colour,
+    };
+    mesh.push_quad(v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0));
+}
+
+/// Shadows and bounce marks of a scene. A bounce mark appears once the ball has landed.
+pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
+    let mut mesh = Mesh::default();
+    for (serve, (state, _)) in scene.serves.iter().zip(ball_states(scene)) {
+        let radius = serve.ball_radius_m * scene.ball_visual_scale;
+        let height = state.position_m.z as f32;
+        // Fainter as the ball rises, so a ball at the racket casts a light smudge.
+        let alpha = 0.5 / (1.0 + height / 2.0);
+        let p = state.position_m.as_vec3();
+        push_ellipse(
+            &mut mesh,
+            Vec3::new(p.x, p.y, SHADOW_LIFT_M),
+            Vec3::X * radius,
+            Vec3::Y * radius,
+            [0.0, 0.0, 0.0, alpha],
+        );
+    }
+    for serve in &scene.serves {
+        let trajectory = serve.trajectory;
+        let (Some(footprint), Some(bounce)) = (trajectory.call.footprint, trajectory.first_bounce())
+        else {
+            continue;
+        };
+        if scene.time_s.is_some_and(|t| t < bounce.t_s) {
+            continue;
+        }
+        let heading = footprint.heading.as_vec2();
+        let across = Vec2::new(-heading.y, heading.x);
+        let c = footprint.centre_m.as_vec2();
+        push_ellipse(
+            &mut mesh,
+            Vec3::new(c.x, c.y, MARK_LIFT_M),
+            heading.extend(0.0) * footprint.half_length_m as f32,
+            across.extend(0.0) * footprint.half_width_m as f32,
+            linear_rgba(serve.colour_srgb, MARK_ALPHA),
+        );
+    }
+    mesh
+}

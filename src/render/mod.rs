@@ -1,0 +1,40 @@
+//! The 3D picture of a serve, drawn with wgpu: court, net, trails, balls, shadows and
+//! bounce marks, into any `wgpu::TextureView`, so the future window and the headless
+//! snapshot share one path.
+//!
+//! This module reads [`crate::physics`] trajectories and a [`camera::Camera`]; it must not
+//! depend on egui, winit, the UI, the CLI or the snapshot code. Anything that wants a UI in
+//! the picture composes its own pass on top of [`renderer::Renderer::encode`]'s result.
+//!
+//! Colour: every colour is written here in sRGB (as designers quote it), converted to linear
+//! once on the CPU ([`palette`]), lit in linear space in the shaders and encoded back to
+//! sRGB by the `Rgba8UnormSrgb` target.
+
+pub mod ball;
+pub mod camera;
+pub mod court;
+pub mod device;
+pub mod error;
+pub mod gpu_types;
+pub mod marks;
+pub mod mesh;
+pub mod net;
+pub mod palette;
+mod pipelines;
+pub mod readback;
+pub mod renderer;
+pub mod scene;
+pub mod trail;
+
+pub use camera::{Camera, OrbitCamera, ViewName};
+pub use device::Gpu;
+pub use error::RenderError;
+pub use renderer::Renderer;
+pub use scene::{Scene, SceneServe, SurfaceLook};
+
+/// The colour format every SpinLab picture is drawn in: 8-bit sRGB, so lighting is computed
+/// in linear space and the stored bytes are what a PNG viewer expects.
+pub const TARGET_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+/// The depth format of the 3D pass (never resolved: OpenGL cannot resolve multisampled depth).
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;

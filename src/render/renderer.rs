@@ -1,0 +1,272 @@
+//! The renderer: long-lived pipelines and static meshes (court, lines, net, sphere), plus
+//! per-scene draw data ([`PreparedScene`]: trails, balls, marks), encoded into one 3D pass
+//! that draws into any `wgpu::TextureView` of [`super::TARGET_FORMAT`].
+//!
+//! With MSAA the pass draws into a multisampled colour texture resolved into the target,
+//! and a multisampled depth texture that is never resolved (OpenGL cannot).
+
+use glam::Vec3;
+use wgpu::util::DeviceExt;
+
+use super::ball::{ball_instances, sphere_mesh};
+use super::camera::Camera;
+use super::court::{ground_mesh, lines_mesh};
+use super::device::Gpu;
+use super::gpu_types::{BallInstance, FrameUniform, SkyUniform};
+use super::marks::marks_mesh;
+use super::mesh::GpuMesh;
+use super::net::{mesh_panel, posts_mesh, tape_mesh};
+use super::palette::{self, linear_rgba};
+use super::pipelines::Pipelines;
+use super::scene::{Scene, SurfaceLook};
+use super::trail::trails_mesh;
+use super::{DEPTH_FORMAT, TARGET_FORMAT};
+
+/// The narrowest a strip (court line, tape) or trail is drawn on screen (px). Lines are
+/// widened to this in their own plane when their true width would cover less, so they stay
+/// continuous under 4× MSAA at any distance.
+pub const MIN_STRIP_WIDTH_PX: f32 = 1.25;
+
+/// The sun: 60° above the horizon, behind the server's left shoulder.
+pub fn sun_direction() -> Vec3 {
+    let elevation = 60f32.to_radians();
+    let azimuth = 200f32.to_radians(); // from +x toward +y: behind-left of the server
+    Vec3::new(
+        elevation.cos() * azimuth.cos(),
+        elevation.cos() * azimuth.sin(),
+        elevation.sin(),
+    )
+}
+
+/// What a scene adds to the static court: its trails, balls and marks, in GPU buffers.
+pub struct PreparedScene {
+    surface: SurfaceLook,
+    trails: Option<GpuMesh>,
+    marks: Option<GpuMesh>,
+    balls: Option<(wgpu::Buffer, u32)>,
+}
+
+struct Targets {
+    size_px: [u32; 2],
+    msaa_colour: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+}
+
+/// Draws SpinLab scenes.
+pub struct Renderer {
+    pipelines: Pipelines,
+    sample_count: u32,
+    frame_buffer: wgpu::Buffer,
+    frame_bind_group: wgpu::BindGroup,
+    ground: Option<(SurfaceLook, GpuMesh)>,
+    lines: Option<GpuMesh>,
+    posts: Option<GpuMesh>,
+    tape: Option<GpuMesh>,
+    net_panel: Option<GpuMesh>,
+    sphere: Option<GpuMesh>,
+    targets: Option<Targets>,
+}
+
+impl Renderer {
+    /// Builds the pipelines and static meshes; `sample_count` 4 for MSAA or 1 (see
+    /// [`Gpu::msaa_samples`]).
+    pub fn new(gpu: &Gpu, sample_count: u32) -> Self {
+        let device = &gpu.device;
+        let pipelines = Pipelines::new(device, sample_count);
+        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("frame"),
+            size: std::mem::size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let sky = SkyUniform {
+            zenith: linear_rgba(palette::SKY_ZENITH_SRGB, 1.0),
+            horizon: linear_rgba(palette::SKY_HORIZON_SRGB, 1.0),
+            ground: linear_rgba(palette::APRON_SRGB, 1.0),
+        };
+        let sky_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("sky"),
+            contents: bytemuck::bytes_of(&sky),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &pipelines.frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: frame_buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: sky_buffer.as_entire_binding(),
+                },
+            ],
+        });
+        Self {
+            pipelines,
+            sample_count,
+            frame_buffer,
+            frame_bind_group,
+            ground: None,
+            lines: GpuMesh::upload(device, "lines", &lines_mesh()),
+            posts: GpuMesh::upload(device, "posts", &posts_mesh()),
+            tape: GpuMesh::upload(device, "tape", &tape_mesh()),
+            net_panel: GpuMesh::upload(device, "net", &mesh_panel()),
+            sphere: GpuMesh::upload(device, "sphere", &sphere_mesh(32, 20)),
+            targets: None,
+        }
+    }
+
+    /// The MSAA sample count this renderer draws with.
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
+    }
+
+    /// Builds a scene's draw data.
+    pub fn prepare(&mut self, gpu: &Gpu, scene: &Scene<'_>) -> PreparedScene {
+        let device = &gpu.device;
+        if self.ground.as_ref().map(|(look, _)| *look) != Some(scene.surface) {
+            self.ground = GpuMesh::upload(device, "ground", &ground_mesh(scene.surface))
+                .map(|mesh| (scene.surface, mesh));
+        }
+        let instances: Vec<BallInstance> = ball_instances(scene);
+        let balls = (!instances.is_empty()).then(|| {
+            let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("balls"),
+                contents: bytemuck::cast_slice(&instances),
+                usage: wgpu::BufferUsages::VERTEX,
+            });
+            (buffer, instances.len() as u32)
+        });
+        PreparedScene {
+            surface: scene.surface,
+            trails: GpuMesh::upload(device, "trails", &trails_mesh(scene)),
+            marks: GpuMesh::upload(device, "marks", &marks_mesh(scene)),
+            balls,
+        }
+    }
+
+    fn ensure_targets(&mut self, device: &wgpu::Device, size_px: [u32; 2]) {
+        if self.targets.as_ref().is_some_and(|t| t.size_px == size_px) {
+            return;
+        }
+        let texture = |label: &str, format: wgpu::TextureFormat| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: wgpu::Extent3d {
+                        width: size_px[0],
+                        height: size_px[1],
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: self.sample_count,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default())
+        };
+        self.targets = Some(Targets {
+            size_px,
+            msaa_colour: (self.sample_count > 1).then(|| texture("msaa colour", TARGET_FORMAT)),
+            depth: texture("depth", DEPTH_FORMAT),
+        });
+    }
+
+    /// Encodes the 3D pass of `prepared`, seen by `camera`, into `target` (a view of a
+    /// [`TARGET_FORMAT`] texture of `size_px`, cleared first).
+    pub fn encode(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size_px: [u32; 2],
+        camera: &Camera,
+        prepared: &PreparedScene,
+    ) {
+        self.ensure_targets(&gpu.device, size_px);
+        let clip_from_world = camera.clip_from_world(size_px);
+        let frame = FrameUniform {
+            clip_from_world: clip_from_world.to_cols_array_2d(),
+            world_from_clip: clip_from_world.inverse().to_cols_array_2d(),
+            camera_position_m: camera.eye_m.extend(1.0).to_array(),
+            sun_direction: sun_direction().extend(0.0).to_array(),
+            viewport_px: [size_px[0] as f32, size_px[1] as f32, MIN_STRIP_WIDTH_PX, 0.0],
+        };
+        gpu.queue
+            .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&frame));
+
+        // ensure_targets has just set them.
+        let Some(targets) = self.targets.as_ref() else {
+            return;
+        };
+        let (view, resolve_target) = match &targets.msaa_colour {
+            Some(msaa) => (msaa, Some(target)),
+            None => (target, None),
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &targets.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.frame_bind_group, &[]);
+
+        pass.set_pipeline(&self.pipelines.sky);
+        pass.draw(0..3, 0..1);
+
+        pass.set_pipeline(&self.pipelines.lit);
+        if let Some((look, ground)) = &self.ground {
+            if *look == prepared.surface {
+                ground.draw(&mut pass);
+            }
+        }
+        draw(&mut pass, &self.posts);
+
+        pass.set_pipeline(&self.pipelines.strip);
+        draw(&mut pass, &self.lines);
+        draw(&mut pass, &self.tape);
+
+        pass.set_pipeline(&self.pipelines.trail);
+        draw(&mut pass, &prepared.trails);
+
+        if let (Some(sphere), Some((instances, count))) = (&self.sphere, &prepared.balls) {
+            pass.set_pipeline(&self.pipelines.ball);
+            pass.set_vertex_buffer(0, sphere.vertex_buffer.slice(..));
+            pass.set_vertex_buffer(1, instances.slice(..));
+            pass.set_index_buffer(sphere.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..sphere.index_count, 0, 0..*count);
+        }
+
+        // Transparent last: marks on the court, then the net in front of or behind them.
+        pass.set_pipeline(&self.pipelines.blend);
+        draw(&mut pass, &prepared.marks);
+        draw(&mut pass, &self.net_panel);
+    }
+}
+
+fn draw(pass: &mut wgpu::RenderPass<'_>, mesh: &Option<GpuMesh>) {
+    if let Some(mesh) = mesh {
+        mesh.draw(pass);
+    }
+}

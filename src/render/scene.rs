@@ -1,0 +1,90 @@
+//! What one picture shows: the court's surface, the serves (their trajectories and trail
+//! colours) and the playback time. Plain data borrowed from the caller; the renderer turns it
+//! into meshes.
+
+use glam::Vec3;
+
+use crate::physics::Trajectory;
+
+/// How much larger than life the ball is drawn. A real ball (radius 33.5 mm) is two or three
+/// pixels across in a full-court view at 1280×720, too small to see its seam or spin; drawn
+/// at 3× (radius 0.10 m) it reads like a TV graphic. Only the ball and its shadow are
+/// enlarged: trails follow the ball's true centre and the bounce mark is the true footprint.
+pub const BALL_VISUAL_SCALE: f32 = 3.0;
+
+/// The look of the court (colours only; the physics of the surface is in the model).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SurfaceLook {
+    /// Blue acrylic inside a green surround (US Open).
+    Hard,
+    /// Terre battue with a slightly darker surround.
+    Clay,
+    /// Grass with mowing stripes, worn paler near the baselines.
+    Grass,
+}
+
+impl SurfaceLook {
+    /// The look of a physics surface preset name (`itf-lab` and custom surfaces look hard).
+    pub fn of_surface_name(name: &str) -> Self {
+        match name {
+            "clay" => SurfaceLook::Clay,
+            "grass" => SurfaceLook::Grass,
+            _ => SurfaceLook::Hard,
+        }
+    }
+}
+
+/// One serve in the picture.
+#[derive(Clone, Copy, Debug)]
+pub struct SceneServe<'a> {
+    /// Its simulated path.
+    pub trajectory: &'a Trajectory,
+    /// Trail and bounce-mark colour (sRGB 0xRRGGBB).
+    pub colour_srgb: u32,
+    /// The ball's true radius (m).
+    pub ball_radius_m: f32,
+}
+
+/// Everything one picture shows.
+#[derive(Clone, Debug)]
+pub struct Scene<'a> {
+    /// The court's colours.
+    pub surface: SurfaceLook,
+    /// The serves, drawn in this order.
+    pub serves: Vec<SceneServe<'a>>,
+    /// Playback time (s since contact): trails up to it and balls at it. `None` shows the
+    /// whole paths with each ball at its last position.
+    pub time_s: Option<f64>,
+    /// Ball enlargement (see [`BALL_VISUAL_SCALE`]).
+    pub ball_visual_scale: f32,
+}
+
+impl<'a> Scene<'a> {
+    /// A scene with the default ball enlargement.
+    pub fn new(surface: SurfaceLook, serves: Vec<SceneServe<'a>>, time_s: Option<f64>) -> Self {
+        Self {
+            surface,
+            serves,
+            time_s,
+            ball_visual_scale: BALL_VISUAL_SCALE,
+        }
+    }
+
+    /// Points of every path shown (every tenth sample), for cameras that frame the serves.
+    pub fn path_points_m(&self) -> Vec<Vec3> {
+        let mut points = Vec::new();
+        for serve in &self.serves {
+            let end = self.time_s.unwrap_or(f64::INFINITY);
+            let samples = &serve.trajectory.samples;
+            points.extend(
+                samples
+                    .iter()
+                    .step_by(10)
+                    .chain(samples.last())
+                    .filter(|s| s.t_s <= end)
+                    .map(|s| s.position_m.as_vec3()),
+            );
+        }
+        points
+    }
+}

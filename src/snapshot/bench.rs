@@ -1,0 +1,113 @@
+//! Render timings for `spinlab bench --render`: the median time of a 3D frame and the wall
+//! time of a whole snapshot, start to PNG. Measurements only; no test asserts them.
+
+use std::time::Instant;
+
+use crate::render::readback::{read_rgba, OffscreenTarget};
+use crate::render::{ViewName, Renderer, Scene, SceneServe, SurfaceLook};
+use crate::serve_file::presets;
+
+use super::{simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, Snapshotter, ViewChoice};
+
+/// The presets the benchmark draws, in order (the first `trails` of them, repeating).
+const PRESETS: [&str; 5] = ["flat", "kick", "slice", "topspin", "second-serve"];
+/// Frames timed for the median (after two warm-up frames).
+const FRAMES: usize = 15;
+
+/// Render timings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderBench {
+    /// Median wall time of one frame: encode, submit and wait for the GPU (ms).
+    pub render_frame_ms_median: f64,
+    /// Wall time of a whole snapshot of three serves at the same size: simulate, open the
+    /// device, draw, read back, write the PNG (ms).
+    pub snapshot_ms: f64,
+    /// The adapter that drew them.
+    pub adapter: String,
+    /// MSAA samples used.
+    pub msaa_samples: u32,
+    /// Image size (px).
+    pub size_px: [u32; 2],
+    /// Trails in the timed frame.
+    pub trails: usize,
+}
+
+/// Times frames of `trails` serves at `size_px` (broadcast view, MSAA where supported) and a
+/// three-serve snapshot at the same size written to a temporary file.
+pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench, SnapshotError> {
+    let names: Vec<&str> = (0..trails.max(1)).map(|i| PRESETS[i % PRESETS.len()]).collect();
+    let serves = names
+        .iter()
+        .map(|n| presets::serve(n))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| SnapshotError::Write {
+            path: "presets".into(),
+            detail: e.to_string(),
+        })?;
+    let simulated = simulate_serves(&serves)?;
+
+    let snapshotter = Snapshotter::new()?;
+    let gpu = snapshotter.gpu();
+    gpu.check_size(size_px)?;
+    let mut renderer = Renderer::new(gpu, gpu.msaa_samples());
+    let scene = Scene::new(
+        SurfaceLook::Hard,
+        simulated
+            .iter()
+            .map(|s| SceneServe {
+                trajectory: &s.trajectory,
+                colour_srgb: s.colour_srgb,
+                ball_radius_m: s.ball_radius_m as f32,
+            })
+            .collect(),
+        None,
+    );
+    let camera = ViewName::Broadcast.camera(&scene.path_points_m(), size_px);
+    let prepared = renderer.prepare(gpu, &scene);
+    let target = OffscreenTarget::new(gpu, size_px);
+    let mut times_ms = Vec::new();
+    for frame in 0..FRAMES + 2 {
+        let start = Instant::now();
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench") });
+        renderer.encode(gpu, &mut encoder, &target.view, size_px, &camera, &prepared);
+        // Read one pixel row's worth back so the wait covers the whole frame.
+        let (buffer, padded) = target.encode_copy(gpu, &mut encoder);
+        gpu.queue.submit([encoder.finish()]);
+        read_rgba(gpu, &buffer, padded, size_px)?;
+        if frame >= 2 {
+            times_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    times_ms.sort_by(f64::total_cmp);
+    let median = times_ms[times_ms.len() / 2];
+    let adapter = gpu.adapter_description();
+    let msaa_samples = renderer.sample_count();
+    drop(snapshotter);
+
+    let three: Vec<_> = serves.iter().take(3).cloned().collect();
+    let directory = std::env::temp_dir();
+    let path = directory.join(format!("spinlab-bench-{}.png", std::process::id()));
+    let start = Instant::now();
+    snapshot_to_file(
+        &three,
+        &SnapshotOptions {
+            size_px,
+            view: ViewChoice::Named(ViewName::Broadcast),
+            time_s: None,
+            ui: false,
+        },
+        &path,
+    )?;
+    let snapshot_ms = start.elapsed().as_secs_f64() * 1e3;
+    let _ = std::fs::remove_file(&path);
+    Ok(RenderBench {
+        render_frame_ms_median: median,
+        snapshot_ms,
+        adapter,
+        msaa_samples,
+        size_px,
+        trails,
+    })
+}

@@ -1,0 +1,295 @@
+//! Headless pictures: simulate the serves, build the scene, render it offscreen with
+//! [`crate::render`], optionally draw the egui panels on top in a second pass, and write a
+//! PNG atomically.
+//!
+//! Uses `physics` directly (no simulation thread) so a snapshot is deterministic. This is
+//! the one place that composes egui with the 3D picture headlessly; `render` itself knows
+//! nothing of egui.
+
+pub mod bench;
+mod overlay;
+mod png;
+
+use glam::Vec3;
+
+use crate::physics::{self, Trajectory};
+use crate::render::readback::{read_rgba, OffscreenTarget};
+use crate::render::{palette, Camera, Gpu, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName};
+use crate::serve_file::NamedServe;
+
+pub use overlay::ServeRow;
+pub use png::write_png_atomic;
+
+/// What can go wrong making a snapshot.
+#[derive(Debug, thiserror::Error)]
+pub enum SnapshotError {
+    /// The requested size is zero or larger than the device draws (a usage error).
+    #[error("--size {width_px}x{height_px}: {reason}")]
+    Size {
+        /// Width (px).
+        width_px: u32,
+        /// Height (px).
+        height_px: u32,
+        /// Why it cannot be drawn.
+        reason: String,
+    },
+    /// A serve could not be simulated.
+    #[error("serve '{name}': {source}")]
+    Simulation {
+        /// The serve's name.
+        name: String,
+        /// Why.
+        #[source]
+        source: physics::SimError,
+    },
+    /// The renderer failed (no adapter, readback).
+    #[error(transparent)]
+    Render(RenderError),
+    /// The PNG could not be written.
+    #[error("cannot write {path}: {detail}")]
+    Write {
+        /// The file asked for.
+        path: String,
+        /// Why.
+        detail: String,
+    },
+}
+
+impl From<RenderError> for SnapshotError {
+    fn from(error: RenderError) -> Self {
+        match error {
+            RenderError::Size {
+                width_px,
+                height_px,
+                reason,
+            } => SnapshotError::Size {
+                width_px,
+                height_px,
+                reason,
+            },
+            other => SnapshotError::Render(other),
+        }
+    }
+}
+
+impl SnapshotError {
+    /// Whether the error is the user's request (exit 2) rather than the system's.
+    pub fn is_usage(&self) -> bool {
+        matches!(self, SnapshotError::Size { .. })
+    }
+}
+
+/// A serve ready to draw: its name, trajectory and colours.
+#[derive(Clone, Debug)]
+pub struct SimulatedServe {
+    /// Preset or file name.
+    pub name: String,
+    /// The simulated path.
+    pub trajectory: Trajectory,
+    /// Trail colour (sRGB 0xRRGGBB).
+    pub colour_srgb: u32,
+    /// The ball's radius (m).
+    pub ball_radius_m: f64,
+    /// The court surface's preset name.
+    pub surface_name: String,
+}
+
+/// Simulates each serve under its own model, giving each the next trail colour.
+pub fn simulate_serves(serves: &[NamedServe]) -> Result<Vec<SimulatedServe>, SnapshotError> {
+    serves
+        .iter()
+        .enumerate()
+        .map(|(i, serve)| {
+            let trajectory = physics::simulate(&serve.spec, &serve.model).map_err(|source| {
+                SnapshotError::Simulation {
+                    name: serve.name.clone(),
+                    source,
+                }
+            })?;
+            Ok(SimulatedServe {
+                name: serve.name.clone(),
+                trajectory,
+                colour_srgb: palette::trail_colour_srgb(i),
+                ball_radius_m: serve.model.ball.radius_m,
+                surface_name: serve.model.surface.name.clone(),
+            })
+        })
+        .collect()
+}
+
+/// Where the picture is seen from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ViewChoice {
+    /// A named view, framed to the serves.
+    Named(ViewName),
+    /// An explicit camera.
+    Camera(Camera),
+}
+
+/// What to draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SnapshotOptions {
+    /// Image size (px).
+    pub size_px: [u32; 2],
+    /// The view.
+    pub view: ViewChoice,
+    /// Playback time (s); `None` for the whole paths.
+    pub time_s: Option<f64>,
+    /// Draw the egui panels on top.
+    pub ui: bool,
+}
+
+impl Default for SnapshotOptions {
+    fn default() -> Self {
+        Self {
+            size_px: [1280, 720],
+            view: ViewChoice::Named(ViewName::Broadcast),
+            time_s: None,
+            ui: false,
+        }
+    }
+}
+
+/// A finished picture.
+#[derive(Clone, Debug)]
+pub struct Picture {
+    /// Size (px).
+    pub size_px: [u32; 2],
+    /// sRGB RGBA bytes, rows top first.
+    pub rgba: Vec<u8>,
+    /// The camera it was drawn with (to project world points in tests).
+    pub camera: Camera,
+}
+
+impl Picture {
+    /// The RGB of pixel (x, y), or `None` outside the picture.
+    pub fn rgb_at(&self, x: u32, y: u32) -> Option<[u8; 3]> {
+        if x >= self.size_px[0] || y >= self.size_px[1] {
+            return None;
+        }
+        let i = ((y * self.size_px[0] + x) * 4) as usize;
+        Some([self.rgba[i], self.rgba[i + 1], self.rgba[i + 2]])
+    }
+}
+
+/// Checks a requested size before any device is opened: zero is never drawable.
+pub fn check_size_nonzero(size_px: [u32; 2]) -> Result<(), SnapshotError> {
+    if size_px[0] == 0 || size_px[1] == 0 {
+        return Err(SnapshotError::Size {
+            width_px: size_px[0],
+            height_px: size_px[1],
+            reason: "width and height must be at least 1 px".into(),
+        });
+    }
+    Ok(())
+}
+
+/// A device and renderer kept for several snapshots (tests and benchmarks reuse one).
+pub struct Snapshotter {
+    gpu: Gpu,
+    renderer: Renderer,
+    overlay: Option<overlay::Overlay>,
+}
+
+impl Snapshotter {
+    /// Opens the device (a CPU adapter when there is no GPU) and builds the renderer with
+    /// 4× MSAA where supported, else none.
+    pub fn new() -> Result<Self, SnapshotError> {
+        let gpu = Gpu::headless()?;
+        let renderer = Renderer::new(&gpu, gpu.msaa_samples());
+        Ok(Self {
+            gpu,
+            renderer,
+            overlay: None,
+        })
+    }
+
+    /// The device.
+    pub fn gpu(&self) -> &Gpu {
+        &self.gpu
+    }
+
+    /// The renderer's MSAA sample count.
+    pub fn sample_count(&self) -> u32 {
+        self.renderer.sample_count()
+    }
+
+    /// Draws `serves` as `options` asks and reads the picture back.
+    pub fn render(
+        &mut self,
+        serves: &[SimulatedServe],
+        options: &SnapshotOptions,
+    ) -> Result<Picture, SnapshotError> {
+        let size_px = options.size_px;
+        self.gpu.check_size(size_px)?;
+        let surface = serves
+            .first()
+            .map_or(SurfaceLook::Hard, |s| SurfaceLook::of_surface_name(&s.surface_name));
+        let scene = Scene::new(
+            surface,
+            serves
+                .iter()
+                .map(|s| SceneServe {
+                    trajectory: &s.trajectory,
+                    colour_srgb: s.colour_srgb,
+                    ball_radius_m: s.ball_radius_m as f32,
+                })
+                .collect(),
+            options.time_s,
+        );
+        let camera = match options.view {
+            ViewChoice::Named(view) => {
+                let points: Vec<Vec3> = scene.path_points_m();
+                view.camera(&points, size_px)
+            }
+            ViewChoice::Camera(camera) => camera,
+        };
+        let prepared = self.renderer.prepare(&self.gpu, &scene);
+        let target = OffscreenTarget::new(&self.gpu, size_px);
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("snapshot"),
+            });
+        self.renderer.encode(
+            &self.gpu,
+            &mut encoder,
+            &target.view,
+            size_px,
+            &camera,
+            &prepared,
+        );
+        let mut extra = Vec::new();
+        if options.ui {
+            let rows: Vec<ServeRow> = serves.iter().map(ServeRow::of_serve).collect();
+            let overlay = self
+                .overlay
+                .get_or_insert_with(|| overlay::Overlay::new(&self.gpu));
+            extra = overlay.encode(&self.gpu, &mut encoder, &target.view, size_px, &rows);
+        }
+        let (buffer, padded) = target.encode_copy(&self.gpu, &mut encoder);
+        extra.push(encoder.finish());
+        self.gpu.queue.submit(extra);
+        let rgba = read_rgba(&self.gpu, &buffer, padded, size_px)?;
+        Ok(Picture {
+            size_px,
+            rgba,
+            camera,
+        })
+    }
+}
+
+/// The whole headless path: simulate, open a device, draw, write `path` atomically.
+pub fn snapshot_to_file(
+    serves: &[NamedServe],
+    options: &SnapshotOptions,
+    path: &std::path::Path,
+) -> Result<Picture, SnapshotError> {
+    check_size_nonzero(options.size_px)?;
+    let simulated = simulate_serves(serves)?;
+    let mut snapshotter = Snapshotter::new()?;
+    let picture = snapshotter.render(&simulated, options)?;
+    write_png_atomic(path, &picture)?;
+    Ok(picture)
+}

@@ -1,0 +1,183 @@
+//! The egui panels of a snapshot (`--ui`): a left panel listing each serve with its colour,
+//! speed, call and margin, drawn by egui-wgpu in a second pass over the finished 3D picture
+//! (egui's pipeline has no depth attachment, so it cannot share the 3D pass).
+
+use egui::{Color32, RichText};
+
+use crate::physics::CallResult;
+use crate::render::{palette, Gpu, TARGET_FORMAT};
+
+use super::SimulatedServe;
+
+/// One line of the serve list.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ServeRow {
+    /// Serve name.
+    pub name: String,
+    /// Trail colour (sRGB 0xRRGGBB).
+    pub colour_srgb: u32,
+    /// Launch speed (km/h).
+    pub speed_kmh: f64,
+    /// "IN", "OUT" or "NET" and the box.
+    pub call: String,
+    /// Margin to the nearest line (mm; positive = in), if it landed.
+    pub margin_mm: Option<f64>,
+}
+
+impl ServeRow {
+    /// The row of a simulated serve.
+    pub fn of_serve(serve: &SimulatedServe) -> Self {
+        let trajectory = &serve.trajectory;
+        let speed_mps = trajectory
+            .samples
+            .first()
+            .map_or(0.0, |s| s.velocity_mps.length());
+        let call = &trajectory.call;
+        let verdict = match call.result {
+            CallResult::In => "IN",
+            CallResult::Out => "OUT",
+            CallResult::Net => "NET",
+        };
+        Self {
+            name: serve.name.clone(),
+            colour_srgb: serve.colour_srgb,
+            speed_kmh: speed_mps * 3.6,
+            call: format!("{verdict} ({} box)", call.box_side.name()),
+            margin_mm: call.margin_mm,
+        }
+    }
+}
+
+/// egui state and its wgpu renderer, kept across snapshots.
+pub struct Overlay {
+    context: egui::Context,
+    renderer: egui_wgpu::Renderer,
+}
+
+impl Overlay {
+    /// A dark-theme egui context and a renderer for [`TARGET_FORMAT`] without MSAA.
+    pub fn new(gpu: &Gpu) -> Self {
+        let context = egui::Context::default();
+        context.set_visuals(egui::Visuals::dark());
+        let renderer = egui_wgpu::Renderer::new(
+            &gpu.device,
+            TARGET_FORMAT,
+            egui_wgpu::RendererOptions::PREDICTABLE,
+        );
+        Self { context, renderer }
+    }
+
+    /// Lays out the panels for `rows` and encodes a pass drawing them over `target`.
+    /// Returns command buffers that must be submitted before `encoder`'s.
+    pub fn encode(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size_px: [u32; 2],
+        rows: &[ServeRow],
+    ) -> Vec<wgpu::CommandBuffer> {
+        // Text sized for 720 lines, scaled with the picture (but never below half size).
+        let pixels_per_point = (size_px[1] as f32 / 720.0).clamp(0.5, 3.0);
+        let screen = egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(size_px[0] as f32, size_px[1] as f32) / pixels_per_point,
+        );
+        let mut textures = egui::TexturesDelta::default();
+        let mut output = None;
+        // Two passes: the first lays out and loads fonts, the second paints settled sizes.
+        for _ in 0..2 {
+            let mut input = egui::RawInput {
+                screen_rect: Some(screen),
+                max_texture_side: Some(gpu.max_texture_side_px() as usize),
+                time: Some(0.0),
+                ..Default::default()
+            };
+            input
+                .viewports
+                .entry(egui::ViewportId::ROOT)
+                .or_default()
+                .native_pixels_per_point = Some(pixels_per_point);
+            let mut full = self.context.run_ui(input, |ui| serve_panel(ui, rows));
+            textures.append(std::mem::take(&mut full.textures_delta));
+            output = Some(full);
+        }
+        let Some(output) = output else {
+            return Vec::new();
+        };
+        let primitives = self
+            .context
+            .tessellate(output.shapes, output.pixels_per_point);
+        let screen_descriptor = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: size_px,
+            pixels_per_point: output.pixels_per_point,
+        };
+        for (id, deltas) in std::mem::take(&mut textures.set) {
+            for delta in deltas {
+                self.renderer
+                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
+            }
+        }
+        let commands = self.renderer.update_buffers(
+            &gpu.device,
+            &gpu.queue,
+            encoder,
+            &primitives,
+            &screen_descriptor,
+        );
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("egui"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: target,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Load,
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                })
+                .forget_lifetime();
+            self.renderer
+                .render(&mut pass, &primitives, &screen_descriptor);
+        }
+        for id in std::mem::take(&mut textures.free) {
+            self.renderer.free_texture(&id);
+        }
+        commands
+    }
+}
+
+/// The serve list: a swatch of each trail colour, the name, speed, call and margin.
+fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
+    egui::Panel::left("serves")
+        .resizable(false)
+        .exact_size(230.0)
+        .show(ui, |ui| {
+            ui.add_space(6.0);
+            ui.heading("Serves");
+            ui.separator();
+            for row in rows {
+                let [r, g, b] = palette::srgb_bytes(row.colour_srgb);
+                ui.horizontal(|ui| {
+                    let (rect, _) =
+                        ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
+                    ui.painter()
+                        .rect_filled(rect, 3.0, Color32::from_rgb(r, g, b));
+                    ui.label(RichText::new(&row.name).strong());
+                });
+                ui.label(format!("{:.0} km/h", row.speed_kmh));
+                let margin = row
+                    .margin_mm
+                    .map_or_else(|| "no bounce".to_string(), |m| format!("{m:+.0} mm"));
+                ui.label(format!("{}  {margin}", row.call));
+                ui.add_space(4.0);
+            }
+        });
+}

@@ -1,0 +1,54 @@
+//! Writing a picture as PNG atomically: encode into a temporary file in the destination's
+//! directory, then rename it over the destination, so a reader never sees half a file and a
+//! failed write leaves nothing behind.
+
+use std::io::Write;
+use std::path::Path;
+
+use super::{Picture, SnapshotError};
+
+/// Writes `picture` to `path` as an 8-bit RGBA PNG (the sRGB bytes as drawn).
+pub fn write_png_atomic(path: &Path, picture: &Picture) -> Result<(), SnapshotError> {
+    let error = |detail: String| SnapshotError::Write {
+        path: path.display().to_string(),
+        detail,
+    };
+    let directory = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| error("not a file name".into()))?
+        .to_string_lossy()
+        .into_owned();
+    let temporary = directory.join(format!(".{file_name}.{}.tmp", std::process::id()));
+    let result = (|| {
+        let file = std::fs::File::create(&temporary).map_err(|e| error(e.to_string()))?;
+        let mut writer = std::io::BufWriter::new(file);
+        let encoder = image::codecs::png::PngEncoder::new_with_quality(
+            &mut writer,
+            image::codecs::png::CompressionType::Fast,
+            image::codecs::png::FilterType::Adaptive,
+        );
+        image::ImageEncoder::write_image(
+            encoder,
+            &picture.rgba,
+            picture.size_px[0],
+            picture.size_px[1],
+            image::ExtendedColorType::Rgba8,
+        )
+        .map_err(|e| error(e.to_string()))?;
+        writer.flush().map_err(|e| error(e.to_string()))?;
+        writer
+            .get_ref()
+            .sync_all()
+            .map_err(|e| error(e.to_string()))?;
+        std::fs::rename(&temporary, path).map_err(|e| error(e.to_string()))
+    })();
+    if result.is_err() {
+        // Best effort: the temporary file may not exist if creating it was what failed.
+        let _ = std::fs::remove_file(&temporary);
+    }
+    result
+}
