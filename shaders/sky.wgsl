@@ -1,5 +1,7 @@
-// Sky pipeline: a full-screen triangle coloured by the height of each pixel's view ray,
-// pale at the horizon, blue at the zenith; below the horizon the stadium floor's colour.
+// Sky pipeline: a full-screen triangle at the far plane (depth 1), drawn after the opaque
+// scene so only uncovered pixels shade it, coloured by the height of each pixel's view
+// ray: pale at the horizon, blue at the zenith; below the horizon the stadium floor's colour.
+// The unnormalised ray is linear across the screen, so the vertices carry it.
 
 struct Frame {
     clip_from_world: mat4x4<f32>,
@@ -20,7 +22,7 @@ struct Sky {
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) ndc: vec2<f32>,
+    @location(0) ray: vec3<f32>,
 };
 
 @vertex
@@ -29,15 +31,16 @@ fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
     let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
     let y = f32(index & 2u) * 2.0 - 1.0;
     var out: VertexOut;
-    out.clip = vec4<f32>(x, y, 0.0, 1.0);
-    out.ndc = vec2<f32>(x, y);
+    out.clip = vec4<f32>(x, y, 1.0, 1.0);
+    let far = frame.world_from_clip * vec4<f32>(x, y, 1.0, 1.0);
+    let near = frame.world_from_clip * vec4<f32>(x, y, 0.0, 1.0);
+    out.ray = far.xyz / far.w - near.xyz / near.w;
     return out;
 }
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    let far = frame.world_from_clip * vec4<f32>(in.ndc, 1.0, 1.0);
-    let ray = normalize(far.xyz / far.w - frame.camera_position_m.xyz);
+    let ray = normalize(in.ray);
     let up = ray.z;
     if (up < 0.0) {
         return vec4<f32>(sky.ground.rgb, 1.0);

@@ -9,9 +9,9 @@
 //! - [`snapshot`]: headless pictures: scene from serves, offscreen render, egui overlay, PNG.
 //! - [`bench`]: throughput measurements behind `spinlab bench`.
 pub mod analysis;
-pub mod render;
-pub mod snapshot;
 pub mod bench;
 pub mod physics;
+pub mod render;
 pub mod serve_file;
+pub mod snapshot;
 pub mod validation;

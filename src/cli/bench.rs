@@ -17,6 +17,10 @@ pub struct BenchArgs {
     /// Seconds to spend on each figure.
     #[arg(long, default_value_t = 1.0, value_parser = seconds)]
     pub seconds: f64,
+    /// Also time the renderer: a 1280×720 frame with five trails and MSAA, and a whole
+    /// three-serve snapshot.
+    #[arg(long)]
+    pub render: bool,
 }
 
 fn seconds(text: &str) -> Result<f64, String> {
@@ -32,8 +36,12 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let validated = serves_per_second(&flat.spec, &Model::validated(), budget)?;
     let seed = serves_per_second(&flat.spec, &Model::seed(), budget)?;
     let machine = machine_description();
+    let render = args
+        .render
+        .then(|| spinlab::snapshot::bench::render_benchmark([1280, 720], 5))
+        .transpose()?;
     if args.json {
-        let object = serde_json::json!({
+        let mut object = serde_json::json!({
             "machine": machine,
             "threads": 1,
             "serve": "flat preset to the second bounce, dt = 1 ms",
@@ -42,6 +50,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "samples_per_serve_validated": validated.samples_per_serve,
             "samples_per_serve_seed": seed.samples_per_serve,
         });
+        if let Some(r) = &render {
+            object["render_frame_ms_median"] = r.render_frame_ms_median.into();
+            object["snapshot_ms"] = r.snapshot_ms.into();
+            object["adapter"] = r.adapter.clone().into();
+        }
         println!("{}", serde_json::to_string_pretty(&object)?);
     } else {
         println!("machine: {machine}");
@@ -54,6 +67,12 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "seed model:      {:>9.0} serves/s ({} samples per serve)",
             seed.serves_per_s, seed.samples_per_serve
         );
+        if let Some(r) = &render {
+            println!(
+                "render: {:.1} ms median frame (1280x720, 5 trails, {}x MSAA), snapshot {:.0} ms, on {}",
+                r.render_frame_ms_median, r.msaa_samples, r.snapshot_ms, r.adapter
+            );
+        }
     }
     Ok(())
 }

@@ -5,7 +5,7 @@
 //! positions at the same instant. The seam is drawn in the fragment shader from the ball's
 //! own coordinates (`shaders/ball.wgsl`).
 
-use glam::{DQuat, Mat4, Quat, Vec3};
+use glam::{DQuat, Mat4, Vec3};
 
 use crate::physics::{Sample, Trajectory};
 
@@ -98,7 +98,7 @@ pub fn ball_instances(scene: &Scene<'_>) -> Vec<BallInstance> {
             centre.z = centre.z.max(radius);
             let world_from_ball = Mat4::from_scale_rotation_translation(
                 Vec3::splat(radius),
-                Quat::from(orientation.as_quat()).normalize(),
+                orientation.as_quat().normalize(),
                 centre,
             );
             BallInstance {

@@ -308,7 +308,10 @@ mod tests {
     fn the_look_at_point_projects_to_the_image_centre() {
         let camera = ViewName::Broadcast.camera(&[], [1280, 720]);
         let p = camera.pixel_of(camera.target_m, [1280, 720]).unwrap();
-        assert!((p.x - 640.0).abs() < 0.01 && (p.y - 360.0).abs() < 0.01, "{p}");
+        assert!(
+            (p.x - 640.0).abs() < 0.01 && (p.y - 360.0).abs() < 0.01,
+            "{p}"
+        );
     }
 
     #[test]
@@ -318,10 +321,7 @@ mod tests {
         let half = court::SINGLES_HALF_WIDTH_M as f32;
         for view in [ViewName::Broadcast, ViewName::Top] {
             let camera = view.camera(&[], size);
-            for corner in [
-                Vec3::new(-half, 0.0, 0.0),
-                Vec3::new(half, far, 0.0),
-            ] {
+            for corner in [Vec3::new(-half, 0.0, 0.0), Vec3::new(half, far, 0.0)] {
                 let p = camera.pixel_of(corner, size).unwrap();
                 assert!(
                     (0.0..=640.0).contains(&p.x) && (0.0..=360.0).contains(&p.y),

@@ -43,19 +43,31 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
     let hi = Vec2::new(APRON_HALF_EXTENT_M, centre_y + APRON_HALF_EXTENT_M);
     mesh.push_ground_rect([lo.x, lo.y], [hi.x, surround_min.y], 0.0, apron);
     mesh.push_ground_rect([lo.x, surround_max.y], [hi.x, hi.y], 0.0, apron);
-    mesh.push_ground_rect([lo.x, surround_min.y], [surround_min.x, surround_max.y], 0.0, apron);
-    mesh.push_ground_rect([surround_max.x, surround_min.y], [hi.x, surround_max.y], 0.0, apron);
+    mesh.push_ground_rect(
+        [lo.x, surround_min.y],
+        [surround_min.x, surround_max.y],
+        0.0,
+        apron,
+    );
+    mesh.push_ground_rect(
+        [surround_max.x, surround_min.y],
+        [hi.x, surround_max.y],
+        0.0,
+        apron,
+    );
 
     // Surround and court on one grid whose breaks include the doubles lines' outer edges,
     // so each cell is wholly inside or outside the court.
-    let xs = breaks(surround_min.x, surround_max.x, &[-half_doubles, half_doubles], 0.75);
+    let xs = breaks(
+        surround_min.x,
+        surround_max.x,
+        &[-half_doubles, half_doubles],
+        0.75,
+    );
     let ys = breaks(surround_min.y, surround_max.y, &[0.0, far], 0.5);
     for (j, y_pair) in ys.windows(2).enumerate() {
         for x_pair in xs.windows(2) {
-            let centre = Vec2::new(
-                0.5 * (x_pair[0] + x_pair[1]),
-                0.5 * (y_pair[0] + y_pair[1]),
-            );
+            let centre = Vec2::new(0.5 * (x_pair[0] + x_pair[1]), 0.5 * (y_pair[0] + y_pair[1]));
             let inside = centre.x.abs() <= half_doubles && (0.0..=far).contains(&centre.y);
             let v = |x: f32, y: f32| LitVertex {
                 position_m: [x, y, 0.0],
@@ -76,7 +88,9 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
 /// Sorted grid coordinates from `lo` to `hi` at most `step` apart, including `must`.
 fn breaks(lo: f32, hi: f32, must: &[f32], step: f32) -> Vec<f32> {
     let n = ((hi - lo) / step).ceil() as usize;
-    let mut out: Vec<f32> = (0..=n).map(|i| lo + (hi - lo) * i as f32 / n as f32).collect();
+    let mut out: Vec<f32> = (0..=n)
+        .map(|i| lo + (hi - lo) * i as f32 / n as f32)
+        .collect();
     out.extend(must.iter().copied().filter(|m| *m > lo && *m < hi));
     out.sort_by(f32::total_cmp);
     out.dedup_by(|a, b| (*a - *b).abs() < 1e-3);
@@ -105,7 +119,7 @@ fn ground_colour(look: SurfaceLook, p: Vec2, inside: bool, row: usize) -> [f32; 
         ),
         SurfaceLook::Grass => {
             // Mowing stripes about 2 m wide across the court, ±5 % brightness.
-            let stripe = if (row / 4) % 2 == 0 { 1.05 } else { 0.95 };
+            let stripe = if (row / 2).is_multiple_of(2) { 1.05 } else { 0.95 };
             let grass = palette::scaled(linear_rgba(palette::GRASS_SRGB, 1.0), stripe);
             // Worn where the players stand: around the centre, just behind each baseline.
             let far = itf::FAR_BASELINE_Y_M as f32;
@@ -115,7 +129,11 @@ fn ground_colour(look: SurfaceLook, p: Vec2, inside: bool, row: usize) -> [f32; 
                 (-(dx * dx + dy * dy)).exp()
             };
             let wear = wear_at(-0.8).max(wear_at(far + 0.8));
-            palette::mix(grass, linear_rgba(palette::GRASS_WORN_SRGB, 1.0), 0.9 * wear)
+            palette::mix(
+                grass,
+                linear_rgba(palette::GRASS_WORN_SRGB, 1.0),
+                0.9 * wear,
+            )
         }
     }
 }
@@ -172,7 +190,11 @@ pub fn lines_mesh() -> Mesh<StripVertex> {
         centre_line,
     );
     // Centre marks: 10 cm into the court from the inner edge of each baseline.
-    add(Vec2::new(0.0, base), Vec2::new(0.0, base + mark), centre_line);
+    add(
+        Vec2::new(0.0, base),
+        Vec2::new(0.0, base + mark),
+        centre_line,
+    );
     add(
         Vec2::new(0.0, far - base - mark),
         Vec2::new(0.0, far - base),
@@ -182,7 +204,13 @@ pub fn lines_mesh() -> Mesh<StripVertex> {
 }
 
 /// A straight strip on the court from `a` to `b` (its centre line) of `width_m`.
-fn push_ground_strip(mesh: &mut Mesh<StripVertex>, a: Vec2, b: Vec2, width_m: f32, colour: [f32; 4]) {
+fn push_ground_strip(
+    mesh: &mut Mesh<StripVertex>,
+    a: Vec2,
+    b: Vec2,
+    width_m: f32,
+    colour: [f32; 4],
+) {
     let along = (b - a).normalize_or_zero();
     let side = Vec3::new(-along.y, along.x, 0.0) * (width_m * 0.5);
     let v = |p: Vec2, s: Vec3| StripVertex {

@@ -54,7 +54,8 @@ pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
     }
     for serve in &scene.serves {
         let trajectory = serve.trajectory;
-        let (Some(footprint), Some(bounce)) = (trajectory.call.footprint, trajectory.first_bounce())
+        let (Some(footprint), Some(bounce)) =
+            (trajectory.call.footprint, trajectory.first_bounce())
         else {
             continue;
         };

@@ -46,7 +46,13 @@ impl<V: Copy> Mesh<V> {
 
 impl Mesh<LitVertex> {
     /// A horizontal rectangle at height `z_m` facing up.
-    pub fn push_ground_rect(&mut self, min_xy: [f32; 2], max_xy: [f32; 2], z_m: f32, colour: [f32; 4]) {
+    pub fn push_ground_rect(
+        &mut self,
+        min_xy: [f32; 2],
+        max_xy: [f32; 2],
+        z_m: f32,
+        colour: [f32; 4],
+    ) {
         let v = |x: f32, y: f32| LitVertex {
             position_m: [x, y, z_m],
             normal: [0.0, 0.0, 1.0],

@@ -19,9 +19,11 @@ pub const STICK_SIDE_M: f32 = 0.06;
 /// Segments the cord is drawn with between the posts.
 const CORD_SEGMENTS: usize = 128;
 
-/// Cord height at `x_m` as f32, from the physics (0 outside the posts).
+/// Cord height at `x_m` as f32, from the physics; `x_m` is clamped to the posts (an f32
+/// ±6.40 can round just outside them, where the physics has no net).
 pub fn cord_height_m(x_m: f32) -> f32 {
-    itf::net_cord_height_m(x_m as f64).unwrap_or(0.0) as f32
+    let x = (x_m as f64).clamp(-itf::NET_POST_X_M, itf::NET_POST_X_M);
+    itf::net_cord_height_m(x).unwrap_or(0.0) as f32
 }
 
 fn cord_xs() -> impl Iterator<Item = f32> {
@@ -68,7 +70,12 @@ pub fn tape_mesh() -> Mesh<StripVertex> {
             colour: white,
         };
         let (a, b) = (centre(pair[0]), centre(pair[1]));
-        mesh.push_quad(v(a, -half_depth), v(b, -half_depth), v(b, half_depth), v(a, half_depth));
+        mesh.push_quad(
+            v(a, -half_depth),
+            v(b, -half_depth),
+            v(b, half_depth),
+            v(a, half_depth),
+        );
     }
     // Centre strap, just on the server's side of the net plane so the blended mesh does not
     // draw over it from the broadcast view.
@@ -79,7 +86,12 @@ pub fn tape_mesh() -> Mesh<StripVertex> {
         side_m: s.to_array(),
         colour: white,
     };
-    mesh.push_quad(v(0.0, -side), v(0.0, side), v(strap_top, side), v(strap_top, -side));
+    mesh.push_quad(
+        v(0.0, -side),
+        v(0.0, side),
+        v(strap_top, side),
+        v(strap_top, -side),
+    );
     mesh
 }
 
@@ -115,10 +127,15 @@ mod tests {
     fn the_tape_top_follows_the_physics_cord() {
         let mesh = tape_mesh();
         // Vertex pairs along the cord: the top edge is centre + side with side up.
-        for v in mesh.vertices.iter().filter(|v| v.side_m[2] > 0.0 && v.side_m[0] == 0.0) {
+        for v in mesh
+            .vertices
+            .iter()
+            .filter(|v| v.side_m[2] > 0.0 && v.side_m[0] == 0.0)
+        {
             let top = v.centre_m[2] + v.side_m[2];
             let x = v.centre_m[0];
-            let expected = itf::net_cord_height_m(x as f64).unwrap() as f32;
+            let clamped = (x as f64).clamp(-itf::NET_POST_X_M, itf::NET_POST_X_M);
+            let expected = itf::net_cord_height_m(clamped).unwrap() as f32;
             assert!((top - expected).abs() < 1e-5, "x {x}: {top} vs {expected}");
         }
         // 0.914 m at the centre, 1.07 m at the sticks (ITF).

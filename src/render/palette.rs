@@ -42,7 +42,7 @@ pub const POST_SRGB: u32 = 0x1E4D2B;
 /// Net mesh cords.
 pub const NET_MESH_SRGB: u32 = 0x141A16;
 /// Ground beyond the court surround (stadium floor).
-pub const APRON_SRGB: u32 = 0x34443A;
+pub const APRON_SRGB: u32 = 0x2E3842;
 /// Sky at the zenith.
 pub const SKY_ZENITH_SRGB: u32 = 0x4F86C6;
 /// Sky at the horizon.
@@ -59,7 +59,8 @@ pub fn linear_from_srgb_channel(c: f32) -> f32 {
 
 /// An sRGB hex colour (0xRRGGBB) to linear RGBA with the given alpha.
 pub fn linear_rgba(hex_srgb: u32, alpha: f32) -> [f32; 4] {
-    let channel = |shift: u32| linear_from_srgb_channel(((hex_srgb >> shift) & 0xFF) as f32 / 255.0);
+    let channel =
+        |shift: u32| linear_from_srgb_channel(((hex_srgb >> shift) & 0xFF) as f32 / 255.0);
     [channel(16), channel(8), channel(0), alpha]
 }
 
@@ -74,7 +75,12 @@ pub fn srgb_bytes(hex_srgb: u32) -> [u8; 3] {
 
 /// Linear RGB scaled by `factor` (for darker surrounds and speed shading), alpha kept.
 pub fn scaled(rgba: [f32; 4], factor: f32) -> [f32; 4] {
-    [rgba[0] * factor, rgba[1] * factor, rgba[2] * factor, rgba[3]]
+    [
+        rgba[0] * factor,
+        rgba[1] * factor,
+        rgba[2] * factor,
+        rgba[3],
+    ]
 }
 
 /// Linear interpolation between two linear colours.

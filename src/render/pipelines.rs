@@ -39,10 +39,26 @@ const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array!
 ];
 // The blend vertex's padding (bytes 24..32) is skipped: colour sits at offset 32.
 const BLEND_ATTRIBUTES: [wgpu::VertexAttribute; 4] = [
-    wgpu::VertexAttribute { format: wgpu::VertexFormat::Float32x3, offset: 0, shader_location: 0 },
-    wgpu::VertexAttribute { format: wgpu::VertexFormat::Float32, offset: 12, shader_location: 1 },
-    wgpu::VertexAttribute { format: wgpu::VertexFormat::Float32x2, offset: 16, shader_location: 2 },
-    wgpu::VertexAttribute { format: wgpu::VertexFormat::Float32x4, offset: 32, shader_location: 3 },
+    wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32x3,
+        offset: 0,
+        shader_location: 0,
+    },
+    wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32,
+        offset: 12,
+        shader_location: 1,
+    },
+    wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32x2,
+        offset: 16,
+        shader_location: 2,
+    },
+    wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32x4,
+        offset: 32,
+        shader_location: 3,
+    },
 ];
 
 /// Every pipeline of the 3D pass.
@@ -108,29 +124,41 @@ impl Pipelines {
         let instance_attributes: &'static [wgpu::VertexAttribute] = &INSTANCE_ATTRIBUTES;
         let blend_attributes: &'static [wgpu::VertexAttribute] = &BLEND_ATTRIBUTES;
 
-        let sky = build.pipeline("sky", &[], Depth::Ignore, None);
+        let sky = build.pipeline("sky", &[], Depth::FarPlane, None);
         let lit = build.pipeline(
             "lit",
-            &[Some(per_vertex(std::mem::size_of::<LitVertex>(), lit_attributes))],
+            &[Some(per_vertex(
+                std::mem::size_of::<LitVertex>(),
+                lit_attributes,
+            ))],
             Depth::Write,
             None,
         );
         let strip = build.pipeline(
             "strip",
-            &[Some(per_vertex(std::mem::size_of::<StripVertex>(), strip_attributes))],
+            &[Some(per_vertex(
+                std::mem::size_of::<StripVertex>(),
+                strip_attributes,
+            ))],
             Depth::Write,
             None,
         );
         let trail = build.pipeline(
             "trail",
-            &[Some(per_vertex(std::mem::size_of::<TrailVertex>(), trail_attributes))],
+            &[Some(per_vertex(
+                std::mem::size_of::<TrailVertex>(),
+                trail_attributes,
+            ))],
             Depth::Write,
             None,
         );
         let ball = build.pipeline(
             "ball",
             &[
-                Some(per_vertex(std::mem::size_of::<SphereVertex>(), sphere_attributes)),
+                Some(per_vertex(
+                    std::mem::size_of::<SphereVertex>(),
+                    sphere_attributes,
+                )),
                 Some(wgpu::VertexBufferLayout {
                     array_stride: std::mem::size_of::<BallInstance>() as u64,
                     step_mode: wgpu::VertexStepMode::Instance,
@@ -142,7 +170,10 @@ impl Pipelines {
         );
         let blend = build.pipeline(
             "blend",
-            &[Some(per_vertex(std::mem::size_of::<BlendVertex>(), blend_attributes))],
+            &[Some(per_vertex(
+                std::mem::size_of::<BlendVertex>(),
+                blend_attributes,
+            ))],
             Depth::TestOnly,
             Some(wgpu::BlendState::ALPHA_BLENDING),
         );
@@ -161,8 +192,8 @@ impl Pipelines {
 /// How a pipeline uses the depth buffer.
 #[derive(Clone, Copy)]
 enum Depth {
-    /// Neither tests nor writes (the sky, drawn first).
-    Ignore,
+    /// Tests at the far plane without writing: the sky, drawn where nothing else is.
+    FarPlane,
     /// Tests and writes (opaque geometry).
     Write,
     /// Tests without writing (transparent geometry).
@@ -191,7 +222,7 @@ impl Builder<'_> {
                 source: wgpu::ShaderSource::Wgsl(source(&file).into()),
             });
         let (write, compare) = match depth {
-            Depth::Ignore => (false, wgpu::CompareFunction::Always),
+            Depth::FarPlane => (false, wgpu::CompareFunction::LessEqual),
             Depth::Write => (true, wgpu::CompareFunction::LessEqual),
             Depth::TestOnly => (false, wgpu::CompareFunction::LessEqual),
         };

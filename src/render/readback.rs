@@ -41,7 +41,11 @@ impl OffscreenTarget {
 
     /// Copies the texture's pixels into `encoder`'s work and returns the buffer they land in,
     /// with its padded row length (bytes).
-    pub fn encode_copy(&self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder) -> (wgpu::Buffer, u32) {
+    pub fn encode_copy(
+        &self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> (wgpu::Buffer, u32) {
         let [width, height] = self.size_px;
         let unpadded = width * 4;
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;

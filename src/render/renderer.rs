@@ -194,7 +194,12 @@ impl Renderer {
             world_from_clip: clip_from_world.inverse().to_cols_array_2d(),
             camera_position_m: camera.eye_m.extend(1.0).to_array(),
             sun_direction: sun_direction().extend(0.0).to_array(),
-            viewport_px: [size_px[0] as f32, size_px[1] as f32, MIN_STRIP_WIDTH_PX, 0.0],
+            viewport_px: [
+                size_px[0] as f32,
+                size_px[1] as f32,
+                MIN_STRIP_WIDTH_PX,
+                0.0,
+            ],
         };
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&frame));
@@ -207,6 +212,12 @@ impl Renderer {
             Some(msaa) => (msaa, Some(target)),
             None => (target, None),
         };
+        // With MSAA only the resolved picture is kept.
+        let colour_store = if resolve_target.is_some() {
+            wgpu::StoreOp::Discard
+        } else {
+            wgpu::StoreOp::Store
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("scene"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -215,7 +226,7 @@ impl Renderer {
                 resolve_target,
                 ops: wgpu::Operations {
                     load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
+                    store: colour_store,
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
@@ -232,9 +243,6 @@ impl Renderer {
         });
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
 
-        pass.set_pipeline(&self.pipelines.sky);
-        pass.draw(0..3, 0..1);
-
         pass.set_pipeline(&self.pipelines.lit);
         if let Some((look, ground)) = &self.ground {
             if *look == prepared.surface {
@@ -246,6 +254,11 @@ impl Renderer {
         pass.set_pipeline(&self.pipelines.strip);
         draw(&mut pass, &self.lines);
         draw(&mut pass, &self.tape);
+
+        // The sky after the opaque court, at the far plane: only pixels nothing covered run
+        // its fragment shader (a full-screen pass costs ~15 ms at 1280×720 on llvmpipe).
+        pass.set_pipeline(&self.pipelines.sky);
+        pass.draw(0..3, 0..1);
 
         pass.set_pipeline(&self.pipelines.trail);
         draw(&mut pass, &prepared.trails);

@@ -17,8 +17,9 @@ use super::scene::Scene;
 
 /// Half the trail's width (m): a 6 cm tube, thinner than the drawn ball.
 pub const TRAIL_HALF_WIDTH_M: f32 = 0.03;
-/// Minimum spacing of the path points kept (m): about one per 1 ms step of a fast serve.
-const MIN_SPACING_M: f32 = 0.04;
+/// Minimum spacing of the path points kept (m): a smooth curve at broadcast distance with a
+/// fifth of the triangles of one point per 1 ms step.
+const MIN_SPACING_M: f32 = 0.12;
 
 /// The trails of a scene, up to its time.
 pub fn trails_mesh(scene: &Scene<'_>) -> Mesh<TrailVertex> {
@@ -65,7 +66,12 @@ pub fn trails_mesh(scene: &Scene<'_>) -> Mesh<TrailVertex> {
 }
 
 /// One unbroken stretch of ribbon through `points` (position, speed).
-fn push_run(mesh: &mut Mesh<TrailVertex>, points: &[(Vec3, f32)], colour: [f32; 4], max_speed: f32) {
+fn push_run(
+    mesh: &mut Mesh<TrailVertex>,
+    points: &[(Vec3, f32)],
+    colour: [f32; 4],
+    max_speed: f32,
+) {
     if points.len() < 2 {
         return;
     }

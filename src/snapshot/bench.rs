@@ -4,10 +4,12 @@
 use std::time::Instant;
 
 use crate::render::readback::{read_rgba, OffscreenTarget};
-use crate::render::{ViewName, Renderer, Scene, SceneServe, SurfaceLook};
+use crate::render::{Renderer, Scene, SceneServe, SurfaceLook, ViewName};
 use crate::serve_file::presets;
 
-use super::{simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, Snapshotter, ViewChoice};
+use super::{
+    simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, Snapshotter, ViewChoice,
+};
 
 /// The presets the benchmark draws, in order (the first `trails` of them, repeating).
 const PRESETS: [&str; 5] = ["flat", "kick", "slice", "topspin", "second-serve"];
@@ -35,7 +37,9 @@ pub struct RenderBench {
 /// Times frames of `trails` serves at `size_px` (broadcast view, MSAA where supported) and a
 /// three-serve snapshot at the same size written to a temporary file.
 pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench, SnapshotError> {
-    let names: Vec<&str> = (0..trails.max(1)).map(|i| PRESETS[i % PRESETS.len()]).collect();
+    let names: Vec<&str> = (0..trails.max(1))
+        .map(|i| PRESETS[i % PRESETS.len()])
+        .collect();
     let serves = names
         .iter()
         .map(|n| presets::serve(n))
@@ -70,7 +74,9 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
         let start = Instant::now();
         let mut encoder = gpu
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("bench") });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("bench"),
+            });
         renderer.encode(gpu, &mut encoder, &target.view, size_px, &camera, &prepared);
         // Read one pixel row's worth back so the wait covers the whole frame.
         let (buffer, padded) = target.encode_copy(gpu, &mut encoder);

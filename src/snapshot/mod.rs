@@ -14,7 +14,9 @@ use glam::Vec3;
 
 use crate::physics::{self, Trajectory};
 use crate::render::readback::{read_rgba, OffscreenTarget};
-use crate::render::{palette, Camera, Gpu, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName};
+use crate::render::{
+    palette, Camera, Gpu, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName,
+};
 use crate::serve_file::NamedServe;
 
 pub use overlay::ServeRow;
@@ -222,9 +224,9 @@ impl Snapshotter {
     ) -> Result<Picture, SnapshotError> {
         let size_px = options.size_px;
         self.gpu.check_size(size_px)?;
-        let surface = serves
-            .first()
-            .map_or(SurfaceLook::Hard, |s| SurfaceLook::of_surface_name(&s.surface_name));
+        let surface = serves.first().map_or(SurfaceLook::Hard, |s| {
+            SurfaceLook::of_surface_name(&s.surface_name)
+        });
         let scene = Scene::new(
             surface,
             serves

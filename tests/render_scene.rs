@@ -1,0 +1,197 @@
+//! Checks of the drawn scene that need no golden image: world points projected through the
+//! picture's own camera must land on the colours the scene puts there.
+//!
+//! Runs on whatever adapter wgpu finds (CI: lavapipe, or llvmpipe through GL).
+
+mod common;
+
+use common::*;
+use glam::Vec3;
+use spinlab::physics::{court, CallResult, Miss};
+use spinlab::render::{palette, Camera, ViewName};
+use spinlab::serve_file::ServeLayer;
+use spinlab::snapshot::{SnapshotOptions, ViewChoice};
+
+fn broadcast(size_px: [u32; 2]) -> SnapshotOptions {
+    SnapshotOptions {
+        size_px,
+        view: ViewChoice::Named(ViewName::Broadcast),
+        time_s: None,
+        ui: false,
+    }
+}
+
+#[test]
+fn service_line_net_tape_trail_and_ball_are_where_the_camera_puts_them() {
+    let mut snapshotter = snapshotter();
+    let (picture, simulated) =
+        picture(&mut snapshotter, &serves(&["kick"]), &broadcast([640, 360]));
+
+    // The far service line, 2 m left of the centre (clear of the trails): a 5 cm line about
+    // 30 m away, widened to ≥ 1.25 px, so white within a pixel of its projected centre.
+    let far_service_y = (court::FAR_SERVICE_LINE_Y_M - court::LINE_WIDTH_M / 2.0) as f32;
+    assert!(
+        any_near(&picture, Vec3::new(-2.0, far_service_y, 0.003), 1, is_white),
+        "far service line not white: {:?}",
+        around(&picture, Vec3::new(-2.0, far_service_y, 0.003), 1)
+    );
+    // 0.7 m nearer the net there is only court.
+    let court_point = Vec3::new(-2.0, far_service_y - 0.7, 0.0);
+    assert!(
+        around(&picture, court_point, 1)
+            .iter()
+            .all(|(_, _, c)| is_court_blue(*c)),
+        "court not blue: {:?}",
+        around(&picture, court_point, 1)
+    );
+
+    // The net tape 3 m left of the centre: 3 cm under the cord height of the physics.
+    let x = -3.0f32;
+    let tape_z = court::net_cord_height_m(x as f64).unwrap() as f32 - 0.03;
+    let tape = Vec3::new(x, court::NET_Y_M as f32, tape_z);
+    assert!(
+        any_near(&picture, tape, 1, is_white),
+        "tape: {:?}",
+        around(&picture, tape, 1)
+    );
+    // Half-way down the net the court shows through the dark mesh: darker than the court
+    // in front of it, but still blue.
+    let mesh = around(&picture, Vec3::new(x, court::NET_Y_M as f32, 0.45), 0)[0].2;
+    let in_front = around(&picture, Vec3::new(x, court::NET_Y_M as f32 - 1.5, 0.0), 0)[0].2;
+    assert!(
+        mesh[2] < in_front[2] && mesh[2] as i32 > mesh[0] as i32 + 10,
+        "mesh {mesh:?} vs court {in_front:?}"
+    );
+
+    // The trail 0.25 s after contact, in the first palette colour (orange #E69F00, shaded
+    // 0.7–1.0 by speed and 0.75–1.0 across the tube): red high, blue low.
+    let trajectory = &simulated[0].trajectory;
+    let mid = trajectory.state_at(0.25).unwrap().position_m.as_vec3();
+    assert_eq!(simulated[0].colour_srgb, palette::TRAIL_COLOURS_SRGB[0]);
+    let orange = |c: [u8; 3]| c[0] >= 150 && c[2] <= 80 && c[0] > c[1];
+    assert!(
+        any_near(&picture, mid, 2, orange),
+        "trail: {:?}",
+        around(&picture, mid, 2)
+    );
+
+    // The ball at its last position: optic yellow (#CCFF00), lit: green high, blue low.
+    let last = trajectory.samples.last().unwrap().position_m.as_vec3();
+    let yellow = |c: [u8; 3]| c[1] >= 160 && c[0] >= 110 && c[2] <= 90;
+    let ball_centre = Vec3::new(last.x, last.y, last.z.max(0.0335 * 3.0));
+    assert!(
+        any_near(&picture, ball_centre, 1, yellow),
+        "ball: {:?}",
+        around(&picture, ball_centre, 1)
+    );
+}
+
+#[test]
+fn a_long_serve_leaves_its_mark_beyond_the_service_line() {
+    let long = serve_with(
+        "flat",
+        ServeLayer {
+            speed_kmh: Some(200.0),
+            elevation_deg: Some(-2.0),
+            ..Default::default()
+        },
+    );
+    let mut snapshotter = snapshotter();
+    let simulated = spinlab::snapshot::simulate_serves(std::slice::from_ref(&long)).unwrap();
+    let call = simulated[0].trajectory.call;
+    assert_eq!(call.result, CallResult::Out, "{call:?}");
+    assert_eq!(call.miss, Some(Miss::Long), "{call:?}");
+    let footprint = call.footprint.unwrap();
+    let service_y = court::FAR_SERVICE_LINE_Y_M as f32;
+    let centre = footprint.centre_m.as_vec2();
+    assert!(centre.y > service_y + footprint.half_length_m as f32);
+
+    // Straight down from 5 m over the point between the line and the mark; image up is −x,
+    // so +y (away from the net) runs to the right.
+    let middle = Vec3::new(centre.x, 0.5 * (centre.y + service_y), 0.0);
+    let camera = Camera {
+        eye_m: middle + Vec3::new(0.0, 0.0, 5.0),
+        target_m: middle,
+        up: Vec3::NEG_X,
+        fov_y_rad: 60f32.to_radians(),
+        near_m: 0.1,
+        far_m: 100.0,
+    };
+    let options = SnapshotOptions {
+        size_px: [640, 360],
+        view: ViewChoice::Camera(camera),
+        time_s: None,
+        ui: false,
+    };
+    let picture = snapshotter.render(&simulated, &options).unwrap();
+    // The mark: the serve's orange at 92 % over the blue court.
+    let mark = around(&picture, centre.extend(0.0), 0)[0].2;
+    assert!(mark[0] >= 180 && mark[2] <= 100, "mark {mark:?}");
+    // The service line 0.6 m to the side of the path (the trail passes over it), white.
+    let line_point = Vec3::new(centre.x + 0.6, service_y - 0.025, 0.0);
+    assert!(
+        any_near(&picture, line_point, 1, is_white),
+        "line {:?}",
+        around(&picture, line_point, 1)
+    );
+    // The mark lies beyond the line in the picture too, by its true distance at this scale.
+    let mark_px = picture
+        .camera
+        .pixel_of(centre.extend(0.0), picture.size_px)
+        .unwrap();
+    let line_px = picture
+        .camera
+        .pixel_of(line_point, picture.size_px)
+        .unwrap();
+    assert!(
+        mark_px.x > line_px.x + 20.0,
+        "mark at {mark_px}, line at {line_px}"
+    );
+    // Between them, only court.
+    let between = Vec3::new(
+        centre.x + 0.3,
+        service_y + 0.5 * (centre.y - service_y) * 0.5,
+        0.0,
+    );
+    assert!(around(&picture, between, 1)
+        .iter()
+        .all(|(_, _, c)| is_court_blue(*c)));
+}
+
+#[test]
+fn changing_the_preset_changes_the_picture_and_the_same_preset_does_not() {
+    let mut snapshotter = snapshotter();
+    let options = broadcast([320, 180]);
+    let (kick, _) = picture(&mut snapshotter, &serves(&["kick"]), &options);
+    let (kick_again, _) = picture(&mut snapshotter, &serves(&["kick"]), &options);
+    let (slice, _) = picture(&mut snapshotter, &serves(&["slice"]), &options);
+    let differing = |a: &[u8], b: &[u8]| {
+        a.chunks(4)
+            .zip(b.chunks(4))
+            .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
+            .count()
+    };
+    assert_eq!(
+        differing(&kick.rgba, &kick_again.rgba),
+        0,
+        "rendering is deterministic"
+    );
+    // A different path moves at least a trail's worth of pixels: > 100 of 57 600.
+    let moved = differing(&kick.rgba, &slice.rgba);
+    assert!(moved > 100, "kick and slice differ in {moved} pixels");
+}
+
+#[test]
+fn sizes_of_zero_or_beyond_the_device_are_refused_as_usage_errors() {
+    let mut snapshotter = snapshotter();
+    let simulated = spinlab::snapshot::simulate_serves(&serves(&["flat"])).unwrap();
+    let max = snapshotter.gpu().max_texture_side_px();
+    for size_px in [[0, 0], [100, 0], [max + 1, 10]] {
+        let options = SnapshotOptions {
+            size_px,
+            ..SnapshotOptions::default()
+        };
+        let error = snapshotter.render(&simulated, &options).unwrap_err();
+        assert!(error.is_usage(), "{size_px:?}: {error}");
+    }
+}
