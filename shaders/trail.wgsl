@@ -1,5 +1,5 @@
 // Trail pipeline: a ribbon along the ball's path that always faces the camera, shaded
-// across its width like a tube. It is at least frame.viewport_px.z pixels wide, like strips.
+// across its width like a tube. It is at least frame.viewport_px.w pixels wide.
 
 struct Frame {
     clip_from_world: mat4x4<f32>,
@@ -46,7 +46,7 @@ fn vs_main(in: VertexIn) -> VertexOut {
     var scale = 1.0;
     if (centre.w > 1e-4 && edge.w > 1e-4) {
         let half_px = length(to_pixels(edge) - to_pixels(centre));
-        let wanted_half_px = 0.5 * frame.viewport_px.z;
+        let wanted_half_px = 0.5 * frame.viewport_px.w;
         if (half_px < wanted_half_px) {
             scale = min(wanted_half_px / max(half_px, 1e-4), 64.0);
         }

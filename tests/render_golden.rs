@@ -7,10 +7,11 @@
 //! Tolerance: a pixel "differs" when any channel differs by more than 16 of 255; at most
 //! 0.3 % of the pixels may differ and the mean absolute difference over all channels must
 //! stay under 0.5. What bounded it, from below: the goldens were drawn by llvmpipe through
-//! Vulkan (lavapipe); drawn through OpenGL (`WGPU_BACKEND=gl`) the same scenes had 0.000 %
+//! Vulkan (lavapipe); drawn through OpenGL (`WGPU_BACKEND=gl`) the same scenes had 0.002 %
 //! differing pixels and a mean |Δ| of 0.007, so the margin covers other Mesa versions'
 //! edge rasterization and MSAA resolve. From above: two extra trails on the kick picture
-//! (the overlay scene) must fail it, which `the_tolerance_catches_two_extra_trails` checks.
+//! (the overlay scene) must fail it, which `the_tolerance_catches_two_extra_trails` checks
+//! (they differ in 1.5 % of the pixels, five times the limit).
 
 mod common;
 

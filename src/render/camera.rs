@@ -198,9 +198,9 @@ impl ViewName {
                     Vec3::new(0.0, far_y + 1.0, 0.0),
                     Vec3::new(0.0, net_y, court::NET_POST_HEIGHT_M as f32),
                 ];
-                let direction = Vec3::new(1.0, 0.0, 0.12).normalize();
+                let direction = Vec3::new(1.0, 0.0, 0.25).normalize();
                 fit(
-                    Vec3::new(0.0, net_y, 1.0),
+                    bounds_centre(&court_ends, path_points_m),
                     direction,
                     Vec3::Z,
                     25f32.to_radians(),
@@ -218,8 +218,9 @@ impl ViewName {
                     Vec3::new(half_doubles, far_y + 0.5, 0.0),
                 ];
                 // Image up is −x, so +y (down the court) runs left to right.
+                let centre = bounds_centre(&court_corners, path_points_m);
                 fit(
-                    Vec3::new(0.0, net_y, 0.0),
+                    Vec3::new(centre.x, centre.y, 0.0),
                     Vec3::Z,
                     Vec3::NEG_X,
                     30f32.to_radians(),
@@ -253,6 +254,21 @@ impl ViewName {
                 }
             }
         }
+    }
+}
+
+/// The centre of the box around all the points.
+fn bounds_centre(fixed_points_m: &[Vec3], path_points_m: &[Vec3]) -> Vec3 {
+    let mut lo = Vec3::splat(f32::INFINITY);
+    let mut hi = Vec3::splat(f32::NEG_INFINITY);
+    for &p in fixed_points_m.iter().chain(path_points_m) {
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    if lo.is_finite() && hi.is_finite() {
+        (lo + hi) * 0.5
+    } else {
+        Vec3::new(0.0, court::NET_Y_M as f32, 0.0)
     }
 }
 

@@ -85,6 +85,67 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
     mesh
 }
 
+/// Backdrop wall height (m).
+const BACKDROP_HEIGHT_M: f32 = 1.6;
+/// Depth of each end stand, along the court (m).
+const STAND_DEPTH_M: f32 = 22.0;
+/// Rake of the stands (degrees above horizontal).
+const STAND_RAKE_DEG: f32 = 32.0;
+/// Half the width of the backdrop and stands (m).
+pub const STAND_HALF_WIDTH_M: f32 = 30.0;
+/// Gap kept between the farthest (or nearest) point of a path and the backdrop (m).
+const STAND_CLEARANCE_M: f32 = 1.5;
+
+/// A backdrop wall and a raked stand behind each end's run-off, as TV shows them behind the
+/// far baseline; pushed back past the serves' paths (`path_y_range_m`), so a ball that
+/// bounces a second time beyond the run-off stays in sight. None along the sides: the side
+/// camera looks across them, and the renderer leaves these out for a camera that is outside
+/// their width (it would look into their open ends).
+pub fn stands_mesh(look: SurfaceLook, path_y_range_m: Option<(f32, f32)>) -> Mesh<LitVertex> {
+    let far = itf::FAR_BASELINE_Y_M as f32;
+    let (path_min, path_max) = path_y_range_m.unwrap_or((0.0, far));
+    let near_y = (-BACK_RUNOFF_M).min(path_min - STAND_CLEARANCE_M);
+    let far_y = (far + BACK_RUNOFF_M).max(path_max + STAND_CLEARANCE_M);
+    let mut mesh = Mesh::default();
+    let backdrop = linear_rgba(
+        match look {
+            SurfaceLook::Hard => palette::BACKDROP_HARD_SRGB,
+            SurfaceLook::Clay | SurfaceLook::Grass => palette::BACKDROP_GREEN_SRGB,
+        },
+        1.0,
+    );
+    let stand_low = linear_rgba(palette::STAND_LOW_SRGB, 1.0);
+    let stand_high = linear_rgba(palette::STAND_HIGH_SRGB, 1.0);
+    let w = STAND_HALF_WIDTH_M;
+    let rake = STAND_RAKE_DEG.to_radians();
+    for (y0, away) in [(near_y, -1.0f32), (far_y, 1.0f32)] {
+        let wall_normal = [0.0, -away, 0.0];
+        let v = |x: f32, y: f32, z: f32, normal: [f32; 3], colour: [f32; 4]| LitVertex {
+            position_m: [x, y, z],
+            normal,
+            colour,
+        };
+        let h = BACKDROP_HEIGHT_M;
+        mesh.push_quad(
+            v(-w, y0, 0.0, wall_normal, backdrop),
+            v(w, y0, 0.0, wall_normal, backdrop),
+            v(w, y0, h, wall_normal, backdrop),
+            v(-w, y0, h, wall_normal, backdrop),
+        );
+        // The stand rises away from the court from the top of the wall.
+        let stand_normal = [0.0, -away * rake.sin(), rake.cos()];
+        let y1 = y0 + away * STAND_DEPTH_M;
+        let z1 = h + STAND_DEPTH_M * rake.tan();
+        mesh.push_quad(
+            v(-w, y0, h, stand_normal, stand_low),
+            v(w, y0, h, stand_normal, stand_low),
+            v(w, y1, z1, stand_normal, stand_high),
+            v(-w, y1, z1, stand_normal, stand_high),
+        );
+    }
+    mesh
+}
+
 /// Sorted grid coordinates from `lo` to `hi` at most `step` apart, including `must`.
 fn breaks(lo: f32, hi: f32, must: &[f32], step: f32) -> Vec<f32> {
     let n = ((hi - lo) / step).ceil() as usize;
@@ -119,7 +180,11 @@ fn ground_colour(look: SurfaceLook, p: Vec2, inside: bool, row: usize) -> [f32; 
         ),
         SurfaceLook::Grass => {
             // Mowing stripes about 2 m wide across the court, ±5 % brightness.
-            let stripe = if (row / 2).is_multiple_of(2) { 1.05 } else { 0.95 };
+            let stripe = if (row / 2).is_multiple_of(2) {
+                1.05
+            } else {
+                0.95
+            };
             let grass = palette::scaled(linear_rgba(palette::GRASS_SRGB, 1.0), stripe);
             // Worn where the players stand: around the centre, just behind each baseline.
             let far = itf::FAR_BASELINE_Y_M as f32;

@@ -28,21 +28,41 @@ impl Gpu {
 
     async fn headless_async() -> Result<Self, RenderError> {
         let backend = std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "unset".into());
-        let instance =
-            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle().with_env());
-        let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions {
-                power_preference: wgpu::PowerPreference::from_env()
-                    .unwrap_or(wgpu::PowerPreference::HighPerformance),
-                force_fallback_adapter: false,
-                compatible_surface: None,
-                apply_limit_buckets: false,
-            })
-            .await
-            .map_err(|e| RenderError::NoAdapter {
-                backend: backend.clone(),
-                detail: e.to_string(),
-            })?;
+        // Unless WGPU_BACKEND says otherwise, try the primary backends (Vulkan here) before
+        // GL: probing EGL prints platform noise on stderr even when Vulkan would have served.
+        let attempts = match wgpu::Backends::from_env() {
+            Some(chosen) => vec![chosen],
+            None => vec![wgpu::Backends::PRIMARY, wgpu::Backends::SECONDARY],
+        };
+        let mut last_error = String::from("no backend enabled");
+        let mut found = None;
+        for backends in attempts {
+            let descriptor = wgpu::InstanceDescriptor {
+                backends,
+                ..wgpu::InstanceDescriptor::new_without_display_handle()
+            };
+            let instance = wgpu::Instance::new(descriptor.with_env());
+            match instance
+                .request_adapter(&wgpu::RequestAdapterOptions {
+                    power_preference: wgpu::PowerPreference::from_env()
+                        .unwrap_or(wgpu::PowerPreference::HighPerformance),
+                    force_fallback_adapter: false,
+                    compatible_surface: None,
+                    apply_limit_buckets: false,
+                })
+                .await
+            {
+                Ok(adapter) => {
+                    found = Some((instance, adapter));
+                    break;
+                }
+                Err(e) => last_error = e.to_string(),
+            }
+        }
+        let (instance, adapter) = found.ok_or(RenderError::NoAdapter {
+            backend,
+            detail: last_error,
+        })?;
         let adapter_info = adapter.get_info();
         // The adapter's own limits, so the largest picture it can draw is allowed.
         let (device, queue) = adapter

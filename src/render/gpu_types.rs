@@ -17,7 +17,7 @@ pub struct FrameUniform {
     pub camera_position_m: [f32; 4],
     /// Unit vector toward the sun (world); w unused.
     pub sun_direction: [f32; 4],
-    /// Viewport width and height (px), minimum drawn width of thin strips (px), unused.
+    /// Viewport width and height (px), minimum drawn width of strips and of trails (px).
     pub viewport_px: [f32; 4],
 }
 const _: () = assert!(std::mem::size_of::<FrameUniform>() == 176);

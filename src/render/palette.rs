@@ -43,6 +43,14 @@ pub const POST_SRGB: u32 = 0x1E4D2B;
 pub const NET_MESH_SRGB: u32 = 0x141A16;
 /// Ground beyond the court surround (stadium floor).
 pub const APRON_SRGB: u32 = 0x2E3842;
+/// Backdrop boards behind a hard court's baselines (dark blue).
+pub const BACKDROP_HARD_SRGB: u32 = 0x1B3350;
+/// Backdrop boards behind clay and grass courts (dark green).
+pub const BACKDROP_GREEN_SRGB: u32 = 0x1F4A36;
+/// Stands, lowest rows (the crowd in shade).
+pub const STAND_LOW_SRGB: u32 = 0x3C4654;
+/// Stands, top rows.
+pub const STAND_HIGH_SRGB: u32 = 0x5A6472;
 /// Sky at the zenith.
 pub const SKY_ZENITH_SRGB: u32 = 0x4F86C6;
 /// Sky at the horizon.

@@ -10,7 +10,7 @@ use wgpu::util::DeviceExt;
 
 use super::ball::{ball_instances, sphere_mesh};
 use super::camera::Camera;
-use super::court::{ground_mesh, lines_mesh};
+use super::court::{ground_mesh, lines_mesh, stands_mesh, STAND_HALF_WIDTH_M};
 use super::device::Gpu;
 use super::gpu_types::{BallInstance, FrameUniform, SkyUniform};
 use super::marks::marks_mesh;
@@ -27,6 +27,10 @@ use super::{DEPTH_FORMAT, TARGET_FORMAT};
 /// continuous under 4× MSAA at any distance.
 pub const MIN_STRIP_WIDTH_PX: f32 = 1.25;
 
+/// The narrowest a trail is drawn on screen (px): wider than a line, so a far trail still
+/// reads as a colour.
+pub const MIN_TRAIL_WIDTH_PX: f32 = 2.0;
+
 /// The sun: 60° above the horizon, behind the server's left shoulder.
 pub fn sun_direction() -> Vec3 {
     let elevation = 60f32.to_radians();
@@ -41,6 +45,7 @@ pub fn sun_direction() -> Vec3 {
 /// What a scene adds to the static court: its trails, balls and marks, in GPU buffers.
 pub struct PreparedScene {
     surface: SurfaceLook,
+    stands: Option<GpuMesh>,
     trails: Option<GpuMesh>,
     marks: Option<GpuMesh>,
     balls: Option<(wgpu::Buffer, u32)>,
@@ -139,8 +144,15 @@ impl Renderer {
             });
             (buffer, instances.len() as u32)
         });
+        let path_y = scene
+            .path_points_m()
+            .iter()
+            .fold(None, |range: Option<(f32, f32)>, p| {
+                Some(range.map_or((p.y, p.y), |(lo, hi)| (lo.min(p.y), hi.max(p.y))))
+            });
         PreparedScene {
             surface: scene.surface,
+            stands: GpuMesh::upload(device, "stands", &stands_mesh(scene.surface, path_y)),
             trails: GpuMesh::upload(device, "trails", &trails_mesh(scene)),
             marks: GpuMesh::upload(device, "marks", &marks_mesh(scene)),
             balls,
@@ -250,6 +262,9 @@ impl Renderer {
             }
         }
         draw(&mut pass, &self.posts);
+        if camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
+            draw(&mut pass, &prepared.stands);
+        }
 
         pass.set_pipeline(&self.pipelines.strip);
         draw(&mut pass, &self.lines);
