@@ -1,8 +1,11 @@
 //! Marks on the court, alpha-blended: each ball's shadow (the sun straight overhead, so it
-//! sits under the ball at its drawn size) and, Hawk-Eye style, the footprint ellipse of each
-//! serve's first bounce at its true size from [`crate::physics::Footprint`].
+//! sits under the ball at its drawn size) and, Hawk-Eye style, a footprint ellipse at its
+//! true size at each bounce: the first from the line call's [`crate::physics::Footprint`],
+//! later ones from the same model ([`Footprint::of_bounce`]), fainter.
 
 use glam::{Vec2, Vec3};
+
+use crate::physics::{Ball, Footprint};
 
 use super::ball::ball_states;
 use super::gpu_types::{BlendVertex, PATTERN_DISC};
@@ -14,8 +17,10 @@ use super::scene::Scene;
 pub const SHADOW_LIFT_M: f32 = 0.005;
 /// Height of the bounce marks above the court (m): over the shadows.
 pub const MARK_LIFT_M: f32 = 0.007;
-/// Opacity of a bounce mark.
+/// Opacity of the first bounce's mark (the one the line call is about).
 pub const MARK_ALPHA: f32 = 0.92;
+/// Opacity of the marks of later bounces.
+pub const LATER_MARK_ALPHA: f32 = 0.55;
 
 /// An ellipse as a quad whose `uv` runs −1..1, for the disc pattern.
 pub fn push_ellipse(
@@ -35,7 +40,7 @@ pub fn push_ellipse(
     mesh.push_quad(v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0));
 }
 
-/// Shadows and bounce marks of a scene. A bounce mark appears once the ball has landed.
+/// Shadows and bounce marks of a scene. A bounce mark appears once the ball has landed there.
 pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
     let mut mesh = Mesh::default();
     for (serve, (state, _)) in scene.serves.iter().zip(ball_states(scene)) {
@@ -54,24 +59,31 @@ pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
     }
     for serve in &scene.serves {
         let trajectory = serve.trajectory;
-        let (Some(footprint), Some(bounce)) =
-            (trajectory.call.footprint, trajectory.first_bounce())
-        else {
-            continue;
+        // The first bounce's mark is the line call's own footprint; later bounces get the
+        // same footprint model, fainter, as a replay shows where the ball went next.
+        let ball = Ball {
+            radius_m: serve.ball_radius_m as f64,
+            ..Ball::default()
         };
-        if scene.time_s.is_some_and(|t| t < bounce.t_s) {
-            continue;
+        for (i, bounce) in trajectory.bounces.iter().enumerate() {
+            if scene.time_s.is_some_and(|t| t < bounce.t_s) {
+                continue;
+            }
+            let (footprint, alpha) = match (i, trajectory.call.footprint) {
+                (0, Some(call_footprint)) => (call_footprint, MARK_ALPHA),
+                _ => (Footprint::of_bounce(bounce, &ball), LATER_MARK_ALPHA),
+            };
+            let heading = footprint.heading.as_vec2();
+            let across = Vec2::new(-heading.y, heading.x);
+            let c = footprint.centre_m.as_vec2();
+            push_ellipse(
+                &mut mesh,
+                Vec3::new(c.x, c.y, MARK_LIFT_M),
+                heading.extend(0.0) * footprint.half_length_m as f32,
+                across.extend(0.0) * footprint.half_width_m as f32,
+                linear_rgba(serve.colour_srgb, alpha),
+            );
         }
-        let heading = footprint.heading.as_vec2();
-        let across = Vec2::new(-heading.y, heading.x);
-        let c = footprint.centre_m.as_vec2();
-        push_ellipse(
-            &mut mesh,
-            Vec3::new(c.x, c.y, MARK_LIFT_M),
-            heading.extend(0.0) * footprint.half_length_m as f32,
-            across.extend(0.0) * footprint.half_width_m as f32,
-            linear_rgba(serve.colour_srgb, MARK_ALPHA),
-        );
     }
     mesh
 }

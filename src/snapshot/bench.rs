@@ -4,12 +4,10 @@
 use std::time::Instant;
 
 use crate::render::readback::{read_rgba, OffscreenTarget};
-use crate::render::{Renderer, Scene, SceneServe, SurfaceLook, ViewName};
+use crate::render::{Gpu, Renderer, Scene, SceneServe, SurfaceLook, ViewName};
 use crate::serve_file::presets;
 
-use super::{
-    simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, Snapshotter, ViewChoice,
-};
+use super::{simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, ViewChoice};
 
 /// The presets the benchmark draws, in order (the first `trails` of them, repeating).
 const PRESETS: [&str; 5] = ["flat", "kick", "slice", "topspin", "second-serve"];
@@ -44,14 +42,11 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
         .iter()
         .map(|n| presets::serve(n))
         .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| SnapshotError::Write {
-            path: "presets".into(),
-            detail: e.to_string(),
-        })?;
+        .map_err(|e| SnapshotError::Serve(e.to_string()))?;
     let simulated = simulate_serves(&serves)?;
 
-    let snapshotter = Snapshotter::new()?;
-    let gpu = snapshotter.gpu();
+    let device = Gpu::headless()?;
+    let gpu = &device;
     gpu.check_size(size_px)?;
     let mut renderer = Renderer::new(gpu, gpu.msaa_samples());
     let scene = Scene::new(
@@ -78,7 +73,7 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
                 label: Some("bench"),
             });
         renderer.encode(gpu, &mut encoder, &target.view, size_px, &camera, &prepared);
-        // Read one pixel row's worth back so the wait covers the whole frame.
+        // Read the picture back so the wait covers the whole frame, as a snapshot needs.
         let (buffer, padded) = target.encode_copy(gpu, &mut encoder);
         gpu.queue.submit([encoder.finish()]);
         read_rgba(gpu, &buffer, padded, size_px)?;
@@ -90,7 +85,8 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
     let median = times_ms[times_ms.len() / 2];
     let adapter = gpu.adapter_description();
     let msaa_samples = renderer.sample_count();
-    drop(snapshotter);
+    drop(renderer);
+    drop(device);
 
     let three: Vec<_> = serves.iter().take(3).cloned().collect();
     let directory = std::env::temp_dir();

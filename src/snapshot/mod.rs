@@ -35,6 +35,9 @@ pub enum SnapshotError {
         /// Why it cannot be drawn.
         reason: String,
     },
+    /// A serve could not be resolved (a preset or file).
+    #[error("{0}")]
+    Serve(String),
     /// A serve could not be simulated.
     #[error("serve '{name}': {source}")]
     Simulation {

@@ -1,6 +1,10 @@
 //! Writing a picture as PNG atomically: encode into a temporary file in the destination's
 //! directory, then rename it over the destination, so a reader never sees half a file and a
 //! failed write leaves nothing behind.
+//!
+//! No fsync before the rename: the rename alone is what makes the write atomic for readers,
+//! and an fsync was seen to stall a snapshot for 20 s while a build was writing to the same
+//! disk. (After a power cut the file could be empty; a snapshot is cheap to redo.)
 
 use std::io::Write;
 use std::path::Path;
@@ -40,10 +44,6 @@ pub fn write_png_atomic(path: &Path, picture: &Picture) -> Result<(), SnapshotEr
         )
         .map_err(|e| error(e.to_string()))?;
         writer.flush().map_err(|e| error(e.to_string()))?;
-        writer
-            .get_ref()
-            .sync_all()
-            .map_err(|e| error(e.to_string()))?;
         std::fs::rename(&temporary, path).map_err(|e| error(e.to_string()))
     })();
     if result.is_err() {
