@@ -3,8 +3,8 @@
 
 use std::time::Instant;
 
-use crate::render::readback::{read_rgba, OffscreenTarget};
-use crate::render::{Gpu, Renderer, Scene, SceneServe, SurfaceLook, ViewName};
+use crate::render::readback::OffscreenTarget;
+use crate::render::{Gpu, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName};
 use crate::serve_file::presets;
 
 use super::{simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, ViewChoice};
@@ -17,7 +17,8 @@ const FRAMES: usize = 15;
 /// Render timings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RenderBench {
-    /// Median wall time of one frame: encode, submit and wait for the GPU (ms).
+    /// Median wall time of one frame: encode, submit and wait until the device is done (ms);
+    /// no readback, as in a window.
     pub render_frame_ms_median: f64,
     /// Wall time of a whole snapshot of three serves at the same size: simulate, open the
     /// device, draw, read back, write the PNG (ms).
@@ -73,10 +74,11 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
                 label: Some("bench"),
             });
         renderer.encode(gpu, &mut encoder, &target.view, size_px, &camera, &prepared);
-        // Read the picture back so the wait covers the whole frame, as a snapshot needs.
-        let (buffer, padded) = target.encode_copy(gpu, &mut encoder);
         gpu.queue.submit([encoder.finish()]);
-        read_rgba(gpu, &buffer, padded, size_px)?;
+        // Wait until the device has finished the frame, as a window would before presenting.
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Gpu(e.to_string()))?;
         if frame >= 2 {
             times_ms.push(start.elapsed().as_secs_f64() * 1e3);
         }

@@ -249,6 +249,15 @@ impl Snapshotter {
             }
             ViewChoice::Camera(camera) => camera,
         };
+        // Device errors (validation, out of memory) come back as errors, not panics.
+        let validation = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
+        let out_of_memory = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let prepared = self.renderer.prepare(&self.gpu, &scene);
         let target = OffscreenTarget::new(&self.gpu, size_px);
         let mut encoder = self
@@ -276,6 +285,11 @@ impl Snapshotter {
         let (buffer, padded) = target.encode_copy(&self.gpu, &mut encoder);
         extra.push(encoder.finish());
         self.gpu.queue.submit(extra);
+        for scope in [out_of_memory, validation] {
+            if let Some(error) = pollster::block_on(scope.pop()) {
+                return Err(RenderError::Gpu(error.to_string()).into());
+            }
+        }
         let rgba = read_rgba(&self.gpu, &buffer, padded, size_px)?;
         Ok(Picture {
             size_px,
