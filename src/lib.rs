@@ -7,7 +7,7 @@
 //! - [`validation`]: the published measurements, as runnable cases.
 //! - [`render`]: the wgpu picture of a serve (court, net, trails, balls), into any texture.
 //! - [`snapshot`]: headless pictures: scene from serves, offscreen render, egui overlay, PNG.
-//! - [`bench`]: throughput measurements behind `spinlab bench`.
+//! - [`bench`](mod@bench): throughput measurements behind `spinlab bench`.
 pub mod analysis;
 pub mod bench;
 pub mod physics;
