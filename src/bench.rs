@@ -2,7 +2,7 @@
 
 use std::time::{Duration, Instant};
 
-use crate::physics::{simulate, Model, ServeSpec, SimError};
+use crate::physics::{simulate, simulate_batch, Launch, Model, ServeSpec, SimError, SimOptions};
 
 /// The result of timing one model.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -37,6 +37,45 @@ pub fn serves_per_second(
         serves_per_s: serves as f64 / elapsed,
         serves,
         samples_per_serve: warm.samples.len(),
+    })
+}
+
+/// `count` variations of `spec` (speed ±5 %, spin ±20 %), as a serve set or sweep has.
+pub fn variations(spec: &ServeSpec, count: usize) -> Vec<ServeSpec> {
+    (0..count)
+        .map(|i| {
+            let f = if count > 1 { i as f64 / (count - 1) as f64 - 0.5 } else { 0.0 };
+            let mut s = spec.clone();
+            if let Launch::Angles(a) = &mut s.launch {
+                a.speed_mps *= 1.0 + 0.1 * f;
+                a.topspin_rad_s *= 1.0 + 0.4 * f;
+            }
+            s
+        })
+        .collect()
+}
+
+/// Simulates `specs` as batches (several serves interleaved on this one thread) for at least
+/// `budget` and reports the rate.
+pub fn batch_serves_per_second(specs: &[ServeSpec], model: &Model, budget: Duration) -> Result<Throughput, SimError> {
+    let options = SimOptions::default();
+    let warm = simulate_batch(specs, model, &options);
+    let samples_per_serve = match warm.first() {
+        Some(Ok(t)) => t.samples.len(),
+        Some(Err(e)) => return Err(e.clone()),
+        None => 0,
+    };
+    let start = Instant::now();
+    let mut serves = 0u64;
+    while start.elapsed() < budget {
+        let results = simulate_batch(specs, model, &options);
+        std::hint::black_box(&results);
+        serves += specs.len() as u64;
+    }
+    Ok(Throughput {
+        serves_per_s: serves as f64 / start.elapsed().as_secs_f64(),
+        serves,
+        samples_per_serve,
     })
 }
 

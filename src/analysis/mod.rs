@@ -2,6 +2,8 @@
 //!
 //! Depends on `physics` only.
 
+pub mod aim;
+
 use glam::DVec3;
 
 use crate::physics::{

@@ -4,8 +4,8 @@ use std::time::Duration;
 
 use clap::Args;
 
-use spinlab::bench::{machine_description, serves_per_second};
-use spinlab::physics::Model;
+use spinlab::bench::{batch_serves_per_second, machine_description, serves_per_second, variations};
+use spinlab::physics::{Model, LANES};
 use spinlab::serve_file::presets;
 
 /// Flags of `spinlab bench`.
@@ -26,34 +26,40 @@ fn seconds(text: &str) -> Result<f64, String> {
     }
 }
 
+const SERVE: &str = "64 variations of the flat preset (speed ±5 %, topspin ±20 %) to the second bounce, dt = 1 ms, one thread";
+
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let flat = presets::serve("flat")?;
     let budget = Duration::from_secs_f64(args.seconds);
-    let validated = serves_per_second(&flat.spec, &Model::validated(), budget)?;
-    let seed = serves_per_second(&flat.spec, &Model::seed(), budget)?;
+    let set = variations(&flat.spec, 64);
+    let validated = batch_serves_per_second(&set, &Model::validated(), budget)?;
+    let seed = batch_serves_per_second(&set, &Model::seed(), budget)?;
+    let validated_alone = serves_per_second(&flat.spec, &Model::validated(), budget)?;
+    let seed_alone = serves_per_second(&flat.spec, &Model::seed(), budget)?;
     let machine = machine_description();
     if args.json {
         let object = serde_json::json!({
             "machine": machine,
             "threads": 1,
-            "serve": "flat preset to the second bounce, dt = 1 ms",
+            "lanes": LANES,
+            "serve": SERVE,
             "serves_per_s_validated": validated.serves_per_s,
             "serves_per_s_seed": seed.serves_per_s,
+            "serves_per_s_validated_one_at_a_time": validated_alone.serves_per_s,
+            "serves_per_s_seed_one_at_a_time": seed_alone.serves_per_s,
             "samples_per_serve_validated": validated.samples_per_serve,
             "samples_per_serve_seed": seed.samples_per_serve,
         });
         println!("{}", serde_json::to_string_pretty(&object)?);
     } else {
         println!("machine: {machine}");
-        println!("one thread, flat preset to the second bounce, dt = 1 ms");
-        println!(
-            "validated model: {:>9.0} serves/s ({} samples per serve)",
-            validated.serves_per_s, validated.samples_per_serve
-        );
-        println!(
-            "seed model:      {:>9.0} serves/s ({} samples per serve)",
-            seed.serves_per_s, seed.samples_per_serve
-        );
+        println!("{SERVE}");
+        for (name, batched, alone) in [("validated", validated, validated_alone), ("seed", seed, seed_alone)] {
+            println!(
+                "{name:<9} model: {:>8.0} serves/s in batches of {LANES} lanes, {:>8.0} one at a time ({} samples per serve)",
+                batched.serves_per_s, alone.serves_per_s, batched.samples_per_serve
+            );
+        }
     }
     Ok(())
 }

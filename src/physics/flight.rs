@@ -1,57 +1,99 @@
 //! The validated stepping loop: fixed-step RK4 that stays on the step grid, with the net
 //! plane and ground contacts located inside the step.
+//!
+//! Written as a resumable [`Run`]: the driver in `batch` does the RK4 step (for several
+//! serves at once when it can), this decides what the step means.
 
+use super::aero::AeroParams;
+use super::batch::Run;
 use super::bounce::{cross_bounce, BounceModel};
 use super::builder::{classify_net_crossing, Builder};
 use super::court::NET_Y_M;
 use super::error::SimError;
-use super::integrate::{apex_height, locate, rk4, Crossing, State};
+use super::integrate::{apex_height, locate, Crossing, State};
 use super::model::Model;
 use super::seed::seed_bounce;
 use super::spec::ServeSpec;
 use super::trajectory::{Bounce, EndReason, NetOutcome, Trajectory};
 use super::SimOptions;
 
-/// Runs the event-located loop. Inputs have been checked.
-pub fn simulate(
-    spec: &ServeSpec,
-    model: &Model,
-    options: &SimOptions,
-) -> Result<Trajectory, SimError> {
-    let params = model.aero_params();
-    let radius = model.ball.radius_m;
-    let dt = model.dt_s;
-    let (v0, w0) = spec.initial_velocity_and_spin();
-    let mut state = State {
-        p: spec.position_m,
-        v: v0,
-        w: w0,
-    };
-    let expected_steps = (1.2 / dt) as usize;
-    let mut out = Builder::new(&state, options.record_steps, expected_steps);
-    let ground = Crossing {
-        axis: 2,
-        level_m: radius,
-    };
-    let net_plane = Crossing {
-        axis: 1,
-        level_m: NET_Y_M,
-    };
-    let mut t = 0.0_f64;
-    let mut n: u64 = 0;
-    let mut phase: u8 = 1;
-    loop {
-        if t >= options.time_cap_s {
-            return Ok(out.finish(EndReason::TimeCap, t, state.p, &model.ball));
+/// One serve being stepped by the event-located loop.
+pub struct FlightRun<'a> {
+    model: &'a Model,
+    params: &'a AeroParams,
+    options: SimOptions,
+    state: State,
+    t: f64,
+    n: u64,
+    phase: u8,
+    out: Option<Builder>,
+    result: Option<Trajectory>,
+}
+
+impl<'a> FlightRun<'a> {
+    /// Starts a serve. Inputs have been checked.
+    pub fn new(spec: &ServeSpec, model: &'a Model, params: &'a AeroParams, options: &SimOptions) -> Self {
+        let (v0, w0) = spec.initial_velocity_and_spin();
+        let state = State {
+            p: spec.position_m,
+            v: v0,
+            w: w0,
+        };
+        let expected_steps = (1.2 / model.dt_s) as usize;
+        Self {
+            model,
+            params,
+            options: *options,
+            state,
+            t: 0.0,
+            n: 0,
+            phase: 1,
+            out: Some(Builder::new(&state, options.record_steps, expected_steps)),
+            result: None,
         }
-        let t_next = (n + 1) as f64 * dt;
+    }
+
+    fn finish(&mut self, reason: EndReason, t_s: f64, at: State) {
+        if let Some(out) = self.out.take() {
+            self.result = Some(out.finish(reason, t_s, at.p, &self.model.ball));
+        }
+    }
+
+    fn t_next(&self) -> f64 {
+        (self.n + 1) as f64 * self.model.dt_s
+    }
+}
+
+impl Run for FlightRun<'_> {
+    fn pending(&mut self) -> Result<Option<(State, f64)>, SimError> {
+        if self.out.is_none() {
+            return Ok(None);
+        }
+        if self.t >= self.options.time_cap_s {
+            self.finish(EndReason::TimeCap, self.t, self.state);
+            return Ok(None);
+        }
+        Ok(Some((self.state, self.t_next() - self.t)))
+    }
+
+    fn accept(&mut self, next: State) -> Result<(), SimError> {
+        let params = self.params;
+        let radius = self.model.ball.radius_m;
+        let ground = Crossing { axis: 2, level_m: radius };
+        let net_plane = Crossing { axis: 1, level_m: NET_Y_M };
+        let state = self.state;
+        let t = self.t;
+        let t_next = self.t_next();
         let h = t_next - t;
-        let next = rk4(&params, &state, h);
+        let phase = self.phase;
+        let Some(out) = self.out.as_mut() else {
+            return Ok(());
+        };
 
         if out.net.is_none() && state.p.y < NET_Y_M && next.p.y >= NET_Y_M {
-            let (tau, at) = locate(&params, &state, &next, h, net_plane);
+            let (tau, at) = locate(params, &state, &next, h, net_plane);
             let hits_ground_first = next.p.z < radius && {
-                let (tau_g, _) = locate(&params, &state, &next, h, ground);
+                let (tau_g, _) = locate(params, &state, &next, h, ground);
                 tau_g < tau
             };
             if !hits_ground_first {
@@ -59,29 +101,25 @@ pub fn simulate(
                 out.net = Some(crossing);
                 out.event(t + tau, &at, phase);
                 if matches!(crossing.outcome, NetOutcome::Net | NetOutcome::Post) {
-                    return Ok(out.finish(EndReason::Net, t + tau, at.p, &model.ball));
+                    self.finish(EndReason::Net, t + tau, at);
+                    return Ok(());
                 }
             }
         }
 
         if next.p.z < radius && state.p.z >= radius {
-            let (tau, contact) = locate(&params, &state, &next, h, ground);
+            let (tau, contact) = locate(params, &state, &next, h, ground);
             if let Some(z) = apex_height(&state, &contact, tau) {
                 out.note_height(z, phase);
             }
             let t_contact = t + tau;
             out.event(t_contact, &contact, phase);
-            let (v_out, w_out, regime) = match model.bounce {
+            let (v_out, w_out, regime) = match self.model.bounce {
                 BounceModel::Cross => {
-                    let b = cross_bounce(contact.v, contact.w, &model.ball, &model.surface);
+                    let b = cross_bounce(contact.v, contact.w, &self.model.ball, &self.model.surface);
                     (b.velocity_mps, b.spin_rad_s, b.regime)
                 }
                 BounceModel::Seed => seed_bounce(contact.v, contact.w, t_contact)?,
-            };
-            let leaving = State {
-                p: contact.p,
-                v: v_out,
-                w: w_out,
             };
             out.bounces.push(Bounce {
                 t_s: t_contact,
@@ -92,31 +130,43 @@ pub fn simulate(
                 spin_out_rad_s: w_out,
                 regime,
             });
-            if out.bounces.len() >= options.stop_at_bounce as usize {
+            if out.bounces.len() >= self.options.stop_at_bounce as usize {
                 let reason = if out.bounces.len() == 1 {
                     EndReason::FirstBounce
                 } else {
                     EndReason::SecondBounce
                 };
-                return Ok(out.finish(reason, t_contact, contact.p, &model.ball));
+                self.finish(reason, t_contact, contact);
+                return Ok(());
             }
-            phase += 1;
-            out.event(t_contact, &leaving, phase);
-            state = leaving;
-            t = t_contact;
-            if t_next - t <= 1e-12 {
-                t = t_next;
-                n += 1;
+            let leaving = State {
+                p: contact.p,
+                v: v_out,
+                w: w_out,
+            };
+            self.phase += 1;
+            out.event(t_contact, &leaving, self.phase);
+            self.state = leaving;
+            self.t = t_contact;
+            // Back onto the step grid with a partial step, unless the contact was on it.
+            if t_next - t_contact <= 1e-12 {
+                self.t = t_next;
+                self.n += 1;
             }
-            continue;
+            return Ok(());
         }
 
         if let Some(z) = apex_height(&state, &next, h) {
             out.note_height(z, phase);
         }
-        state = next;
-        t = t_next;
-        n += 1;
-        out.step(t, &state, phase);
+        self.state = next;
+        self.t = t_next;
+        self.n += 1;
+        out.step(t_next, &next, phase);
+        Ok(())
+    }
+
+    fn into_trajectory(self) -> Option<Trajectory> {
+        self.result
     }
 }

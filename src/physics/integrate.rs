@@ -17,30 +17,49 @@ pub struct State {
 }
 
 /// One classical RK4 step of length `h` (s).
-#[inline(always)]
+#[inline]
 pub fn rk4(params: &AeroParams, s: &State, h: f64) -> State {
-    let (a1, dw1) = params.derivatives(s.v, s.w);
-    let (p1, v1) = (s.v, a1);
+    let [next] = rk4_lanes(params, &[*s], &[h]);
+    next
+}
 
-    let half = 0.5 * h;
-    let v_2 = s.v + half * a1;
-    let (a2, dw2) = params.derivatives(v_2, s.w + half * dw1);
-    let (p2, v2) = (v_2, a2);
-
-    let v_3 = s.v + half * a2;
-    let (a3, dw3) = params.derivatives(v_3, s.w + half * dw2);
-    let (p3, v3) = (v_3, a3);
-
-    let v_4 = s.v + h * a3;
-    let (a4, dw4) = params.derivatives(v_4, s.w + h * dw3);
-    let (p4, v4) = (v_4, a4);
-
-    let sixth = h / 6.0;
-    State {
-        p: s.p + sixth * (p1 + 2.0 * p2 + 2.0 * p3 + p4),
-        v: s.v + sixth * (v1 + 2.0 * v2 + 2.0 * v3 + v4),
-        w: s.w + sixth * (dw1 + 2.0 * dw2 + 2.0 * dw3 + dw4),
+/// Classical RK4 steps of `N` independent states at once, each with its own step length.
+///
+/// Stage by stage across the lanes, so the processor can overlap the lanes' dependency
+/// chains; each lane's arithmetic is the same as a lone step's, bit for bit.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Stage-by-stage index loops are the point here.
+pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; N]) -> [State; N] {
+    let zero = (DVec3::ZERO, DVec3::ZERO);
+    let (mut d1, mut d2, mut d3, mut d4) = ([zero; N], [zero; N], [zero; N], [zero; N]);
+    let (mut v2, mut v3, mut v4) = ([DVec3::ZERO; N], [DVec3::ZERO; N], [DVec3::ZERO; N]);
+    for i in 0..N {
+        d1[i] = params.derivatives(s[i].v, s[i].w);
     }
+    for i in 0..N {
+        let half = 0.5 * h[i];
+        v2[i] = s[i].v + half * d1[i].0;
+        d2[i] = params.derivatives(v2[i], s[i].w + half * d1[i].1);
+    }
+    for i in 0..N {
+        let half = 0.5 * h[i];
+        v3[i] = s[i].v + half * d2[i].0;
+        d3[i] = params.derivatives(v3[i], s[i].w + half * d2[i].1);
+    }
+    for i in 0..N {
+        v4[i] = s[i].v + h[i] * d3[i].0;
+        d4[i] = params.derivatives(v4[i], s[i].w + h[i] * d3[i].1);
+    }
+    let mut out = *s;
+    for i in 0..N {
+        let sixth = h[i] / 6.0;
+        out[i] = State {
+            p: s[i].p + sixth * (s[i].v + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]),
+            v: s[i].v + sixth * (d1[i].0 + 2.0 * d2[i].0 + 2.0 * d3[i].0 + d4[i].0),
+            w: s[i].w + sixth * (d1[i].1 + 2.0 * d2[i].1 + 2.0 * d3[i].1 + d4[i].1),
+        };
+    }
+    out
 }
 
 /// Cubic Hermite interpolation of position (and its derivative) over a step of length `h`

@@ -11,6 +11,7 @@
 pub mod aero;
 pub mod air;
 pub mod ball;
+mod batch;
 pub mod bounce;
 mod builder;
 pub mod call;
@@ -76,8 +77,13 @@ pub fn simulate_with(
 ) -> Result<Trajectory, SimError> {
     spec.check()?;
     model.check()?;
-    match model.stepping {
-        Stepping::Seed => seed::simulate(spec, model, options),
-        Stepping::EventLocated => flight::simulate(spec, model, options),
-    }
+    batch::run_one(spec, model, options)
 }
+
+/// Simulates every serve in `specs` under `model`, several at a time on this thread (see
+/// [`batch::LANES`]). Each result is identical to [`simulate_with`] on that serve alone.
+pub fn simulate_batch(specs: &[ServeSpec], model: &Model, options: &SimOptions) -> Vec<Result<Trajectory, SimError>> {
+    batch::run_batch(specs, model, options)
+}
+
+pub use batch::LANES;

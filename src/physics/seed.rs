@@ -14,7 +14,9 @@ use super::bounce::{cross_bounce, BounceModel};
 use super::builder::{classify_net_crossing, Builder};
 use super::court::NET_Y_M;
 use super::error::SimError;
-use super::integrate::{rk4, State};
+use super::aero::AeroParams;
+use super::batch::Run;
+use super::integrate::State;
 use super::model::Model;
 use super::spec::ServeSpec;
 use super::trajectory::{Bounce, BounceRegime, EndReason, Trajectory};
@@ -82,95 +84,141 @@ pub fn seed_bounce(
     Ok((v_out, -w_out + DVec3::ZERO, BounceRegime::Seed))
 }
 
-/// Runs the seed loop. Inputs have been checked.
-pub fn simulate(
-    spec: &ServeSpec,
-    model: &Model,
-    options: &SimOptions,
-) -> Result<Trajectory, SimError> {
-    let params = model.aero_params();
-    let dt = model.dt_s;
-    let (v0, w0) = spec.initial_velocity_and_spin();
-    let mut state = State {
-        p: spec.position_m,
-        v: v0,
-        w: w0,
-    };
-    let mut out = Builder::new(&state, options.record_steps, (1.2 / dt) as usize);
-    let mut n: u64 = 0;
-    let mut phase: u8 = 1;
-    let time_at = |n: u64| n as f64 * dt;
-    loop {
-        let mut states_in_phase = 1;
-        while state.p.z > 0.0 && states_in_phase < SEED_MAX_STATES_PER_PHASE {
-            if (11.88..=11.90).contains(&state.p.y) && state.p.z <= 0.94 {
-                let t = time_at(n);
-                if out.net.is_none() {
-                    out.net = Some(classify_net_crossing(
-                        t,
-                        state.p.x,
-                        state.p.z,
-                        model.ball.radius_m,
-                    ));
+/// One serve being stepped by the seed loop.
+pub struct SeedRun<'a> {
+    model: &'a Model,
+    options: SimOptions,
+    state: State,
+    n: u64,
+    phase: u8,
+    states_in_phase: usize,
+    before_y_m: f64,
+    out: Option<Builder>,
+    result: Option<Trajectory>,
+}
+
+impl<'a> SeedRun<'a> {
+    /// Starts a serve. Inputs have been checked.
+    pub fn new(spec: &ServeSpec, model: &'a Model, _params: &'a AeroParams, options: &SimOptions) -> Self {
+        let (v0, w0) = spec.initial_velocity_and_spin();
+        let state = State {
+            p: spec.position_m,
+            v: v0,
+            w: w0,
+        };
+        Self {
+            model,
+            options: *options,
+            state,
+            n: 0,
+            phase: 1,
+            states_in_phase: 1,
+            before_y_m: state.p.y,
+            out: Some(Builder::new(&state, options.record_steps, (1.2 / model.dt_s) as usize)),
+            result: None,
+        }
+    }
+
+    fn t(&self) -> f64 {
+        self.n as f64 * self.model.dt_s
+    }
+
+    fn finish(&mut self, reason: EndReason) {
+        let t = self.t();
+        if let Some(out) = self.out.take() {
+            self.result = Some(out.finish(reason, t, self.state.p, &self.model.ball));
+        }
+    }
+}
+
+impl Run for SeedRun<'_> {
+    fn pending(&mut self) -> Result<Option<(State, f64)>, SimError> {
+        loop {
+            let t = self.t();
+            let radius = self.model.ball.radius_m;
+            let Some(out) = self.out.as_mut() else {
+                return Ok(None);
+            };
+            let state = self.state;
+            if state.p.z > 0.0 && self.states_in_phase < SEED_MAX_STATES_PER_PHASE {
+                if (11.88..=11.90).contains(&state.p.y) && state.p.z <= 0.94 {
+                    if out.net.is_none() {
+                        out.net = Some(classify_net_crossing(t, state.p.x, state.p.z, radius));
+                    }
+                    self.finish(EndReason::Net);
+                    return Ok(None);
                 }
-                return Ok(out.finish(EndReason::Net, t, state.p, &model.ball));
-            }
-            let before_y = state.p.y;
-            state = rk4(&params, &state, dt);
-            n += 1;
-            states_in_phase += 1;
-            if time_at(n) > options.time_cap_s {
-                return Ok(out.finish(EndReason::TimeCap, time_at(n), state.p, &model.ball));
+                self.before_y_m = state.p.y;
+                return Ok(Some((state, self.model.dt_s)));
             }
             if state.p.z > 0.0 {
-                out.step(time_at(n), &state, phase);
-            } else {
-                out.event(time_at(n), &state, phase);
+                self.finish(EndReason::TimeCap);
+                return Ok(None);
             }
-            // The seed has no net-plane event; SpinLab reports the first state past the plane.
-            if out.net.is_none() && before_y < NET_Y_M && state.p.y >= NET_Y_M {
-                out.net = Some(classify_net_crossing(
-                    time_at(n),
-                    state.p.x,
-                    state.p.z,
-                    model.ball.radius_m,
-                ));
-            }
-        }
-        let t = time_at(n);
-        if state.p.z > 0.0 {
-            return Ok(out.finish(EndReason::TimeCap, t, state.p, &model.ball));
-        }
-        let (v_out, w_out, regime) = match model.bounce {
-            BounceModel::Seed => seed_bounce(state.v, state.w, t)?,
-            BounceModel::Cross => {
-                let b = cross_bounce(state.v, state.w, &model.ball, &model.surface);
-                (b.velocity_mps, b.spin_rad_s, b.regime)
-            }
-        };
-        out.bounces.push(Bounce {
-            t_s: t,
-            position_m: state.p,
-            velocity_in_mps: state.v,
-            velocity_out_mps: v_out,
-            spin_in_rad_s: state.w,
-            spin_out_rad_s: w_out,
-            regime,
-        });
-        if out.bounces.len() >= options.stop_at_bounce as usize {
-            let reason = if out.bounces.len() == 1 {
-                EndReason::FirstBounce
-            } else {
-                EndReason::SecondBounce
+            let (v_out, w_out, regime) = match self.model.bounce {
+                BounceModel::Seed => seed_bounce(state.v, state.w, t)?,
+                BounceModel::Cross => {
+                    let b = cross_bounce(state.v, state.w, &self.model.ball, &self.model.surface);
+                    (b.velocity_mps, b.spin_rad_s, b.regime)
+                }
             };
-            return Ok(out.finish(reason, t, state.p, &model.ball));
+            out.bounces.push(Bounce {
+                t_s: t,
+                position_m: state.p,
+                velocity_in_mps: state.v,
+                velocity_out_mps: v_out,
+                spin_in_rad_s: state.w,
+                spin_out_rad_s: w_out,
+                regime,
+            });
+            if out.bounces.len() >= self.options.stop_at_bounce as usize {
+                let reason = if out.bounces.len() == 1 {
+                    EndReason::FirstBounce
+                } else {
+                    EndReason::SecondBounce
+                };
+                self.finish(reason);
+                return Ok(None);
+            }
+            self.phase += 1;
+            self.state = State {
+                p: DVec3::new(state.p.x, state.p.y, state.p.z + 0.01),
+                v: v_out,
+                w: w_out,
+            };
+            out.event(t, &self.state, self.phase);
+            self.states_in_phase = 1;
         }
-        phase += 1;
-        state = State {
-            p: DVec3::new(state.p.x, state.p.y, state.p.z + 0.01),
-            v: v_out,
-            w: w_out,
+    }
+
+    fn accept(&mut self, next: State) -> Result<(), SimError> {
+        self.state = next;
+        self.n += 1;
+        self.states_in_phase += 1;
+        let t = self.t();
+        if t > self.options.time_cap_s {
+            self.finish(EndReason::TimeCap);
+            return Ok(());
+        }
+        let radius = self.model.ball.radius_m;
+        let phase = self.phase;
+        let before_y = self.before_y_m;
+        let Some(out) = self.out.as_mut() else {
+            return Ok(());
         };
-        out.event(t, &state, phase);
+        if next.p.z > 0.0 {
+            out.step(t, &next, phase);
+        } else {
+            out.event(t, &next, phase);
+        }
+        // The seed has no net-plane event; SpinLab reports the first state past the plane.
+        if out.net.is_none() && before_y < NET_Y_M && next.p.y >= NET_Y_M {
+            out.net = Some(classify_net_crossing(t, next.p.x, next.p.z, radius));
+        }
+        Ok(())
+    }
+
+    fn into_trajectory(self) -> Option<Trajectory> {
+        self.result
     }
 }

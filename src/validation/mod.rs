@@ -3,7 +3,7 @@
 //! `spinlab validate` prints them; the test suite asserts them. Each case states its source,
 //! the measured value, SpinLab's value and the tolerance.
 
-mod cases;
+pub mod cases;
 
 pub use cases::all_cases;
 
