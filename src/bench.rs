@@ -44,7 +44,11 @@ pub fn serves_per_second(
 pub fn variations(spec: &ServeSpec, count: usize) -> Vec<ServeSpec> {
     (0..count)
         .map(|i| {
-            let f = if count > 1 { i as f64 / (count - 1) as f64 - 0.5 } else { 0.0 };
+            let f = if count > 1 {
+                i as f64 / (count - 1) as f64 - 0.5
+            } else {
+                0.0
+            };
             let mut s = spec.clone();
             if let Launch::Angles(a) = &mut s.launch {
                 a.speed_mps *= 1.0 + 0.1 * f;
@@ -57,7 +61,11 @@ pub fn variations(spec: &ServeSpec, count: usize) -> Vec<ServeSpec> {
 
 /// Simulates `specs` as batches (several serves interleaved on this one thread) for at least
 /// `budget` and reports the rate.
-pub fn batch_serves_per_second(specs: &[ServeSpec], model: &Model, budget: Duration) -> Result<Throughput, SimError> {
+pub fn batch_serves_per_second(
+    specs: &[ServeSpec],
+    model: &Model,
+    budget: Duration,
+) -> Result<Throughput, SimError> {
     let options = SimOptions::default();
     let warm = simulate_batch(specs, model, &options);
     let samples_per_serve = match warm.first() {

@@ -3,6 +3,12 @@
 
 mod cli;
 
+/// mimalloc keeps freed pages for reuse: simulating a serve set allocates and frees ~100 KB of
+/// samples per serve, and glibc's allocator hands those pages back to the kernel and faults
+/// them in again every time (a third of the simulation time in `spinlab bench`).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use clap::Parser;
 
 fn main() {

@@ -3,12 +3,19 @@
 use std::process::{Command, Output};
 
 fn spinlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_spinlab")).args(args).output().expect("spinlab runs")
+    Command::new(env!("CARGO_BIN_EXE_spinlab"))
+        .args(args)
+        .output()
+        .expect("spinlab runs")
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = spinlab(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).expect("JSON")
 }
 
@@ -22,7 +29,15 @@ fn simulate_json_has_the_contract_keys_and_the_flat_preset_is_in() {
         assert!(d["net"].get(key).is_some(), "net.{key}");
     }
     let b = &d["bounces"][0];
-    for key in ["t_s", "position_m", "velocity_in_mps", "velocity_out_mps", "spin_in_rad_s", "spin_out_rad_s", "regime"] {
+    for key in [
+        "t_s",
+        "position_m",
+        "velocity_in_mps",
+        "velocity_out_mps",
+        "spin_in_rad_s",
+        "spin_out_rad_s",
+        "regime",
+    ] {
         assert!(b.get(key).is_some(), "bounce.{key}");
     }
     assert_eq!(b["position_m"].as_array().unwrap().len(), 3);
@@ -34,13 +49,34 @@ fn simulate_json_has_the_contract_keys_and_the_flat_preset_is_in() {
 
 #[test]
 fn flags_override_the_preset() {
-    let slow = json(&["simulate", "--preset", "flat", "--speed-kmh", "170", "--json"]);
+    let slow = json(&[
+        "simulate",
+        "--preset",
+        "flat",
+        "--speed-kmh",
+        "170",
+        "--json",
+    ]);
     let fast = json(&["simulate", "--preset", "flat", "--json"]);
     let y = |d: &serde_json::Value| d["bounces"][0]["position_m"][1].as_f64().unwrap();
     // Same angles, 20 km/h slower: it lands about 0.8 m shorter (17.60 → 16.82 m).
     assert!(y(&slow) < y(&fast) - 0.5, "{} vs {}", y(&slow), y(&fast));
-    assert_eq!(slow["launch"]["speed_mps"].as_f64().map(|v| (v * 3.6 * 1e6).round() / 1e6), Some(170.0));
-    let v = json(&["simulate", "--velocity", "-1,40,-3", "--spin", "-200,0,0", "--position", "0.5,0,2.8", "--json"]);
+    assert_eq!(
+        slow["launch"]["speed_mps"]
+            .as_f64()
+            .map(|v| (v * 3.6 * 1e6).round() / 1e6),
+        Some(170.0)
+    );
+    let v = json(&[
+        "simulate",
+        "--velocity",
+        "-1,40,-3",
+        "--spin",
+        "-200,0,0",
+        "--position",
+        "0.5,0,2.8",
+        "--json",
+    ]);
     assert_eq!(v["launch"]["velocity_mps"][1], 40.0);
     let seed = json(&["simulate", "--preset", "flat", "--model", "seed", "--json"]);
     assert_eq!(seed["bounces"][0]["regime"], "seed");
@@ -53,13 +89,24 @@ fn trajectory_csv_has_the_columns_and_event_rows() {
     let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("t,x,y,z,vx,vy,vz,wx,wy,wz,phase"));
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
     // Rows every 10 ms (≈ 100 per second of flight) plus events: net, contact in and out,
     // and the second contact.
     assert!(rows.len() > 80 && rows.len() < 160, "{} rows", rows.len());
-    let phase_change = rows.windows(2).find(|w| w[0][10] == 1.0 && w[1][10] == 2.0).expect("a bounce");
-    assert_eq!(phase_change[0][0], phase_change[1][0], "contact in and out at the same t");
-    assert!((phase_change[0][3] - 0.0335).abs() < 1e-9, "contact when the bottom meets the court");
+    let phase_change = rows
+        .windows(2)
+        .find(|w| w[0][10] == 1.0 && w[1][10] == 2.0)
+        .expect("a bounce");
+    assert_eq!(
+        phase_change[0][0], phase_change[1][0],
+        "contact in and out at the same t"
+    );
+    assert!(
+        (phase_change[0][3] - 0.0335).abs() < 1e-9,
+        "contact when the bottom meets the court"
+    );
 }
 
 #[test]
@@ -72,15 +119,24 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
         (&["simulate", "--surface", "ice"], "--surface"),
         (&["simulate", "--topspin-rpm", "-20000"], "--topspin-rpm"),
         (&["simulate", "--position", "1,2"], "--position"),
-        (&["simulate", "--serve", "/no/such/file.toml"], "/no/such/file.toml"),
+        (
+            &["simulate", "--serve", "/no/such/file.toml"],
+            "/no/such/file.toml",
+        ),
         (&["trajectory", "--every-ms", "0"], "--every-ms"),
-        (&["simulate", "--preset", "flat", "--preset", "kick"], "--preset"),
+        (
+            &["simulate", "--preset", "flat", "--preset", "kick"],
+            "--preset",
+        ),
     ];
     for (args, named) in cases {
         let out = spinlab(args);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(stderr.contains(named), "{args:?} should name {named}: {stderr}");
+        assert!(
+            stderr.contains(named),
+            "{args:?} should name {named}: {stderr}"
+        );
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
         assert!(out.stdout.is_empty(), "{args:?} wrote output");
     }
@@ -91,15 +147,27 @@ fn a_misspelt_serve_file_field_is_refused_with_its_line() {
     let dir = std::env::temp_dir().join(format!("spinlab-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("serve.toml");
-    std::fs::write(&file, "speed_kmh = 180\nelevation_deg = -5\ntopspn_rpm = 900\n").unwrap();
+    std::fs::write(
+        &file,
+        "speed_kmh = 180\nelevation_deg = -5\ntopspn_rpm = 900\n",
+    )
+    .unwrap();
     let out = spinlab(&["simulate", "--serve", file.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("line 3") && stderr.contains("topspn_rpm"), "{stderr}");
+    assert!(
+        stderr.contains("line 3") && stderr.contains("topspn_rpm"),
+        "{stderr}"
+    );
     assert_eq!(stderr.trim().lines().count(), 1, "one line: {stderr}");
     std::fs::write(&file, "speed_kmh = 180\n\n[model]\ncd = 7\n").unwrap();
-    let stderr = String::from_utf8_lossy(&spinlab(&["simulate", "--serve", file.to_str().unwrap()]).stderr).to_string();
-    assert!(stderr.contains(":4: cd: 7 is out of range; accepted 0.1 to 1.5"), "{stderr}");
+    let stderr =
+        String::from_utf8_lossy(&spinlab(&["simulate", "--serve", file.to_str().unwrap()]).stderr)
+            .to_string();
+    assert!(
+        stderr.contains(":4: cd: 7 is out of range; accepted 0.1 to 1.5"),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -3,7 +3,10 @@
 
 use glam::DVec3;
 use spinlab::physics::units::rpm_to_rad_s;
-use spinlab::physics::{simulate, simulate_with, EndReason, Launch, LaunchAngles, Model, ServeSpec, SimOptions, Trajectory};
+use spinlab::physics::{
+    simulate, simulate_with, EndReason, Launch, LaunchAngles, Model, ServeSpec, SimOptions,
+    Trajectory,
+};
 use spinlab::serve_file::presets;
 
 fn lob() -> ServeSpec {
@@ -22,8 +25,14 @@ fn lob() -> ServeSpec {
 }
 
 fn state_after_one_second(dt_s: f64) -> (DVec3, DVec3) {
-    let model = Model { dt_s, ..Model::validated() };
-    let options = SimOptions { time_cap_s: 1.0, ..SimOptions::default() };
+    let model = Model {
+        dt_s,
+        ..Model::validated()
+    };
+    let options = SimOptions {
+        time_cap_s: 1.0,
+        ..SimOptions::default()
+    };
     let t = simulate_with(&lob(), &model, &options).unwrap();
     assert_eq!(t.end.reason, EndReason::TimeCap);
     let last = t.samples.last().unwrap();
@@ -36,12 +45,18 @@ fn rk4_error_falls_sixteenfold_when_the_step_halves() {
     // Classical RK4 is fourth order: halving dt divides the global error by 2^4 = 16.
     // Reference at dt = 0.125 ms; errors at 8, 4 and 2 ms are far above its own (~1e-14 m).
     let (p_ref, _) = state_after_one_second(0.125e-3);
-    let errors: Vec<f64> = [8e-3, 4e-3, 2e-3].iter().map(|&dt| (state_after_one_second(dt).0 - p_ref).length()).collect();
+    let errors: Vec<f64> = [8e-3, 4e-3, 2e-3]
+        .iter()
+        .map(|&dt| (state_after_one_second(dt).0 - p_ref).length())
+        .collect();
     eprintln!("RK4 position errors after 1 s at dt = 8, 4, 2 ms: {errors:?}");
     for pair in errors.windows(2) {
         let ratio = pair[0] / pair[1];
         // ±15 %: the error constant still drifts slightly at the coarsest step.
-        assert!((ratio - 16.0).abs() < 2.4, "error ratio {ratio} ({errors:?})");
+        assert!(
+            (ratio - 16.0).abs() < 2.4,
+            "error ratio {ratio} ({errors:?})"
+        );
     }
     assert!(errors[0] < 1e-5, "8 ms error {}", errors[0]);
 }
@@ -51,16 +66,32 @@ fn events_agree_with_a_hundred_times_finer_step_to_one_microsecond() {
     for preset in ["flat", "slice", "kick", "second-serve"] {
         let serve = presets::serve(preset).unwrap();
         let coarse = simulate(&serve.spec, &serve.model).unwrap();
-        let fine_model = Model { dt_s: 1e-5, ..serve.model.clone() };
+        let fine_model = Model {
+            dt_s: 1e-5,
+            ..serve.model.clone()
+        };
         let fine = simulate(&serve.spec, &fine_model).unwrap();
         let (cn, fnet) = (coarse.net.unwrap(), fine.net.unwrap());
-        assert!((cn.t_s - fnet.t_s).abs() < 1e-6, "{preset} net {} vs {}", cn.t_s, fnet.t_s);
+        assert!(
+            (cn.t_s - fnet.t_s).abs() < 1e-6,
+            "{preset} net {} vs {}",
+            cn.t_s,
+            fnet.t_s
+        );
         assert!((cn.z_m - fnet.z_m).abs() < 1e-6, "{preset} net height");
         assert_eq!(coarse.bounces.len(), fine.bounces.len());
         for (a, b) in coarse.bounces.iter().zip(&fine.bounces) {
-            assert!((a.t_s - b.t_s).abs() < 1e-6, "{preset} bounce {} vs {}", a.t_s, b.t_s);
+            assert!(
+                (a.t_s - b.t_s).abs() < 1e-6,
+                "{preset} bounce {} vs {}",
+                a.t_s,
+                b.t_s
+            );
             // At ~30 m/s, 1 µs is 30 µm: positions agree to well under a millimetre.
-            assert!((a.position_m - b.position_m).length() < 1e-4, "{preset} bounce position");
+            assert!(
+                (a.position_m - b.position_m).length() < 1e-4,
+                "{preset} bounce position"
+            );
             // Contact is where the bottom of the ball meets the court.
             assert!((a.position_m.z - serve.model.ball.radius_m).abs() < 1e-9);
         }
@@ -70,7 +101,9 @@ fn events_agree_with_a_hundred_times_finer_step_to_one_microsecond() {
 fn energy_j(model: &Model, v: DVec3, w: DVec3, z: f64) -> f64 {
     let b = &model.ball;
     let inertia = b.inertia_factor * b.mass_kg * b.radius_m * b.radius_m;
-    0.5 * b.mass_kg * v.length_squared() + 0.5 * inertia * w.length_squared() + b.mass_kg * model.gravity_mps2 * z
+    0.5 * b.mass_kg * v.length_squared()
+        + 0.5 * inertia * w.length_squared()
+        + b.mass_kg * model.gravity_mps2 * z
 }
 
 #[test]
@@ -81,28 +114,48 @@ fn energy_never_rises_in_flight_nor_through_a_cross_bounce() {
     for preset in ["flat", "slice", "kick", "topspin", "second-serve"] {
         let serve = presets::serve(preset).unwrap();
         for surface in ["hard", "clay", "grass"] {
-            let model = Model { surface: spinlab::physics::Surface::from_name(surface).unwrap(), ..serve.model.clone() };
+            let model = Model {
+                surface: spinlab::physics::Surface::from_name(surface).unwrap(),
+                ..serve.model.clone()
+            };
             let t = simulate(&serve.spec, &model).unwrap();
             for pair in t.samples.windows(2) {
                 let (a, b) = (pair[0], pair[1]);
-                let (ea, eb) = (energy_j(&model, a.velocity_mps, a.spin_rad_s, a.position_m.z), energy_j(&model, b.velocity_mps, b.spin_rad_s, b.position_m.z));
+                let (ea, eb) = (
+                    energy_j(&model, a.velocity_mps, a.spin_rad_s, a.position_m.z),
+                    energy_j(&model, b.velocity_mps, b.spin_rad_s, b.position_m.z),
+                );
                 // 1e-9 J: round-off on energies of ~10 J.
-                assert!(eb <= ea + 1e-9, "{preset} on {surface}: energy rose {ea} → {eb} at t = {}", b.t_s);
+                assert!(
+                    eb <= ea + 1e-9,
+                    "{preset} on {surface}: energy rose {ea} → {eb} at t = {}",
+                    b.t_s
+                );
             }
             for bounce in &t.bounces {
                 let before = energy_j(&model, bounce.velocity_in_mps, bounce.spin_in_rad_s, 0.0);
                 let after = energy_j(&model, bounce.velocity_out_mps, bounce.spin_out_rad_s, 0.0);
-                assert!(after < before, "{preset} on {surface}: bounce gained energy");
+                assert!(
+                    after < before,
+                    "{preset} on {surface}: bounce gained energy"
+                );
             }
         }
     }
 }
 
 fn mirrored(spec: &ServeSpec) -> ServeSpec {
-    let Launch::Angles(a) = spec.launch else { panic!("angles") };
+    let Launch::Angles(a) = spec.launch else {
+        panic!("angles")
+    };
     ServeSpec {
         position_m: DVec3::new(-spec.position_m.x, spec.position_m.y, spec.position_m.z),
-        launch: Launch::Angles(LaunchAngles { azimuth_rad: -a.azimuth_rad, sidespin_rad_s: -a.sidespin_rad_s, gyro_rad_s: -a.gyro_rad_s, ..a }),
+        launch: Launch::Angles(LaunchAngles {
+            azimuth_rad: -a.azimuth_rad,
+            sidespin_rad_s: -a.sidespin_rad_s,
+            gyro_rad_s: -a.gyro_rad_s,
+            ..a
+        }),
     }
 }
 
@@ -110,7 +163,13 @@ fn assert_mirror(a: &Trajectory, b: &Trajectory) {
     assert_eq!(a.samples.len(), b.samples.len());
     for (s, m) in a.samples.iter().zip(&b.samples) {
         let p = DVec3::new(-m.position_m.x, m.position_m.y, m.position_m.z);
-        assert!((s.position_m - p).length() < 1e-9, "t {}: {} vs mirrored {}", s.t_s, s.position_m, p);
+        assert!(
+            (s.position_m - p).length() < 1e-9,
+            "t {}: {} vs mirrored {}",
+            s.t_s,
+            s.position_m,
+            p
+        );
     }
 }
 
@@ -119,8 +178,17 @@ fn negated_sidespin_and_x_mirror_the_path() {
     // With no gyro spin and the serve straight down the court, mirroring x means negating the
     // sidespin only.
     let serve = presets::serve("slice").unwrap();
-    let Launch::Angles(a) = serve.spec.launch else { panic!() };
-    let straight = ServeSpec { launch: Launch::Angles(LaunchAngles { azimuth_rad: 0.0, gyro_rad_s: 0.0, ..a }), ..serve.spec.clone() };
+    let Launch::Angles(a) = serve.spec.launch else {
+        panic!()
+    };
+    let straight = ServeSpec {
+        launch: Launch::Angles(LaunchAngles {
+            azimuth_rad: 0.0,
+            gyro_rad_s: 0.0,
+            ..a
+        }),
+        ..serve.spec.clone()
+    };
     let t = simulate(&straight, &serve.model).unwrap();
     let m = simulate(&mirrored(&straight), &serve.model).unwrap();
     assert_mirror(&t, &m);
@@ -130,7 +198,10 @@ fn negated_sidespin_and_x_mirror_the_path() {
         let t = simulate(&serve.spec, &serve.model).unwrap();
         let m = simulate(&mirrored(&serve.spec), &serve.model).unwrap();
         assert_mirror(&t, &m);
-        assert_ne!(t.call.box_side, m.call.box_side, "a mirrored server serves into the other box");
+        assert_ne!(
+            t.call.box_side, m.call.box_side,
+            "a mirrored server serves into the other box"
+        );
     }
 }
 

@@ -2,7 +2,9 @@
 
 use glam::DVec3;
 use spinlab::physics::units::{kmh_to_mps, rpm_to_rad_s};
-use spinlab::physics::{simulate, BoxSide, CallResult, Launch, LaunchAngles, Model, ServeSpec, Trajectory};
+use spinlab::physics::{
+    simulate, BoxSide, CallResult, Launch, LaunchAngles, Model, ServeSpec, Trajectory,
+};
 use spinlab::serve_file::presets;
 
 fn run(preset: &str) -> Trajectory {
@@ -14,10 +16,18 @@ fn run(preset: &str) -> Trajectory {
 fn every_validated_preset_lands_in_the_deuce_box() {
     for preset in ["flat", "slice", "kick", "topspin", "second-serve"] {
         let t = run(preset);
-        assert_eq!((t.call.box_side, t.call.result), (BoxSide::Deuce, CallResult::In), "{preset}: {:?}", t.call);
+        assert_eq!(
+            (t.call.box_side, t.call.result),
+            (BoxSide::Deuce, CallResult::In),
+            "{preset}: {:?}",
+            t.call
+        );
         // And clears the net by a realistic margin (Hawk-Eye: median crossing about 1.13 m).
         let net = t.net.unwrap();
-        assert!(net.clearance_m.unwrap() > 0.1 && net.z_m < 1.6, "{preset}: {net:?}");
+        assert!(
+            net.clearance_m.unwrap() > 0.1 && net.z_m < 1.6,
+            "{preset}: {net:?}"
+        );
     }
 }
 
@@ -40,11 +50,21 @@ fn spun(top: f64, side: f64, gyro: f64) -> Trajectory {
 #[test]
 fn pure_topspin_lands_first_and_shortest_and_crosses_the_net_lowest() {
     let top = spun(2500.0, 0.0, 0.0);
-    for (name, other) in [("slice", spun(0.0, 2500.0, 0.0)), ("gyro", spun(0.0, 0.0, 2500.0)), ("no spin", spun(0.0, 0.0, 0.0))] {
+    for (name, other) in [
+        ("slice", spun(0.0, 2500.0, 0.0)),
+        ("gyro", spun(0.0, 0.0, 2500.0)),
+        ("no spin", spun(0.0, 0.0, 0.0)),
+    ] {
         let (bt, bo) = (top.first_bounce().unwrap(), other.first_bounce().unwrap());
         assert!(bt.t_s < bo.t_s, "topspin lands first (vs {name})");
-        assert!(bt.position_m.y < bo.position_m.y - 0.3, "topspin lands shorter by > 0.3 m (vs {name})");
-        assert!(top.net.unwrap().z_m < other.net.unwrap().z_m, "topspin crosses lower (vs {name})");
+        assert!(
+            bt.position_m.y < bo.position_m.y - 0.3,
+            "topspin lands shorter by > 0.3 m (vs {name})"
+        );
+        assert!(
+            top.net.unwrap().z_m < other.net.unwrap().z_m,
+            "topspin crosses lower (vs {name})"
+        );
     }
 }
 
@@ -52,10 +72,18 @@ fn pure_topspin_lands_first_and_shortest_and_crosses_the_net_lowest() {
 fn slice_curves_toward_minus_x_in_flight() {
     let slice = spun(0.0, 2500.0, 0.0);
     let straight = spun(0.0, 0.0, 0.0);
-    let (bs, bn) = (slice.first_bounce().unwrap(), straight.first_bounce().unwrap());
+    let (bs, bn) = (
+        slice.first_bounce().unwrap(),
+        straight.first_bounce().unwrap(),
+    );
     // Magnus force along ω × v = z × y = −x: at 2500 rpm and 170 km/h that is about 0.5 m by
     // the bounce.
-    assert!(bs.position_m.x < bn.position_m.x - 0.3, "{} vs {}", bs.position_m.x, bn.position_m.x);
+    assert!(
+        bs.position_m.x < bn.position_m.x - 0.3,
+        "{} vs {}",
+        bs.position_m.x,
+        bn.position_m.x
+    );
     // And the path bends progressively: the heading at the bounce points further to −x.
     let heading = |v: DVec3| v.x.atan2(v.y);
     assert!(heading(bs.velocity_in_mps) < heading(bn.velocity_in_mps));
@@ -66,14 +94,25 @@ fn the_kick_turns_toward_plus_x_at_the_bounce_and_bounces_higher_than_the_flat()
     let kick = run("kick");
     let b = kick.first_bounce().unwrap();
     // Gyro spin about d slips the contact point toward −x; friction pushes the ball +x.
-    assert!(b.heading_change_deg() > 2.0, "kick turns {}°", b.heading_change_deg());
+    assert!(
+        b.heading_change_deg() > 2.0,
+        "kick turns {}°",
+        b.heading_change_deg()
+    );
     let flat = run("flat");
     assert!(kick.peak_after_bounce_m.unwrap() > flat.peak_after_bounce_m.unwrap() + 0.2);
 }
 
 #[test]
 fn seed_presets_run_on_the_seed_model() {
-    for preset in ["seed-topspin", "seed-slice", "seed-kick", "seed-test3-topspin", "seed-test3-flat", "seed-test3-backspin"] {
+    for preset in [
+        "seed-topspin",
+        "seed-slice",
+        "seed-kick",
+        "seed-test3-topspin",
+        "seed-test3-flat",
+        "seed-test3-backspin",
+    ] {
         let s = presets::serve(preset).unwrap();
         assert_eq!(s.model, Model::seed(), "{preset}");
         let t = simulate(&s.spec, &s.model).unwrap();
@@ -84,5 +123,8 @@ fn seed_presets_run_on_the_seed_model() {
 #[test]
 fn an_unknown_preset_names_the_accepted_ones() {
     let err = presets::serve("no-such-serve").unwrap_err().to_string();
-    assert!(err.contains("no-such-serve") && err.contains("flat") && err.contains("seed-kick"), "{err}");
+    assert!(
+        err.contains("no-such-serve") && err.contains("flat") && err.contains("seed-kick"),
+        "{err}"
+    );
 }

@@ -3,7 +3,9 @@
 use glam::DVec3;
 use proptest::prelude::*;
 use spinlab::physics::units::rpm_to_rad_s;
-use spinlab::physics::{simulate, EndReason, Launch, LaunchAngles, Model, ServeSpec, SimError, Surface};
+use spinlab::physics::{
+    simulate, EndReason, Launch, LaunchAngles, Model, ServeSpec, SimError, Surface,
+};
 
 fn serve() -> impl Strategy<Value = ServeSpec> {
     (
@@ -11,33 +13,50 @@ fn serve() -> impl Strategy<Value = ServeSpec> {
         (1.0..83.0f64, -60.0..60.0f64, -60.0..60.0f64),
         (-8000.0..8000.0f64, -8000.0..8000.0f64, -8000.0..8000.0f64),
     )
-        .prop_map(|((x, y, z), (speed, el, az), (top, side, gyro))| ServeSpec {
-            position_m: DVec3::new(x, y, z),
-            launch: Launch::Angles(LaunchAngles {
-                speed_mps: speed,
-                elevation_rad: el.to_radians(),
-                azimuth_rad: az.to_radians(),
-                topspin_rad_s: rpm_to_rad_s(top),
-                sidespin_rad_s: rpm_to_rad_s(side),
-                gyro_rad_s: rpm_to_rad_s(gyro),
-            }),
-        })
+        .prop_map(
+            |((x, y, z), (speed, el, az), (top, side, gyro))| ServeSpec {
+                position_m: DVec3::new(x, y, z),
+                launch: Launch::Angles(LaunchAngles {
+                    speed_mps: speed,
+                    elevation_rad: el.to_radians(),
+                    azimuth_rad: az.to_radians(),
+                    topspin_rad_s: rpm_to_rad_s(top),
+                    sidespin_rad_s: rpm_to_rad_s(side),
+                    gyro_rad_s: rpm_to_rad_s(gyro),
+                }),
+            },
+        )
 }
 
 fn model() -> impl Strategy<Value = Model> {
-    (0..4usize, 0..4usize, 0.2..10.0f64, prop::array::uniform3(-15.0..15.0f64)).prop_map(|(kind, surface, dt_ms, wind)| {
-        let mut m = match kind {
-            0 => Model::seed(),
-            1 => Model { aero: spinlab::physics::aero::AeroModel::Stepanek1988, ..Model::validated() },
-            _ => Model::validated(),
-        };
-        m.surface = [Surface::hard(), Surface::clay(), Surface::grass(), Surface::itf_lab()][surface].clone();
-        m.dt_s = dt_ms * 1e-3;
-        if kind == 3 {
-            m.air.wind_mps = DVec3::from(wind);
-        }
-        m
-    })
+    (
+        0..4usize,
+        0..4usize,
+        0.2..10.0f64,
+        prop::array::uniform3(-15.0..15.0f64),
+    )
+        .prop_map(|(kind, surface, dt_ms, wind)| {
+            let mut m = match kind {
+                0 => Model::seed(),
+                1 => Model {
+                    aero: spinlab::physics::aero::AeroModel::Stepanek1988,
+                    ..Model::validated()
+                },
+                _ => Model::validated(),
+            };
+            m.surface = [
+                Surface::hard(),
+                Surface::clay(),
+                Surface::grass(),
+                Surface::itf_lab(),
+            ][surface]
+                .clone();
+            m.dt_s = dt_ms * 1e-3;
+            if kind == 3 {
+                m.air.wind_mps = DVec3::from(wind);
+            }
+            m
+        })
 }
 
 proptest! {

@@ -18,7 +18,9 @@ fn reference_dir() -> PathBuf {
 fn ours_by_key(samples: &[Sample]) -> HashMap<(u8, i64), Vec<Sample>> {
     let mut map: HashMap<(u8, i64), Vec<Sample>> = HashMap::new();
     for s in samples {
-        map.entry((s.phase, (s.t_s * 1e6).round() as i64)).or_default().push(*s);
+        map.entry((s.phase, (s.t_s * 1e6).round() as i64))
+            .or_default()
+            .push(*s);
     }
     map
 }
@@ -31,9 +33,14 @@ fn check(reference: &str, preset: &str) {
     let ours = ours_by_key(&trajectory.samples);
     let mut rows = 0;
     for line in text.lines().skip(1) {
-        let f: Vec<f64> = line.split(',').map(|x| x.parse().expect("a number")).collect();
+        let f: Vec<f64> = line
+            .split(',')
+            .map(|x| x.parse().expect("a number"))
+            .collect();
         let key = (f[10] as u8, (f[0] * 1e6).round() as i64);
-        let candidates = ours.get(&key).unwrap_or_else(|| panic!("{reference}: no row of ours at {key:?}"));
+        let candidates = ours
+            .get(&key)
+            .unwrap_or_else(|| panic!("{reference}: no row of ours at {key:?}"));
         // The reference's spin columns hold the seed's w = −ω.
         let error = candidates
             .iter()
@@ -48,12 +55,25 @@ fn check(reference: &str, preset: &str) {
                     .fold(0.0, f64::max)
             })
             .fold(f64::INFINITY, f64::min);
-        assert!(error <= TOLERANCE, "{reference} row {line}: off by {error:e}");
+        assert!(
+            error <= TOLERANCE,
+            "{reference} row {line}: off by {error:e}"
+        );
         rows += 1;
     }
     // Our trajectory ends where the reference ends: nothing simulated past the seed's stop.
-    let last_ref: Vec<f64> = text.lines().last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
-    assert!((trajectory.end.t_s - last_ref[0]).abs() < 1e-9, "{reference}: ends at {}", trajectory.end.t_s);
+    let last_ref: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!(
+        (trajectory.end.t_s - last_ref[0]).abs() < 1e-9,
+        "{reference}: ends at {}",
+        trajectory.end.t_s
+    );
     assert!(rows > 50, "{reference}: only {rows} rows");
 }
 

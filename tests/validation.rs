@@ -15,14 +15,20 @@ fn itf_rebound_is_within_135_to_147_cm() {
 #[test]
 fn court_pace_ratings_fall_in_their_itf_categories() {
     // ITF: clay should be slow, hard medium to medium-fast, grass fast.
-    let cpr = |s: &str| court_pace_rating(&Surface::from_name(s).unwrap(), &Model::validated()).unwrap();
+    let cpr =
+        |s: &str| court_pace_rating(&Surface::from_name(s).unwrap(), &Model::validated()).unwrap();
     assert_eq!(cpr("clay").category, PaceCategory::Slow);
-    assert!(matches!(cpr("hard").category, PaceCategory::Medium | PaceCategory::MediumFast));
+    assert!(matches!(
+        cpr("hard").category,
+        PaceCategory::Medium | PaceCategory::MediumFast
+    ));
     assert_eq!(cpr("grass").category, PaceCategory::Fast);
     // A sliding ball's measured μ is the surface's μ (ITF formula, PHYSICS.md §5), exactly
     // so but for the flight's few-µs difference between impact and measurement.
     let hard = cpr("hard");
-    assert!((hard.mu - Surface::hard().mu).abs() < 1e-9 && (hard.e - Surface::hard().e_y).abs() < 1e-9);
+    assert!(
+        (hard.mu - Surface::hard().mu).abs() < 1e-9 && (hard.e - Surface::hard().e_y).abs() < 1e-9
+    );
 }
 
 #[test]
@@ -30,7 +36,11 @@ fn cross_2002_table_ii_ratios_are_within_0_1() {
     for case in cross_2002_cases() {
         let (ratio, e_y, spin) = low_speed_bounce(&case.surface, case.incidence_deg);
         for (ours, measured) in [ratio, e_y, spin].iter().zip(case.measured) {
-            assert!((ours - measured).abs() <= 0.1, "{}: {ours} vs {measured}", case.name);
+            assert!(
+                (ours - measured).abs() <= 0.1,
+                "{}: {ours} vs {measured}",
+                case.name
+            );
         }
     }
 }
@@ -50,7 +60,11 @@ fn cross_2020_groundstrokes_need_his_launch_angles_within_one_degree() {
     // landing speed about 65 % of the launch speed.
     let flat = cross_2020_groundstroke(0.0).unwrap();
     assert!((flat.launch_deg - 7.4).abs() <= 1.0, "{}", flat.launch_deg);
-    assert!((flat.landing_deg - 15.2).abs() <= 1.5, "{}", flat.landing_deg);
+    assert!(
+        (flat.landing_deg - 15.2).abs() <= 1.5,
+        "{}",
+        flat.landing_deg
+    );
     let top = cross_2020_groundstroke(4000.0).unwrap();
     assert!((top.launch_deg - 15.2).abs() <= 1.0, "{}", top.launch_deg);
     assert!((top.landing_deg - 24.1).abs() <= 1.5, "{}", top.landing_deg);
@@ -76,7 +90,11 @@ fn a_median_first_serve_matches_hawk_eye_statistics() {
     let s = median_first_serve().unwrap();
     assert!((s.speed_ratio - 0.72).abs() <= 0.05, "{}", s.speed_ratio);
     assert!((s.landing_deg - 13.0).abs() <= 3.0, "{}", s.landing_deg);
-    assert!((s.flight_time_s - 0.42).abs() <= 0.05, "{}", s.flight_time_s);
+    assert!(
+        (s.flight_time_s - 0.42).abs() <= 0.05,
+        "{}",
+        s.flight_time_s
+    );
 }
 
 #[test]
@@ -84,6 +102,10 @@ fn spinlab_validate_passes_every_case() {
     let cases = all_cases().unwrap();
     assert!(cases.len() >= 25);
     for c in &cases {
-        assert!(c.pass, "{}: measured {}, ours {}, tolerance {}", c.name, c.measured, c.ours, c.tolerance);
+        assert!(
+            c.pass,
+            "{}: measured {}, ours {}, tolerance {}",
+            c.name, c.measured, c.ours, c.tolerance
+        );
     }
 }

@@ -22,7 +22,13 @@ pub struct Aim {
     pub trajectory: Trajectory,
 }
 
-fn landing(position_m: DVec3, angles: LaunchAngles, model: &Model, elevation_deg: f64, azimuth_deg: f64) -> Result<(Option<DVec2>, Trajectory), SimError> {
+fn landing(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    elevation_deg: f64,
+    azimuth_deg: f64,
+) -> Result<(Option<DVec2>, Trajectory), SimError> {
     let spec = ServeSpec {
         position_m,
         launch: Launch::Angles(LaunchAngles {
@@ -38,10 +44,19 @@ fn landing(position_m: DVec3, angles: LaunchAngles, model: &Model, elevation_deg
 /// Newton's method on (elevation, azimuth) with a finite-difference Jacobian, from an aim
 /// straight at the target. Returns the best aim found (check `miss_m`: it is below
 /// `tolerance_m` when the target is reachable).
-pub fn solve_aim(position_m: DVec3, angles: LaunchAngles, model: &Model, target_m: DVec2, tolerance_m: f64) -> Result<Aim, SimError> {
+pub fn solve_aim(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    target_m: DVec2,
+    tolerance_m: f64,
+) -> Result<Aim, SimError> {
     let to_target = target_m - position_m.truncate();
     let mut az = to_target.x.atan2(to_target.y).to_degrees();
-    let mut el = -(position_m.z / to_target.length().max(1.0)).atan().to_degrees() * 0.5;
+    let mut el = -(position_m.z / to_target.length().max(1.0))
+        .atan()
+        .to_degrees()
+        * 0.5;
     let mut best: Option<Aim> = None;
     for iteration in 1..=40 {
         let (hit, t) = landing(position_m, angles, model, el, az)?;
@@ -86,5 +101,9 @@ pub fn solve_aim(position_m: DVec3, angles: LaunchAngles, model: &Model, target_
         el = el.clamp(-89.0, 89.0);
         az = az.clamp(-89.0, 89.0);
     }
-    best.ok_or(SimError::Input(crate::physics::InputError::new("target", format!("({}, {})", target_m.x, target_m.y), "a point the serve can reach")))
+    best.ok_or(SimError::Input(crate::physics::InputError::new(
+        "target",
+        format!("({}, {})", target_m.x, target_m.y),
+        "a point the serve can reach",
+    )))
 }

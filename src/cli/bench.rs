@@ -54,7 +54,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     } else {
         println!("machine: {machine}");
         println!("{SERVE}");
-        for (name, batched, alone) in [("validated", validated, validated_alone), ("seed", seed, seed_alone)] {
+        for (name, batched, alone) in [
+            ("validated", validated, validated_alone),
+            ("seed", seed, seed_alone),
+        ] {
             println!(
                 "{name:<9} model: {:>8.0} serves/s in batches of {LANES} lanes, {:>8.0} one at a time ({} samples per serve)",
                 batched.serves_per_s, alone.serves_per_s, batched.samples_per_serve

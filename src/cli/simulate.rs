@@ -103,12 +103,12 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     let p = serve.spec.position_m;
     let _ = writeln!(
         s,
-        "Serve   {} ({} flight, {} bounce on {}, {:?} stepping, dt {} ms)",
+        "Serve   {} ({} flight, {} bounce on {}, {} stepping, dt {} ms)",
         serve.name,
         m.aero.name(),
         m.bounce.name(),
         m.surface.name,
-        m.stepping,
+        m.stepping.name(),
         m.dt_s * 1e3
     );
     let elevation = v.z.atan2(v.truncate().length()).to_degrees();

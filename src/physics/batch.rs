@@ -54,85 +54,132 @@ impl Run for AnyRun<'_> {
     }
 }
 
-fn start<'a>(spec: &ServeSpec, model: &'a Model, params: &'a AeroParams, options: &SimOptions) -> AnyRun<'a> {
+fn start<'a>(
+    spec: &ServeSpec,
+    model: &'a Model,
+    params: &'a AeroParams,
+    options: &SimOptions,
+) -> AnyRun<'a> {
     match model.stepping {
         Stepping::EventLocated => AnyRun::Flight(FlightRun::new(spec, model, params, options)),
         Stepping::Seed => AnyRun::Seed(SeedRun::new(spec, model, params, options)),
     }
 }
 
+/// One RK4 step of every lane, in 256-bit vector registers where the processor has them.
+/// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
+fn step_lanes(params: &AeroParams, states: &[State; LANES], hs: &[f64; LANES]) -> [State; LANES] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has just been checked for AVX2.
+        return unsafe { step_lanes_avx2(params, states, hs) };
+    }
+    rk4_lanes(params, states, hs)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn step_lanes_avx2(
+    params: &AeroParams,
+    states: &[State; LANES],
+    hs: &[f64; LANES],
+) -> [State; LANES] {
+    rk4_lanes(params, states, hs)
+}
+
 /// Simulates one serve (inputs checked by the caller).
-pub fn run_one(spec: &ServeSpec, model: &Model, options: &SimOptions) -> Result<Trajectory, SimError> {
+pub fn run_one(
+    spec: &ServeSpec,
+    model: &Model,
+    options: &SimOptions,
+) -> Result<Trajectory, SimError> {
     let params = model.aero_params();
     let mut run = start(spec, model, &params, options);
     while let Some((state, h)) = run.pending()? {
         let [next] = rk4_lanes(&params, &[state], &[h]);
         run.accept(next)?;
     }
-    Ok(run.into_trajectory().expect("a run without a pending step has ended"))
+    Ok(run
+        .into_trajectory()
+        .expect("a run without a pending step has ended"))
 }
 
 /// Simulates every serve under one model, [`LANES`] at a time on this thread. The result for
 /// each serve is identical to simulating it alone.
-pub fn run_batch(specs: &[ServeSpec], model: &Model, options: &SimOptions) -> Vec<Result<Trajectory, SimError>> {
-    let params = model.aero_params();
-    let mut results: Vec<Option<Result<Trajectory, SimError>>> = (0..specs.len()).map(|_| None).collect();
+pub fn run_batch(
+    specs: &[ServeSpec],
+    model: &Model,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
     if let Err(e) = model.check() {
         return specs.iter().map(|_| Err(e.clone().into())).collect();
     }
-    let mut next_spec = 0usize;
-    let mut lanes: [Option<(usize, AnyRun)>; LANES] = std::array::from_fn(|_| None);
+    let params = model.aero_params();
+    let mut failures: Vec<Option<SimError>> = specs
+        .iter()
+        .map(|s| s.check().err().map(SimError::from))
+        .collect();
+    let mut runs: Vec<AnyRun> = specs
+        .iter()
+        .map(|s| start(s, model, &params, options))
+        .collect();
+    // Each lane holds the index of the run it steps; runs stay where they are.
+    let mut lanes: [Option<usize>; LANES] = [None; LANES];
+    let mut next_run = 0usize;
+    let mut states = [State::default(); LANES];
+    let mut hs = [0.0; LANES];
     loop {
-        // Fill idle lanes and collect each lane's pending step.
-        let mut steps: [Option<(State, f64)>; LANES] = [None; LANES];
-        for (lane, step) in lanes.iter_mut().zip(steps.iter_mut()) {
+        let mut active = 0;
+        for k in 0..LANES {
             loop {
-                if lane.is_none() {
-                    if next_spec == specs.len() {
-                        break;
+                let i = match lanes[k] {
+                    Some(i) => i,
+                    None if next_run < runs.len() => {
+                        next_run += 1;
+                        lanes[k] = Some(next_run - 1);
+                        next_run - 1
                     }
-                    let i = next_spec;
-                    next_spec += 1;
-                    if let Err(e) = specs[i].check() {
-                        results[i] = Some(Err(e.into()));
-                        continue;
-                    }
-                    *lane = Some((i, start(&specs[i], model, &params, options)));
+                    None => break,
+                };
+                if failures[i].is_some() {
+                    lanes[k] = None;
+                    continue;
                 }
-                let Some((i, run)) = lane.as_mut() else { break };
-                match run.pending() {
-                    Ok(Some(s)) => {
-                        *step = Some(s);
+                match runs[i].pending() {
+                    Ok(Some((state, h))) => {
+                        states[k] = state;
+                        hs[k] = h;
+                        active += 1;
                         break;
                     }
-                    Ok(None) => {
-                        let (i, run) = lane.take().expect("lane is occupied");
-                        results[i] = Some(Ok(run.into_trajectory().expect("ended")));
-                    }
+                    Ok(None) => lanes[k] = None,
                     Err(e) => {
-                        results[*i] = Some(Err(e));
-                        *lane = None;
+                        failures[i] = Some(e);
+                        lanes[k] = None;
                     }
                 }
             }
         }
-        let Some(filler) = steps.iter().flatten().next().copied() else {
+        if active == 0 {
             break;
-        };
-        let states: [State; LANES] = std::array::from_fn(|k| steps[k].unwrap_or(filler).0);
-        let hs: [f64; LANES] = std::array::from_fn(|k| steps[k].unwrap_or(filler).1);
-        let nexts = rk4_lanes(&params, &states, &hs);
+        }
+        let nexts = step_lanes(&params, &states, &hs);
         for k in 0..LANES {
-            if steps[k].is_none() {
-                continue;
-            }
-            if let Some((i, run)) = lanes[k].as_mut() {
-                if let Err(e) = run.accept(nexts[k]) {
-                    results[*i] = Some(Err(e));
+            if let Some(i) = lanes[k] {
+                if let Err(e) = runs[i].accept(nexts[k]) {
+                    failures[i] = Some(e);
                     lanes[k] = None;
                 }
             }
         }
     }
-    results.into_iter().map(|r| r.expect("every serve was run")).collect()
+    runs.into_iter()
+        .zip(failures)
+        .map(|(run, failure)| match failure {
+            Some(e) => Err(e),
+            None => Ok(run
+                .into_trajectory()
+                .expect("every run without a failure has ended")),
+        })
+        .collect()
 }

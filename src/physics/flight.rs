@@ -32,7 +32,12 @@ pub struct FlightRun<'a> {
 
 impl<'a> FlightRun<'a> {
     /// Starts a serve. Inputs have been checked.
-    pub fn new(spec: &ServeSpec, model: &'a Model, params: &'a AeroParams, options: &SimOptions) -> Self {
+    pub fn new(
+        spec: &ServeSpec,
+        model: &'a Model,
+        params: &'a AeroParams,
+        options: &SimOptions,
+    ) -> Self {
         let (v0, w0) = spec.initial_velocity_and_spin();
         let state = State {
             p: spec.position_m,
@@ -79,8 +84,14 @@ impl Run for FlightRun<'_> {
     fn accept(&mut self, next: State) -> Result<(), SimError> {
         let params = self.params;
         let radius = self.model.ball.radius_m;
-        let ground = Crossing { axis: 2, level_m: radius };
-        let net_plane = Crossing { axis: 1, level_m: NET_Y_M };
+        let ground = Crossing {
+            axis: 2,
+            level_m: radius,
+        };
+        let net_plane = Crossing {
+            axis: 1,
+            level_m: NET_Y_M,
+        };
         let state = self.state;
         let t = self.t;
         let t_next = self.t_next();
@@ -116,7 +127,8 @@ impl Run for FlightRun<'_> {
             out.event(t_contact, &contact, phase);
             let (v_out, w_out, regime) = match self.model.bounce {
                 BounceModel::Cross => {
-                    let b = cross_bounce(contact.v, contact.w, &self.model.ball, &self.model.surface);
+                    let b =
+                        cross_bounce(contact.v, contact.w, &self.model.ball, &self.model.surface);
                     (b.velocity_mps, b.spin_rad_s, b.regime)
                 }
                 BounceModel::Seed => seed_bounce(contact.v, contact.w, t_contact)?,

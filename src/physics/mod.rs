@@ -19,7 +19,7 @@ pub mod court;
 pub mod cpr;
 pub mod error;
 mod flight;
-mod integrate;
+pub mod integrate;
 pub mod model;
 mod seed;
 pub mod spec;
@@ -82,7 +82,11 @@ pub fn simulate_with(
 
 /// Simulates every serve in `specs` under `model`, several at a time on this thread (see
 /// [`batch::LANES`]). Each result is identical to [`simulate_with`] on that serve alone.
-pub fn simulate_batch(specs: &[ServeSpec], model: &Model, options: &SimOptions) -> Vec<Result<Trajectory, SimError>> {
+pub fn simulate_batch(
+    specs: &[ServeSpec],
+    model: &Model,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
     batch::run_batch(specs, model, options)
 }
 

@@ -27,6 +27,16 @@ pub enum Stepping {
     Seed,
 }
 
+impl Stepping {
+    /// Name for people.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stepping::EventLocated => "event-located",
+            Stepping::Seed => "seed",
+        }
+    }
+}
+
 /// Everything about the world a serve flies through, except the serve itself.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

@@ -10,12 +10,12 @@
 
 use glam::DVec3;
 
+use super::aero::AeroParams;
+use super::batch::Run;
 use super::bounce::{cross_bounce, BounceModel};
 use super::builder::{classify_net_crossing, Builder};
 use super::court::NET_Y_M;
 use super::error::SimError;
-use super::aero::AeroParams;
-use super::batch::Run;
 use super::integrate::State;
 use super::model::Model;
 use super::spec::ServeSpec;
@@ -99,7 +99,12 @@ pub struct SeedRun<'a> {
 
 impl<'a> SeedRun<'a> {
     /// Starts a serve. Inputs have been checked.
-    pub fn new(spec: &ServeSpec, model: &'a Model, _params: &'a AeroParams, options: &SimOptions) -> Self {
+    pub fn new(
+        spec: &ServeSpec,
+        model: &'a Model,
+        _params: &'a AeroParams,
+        options: &SimOptions,
+    ) -> Self {
         let (v0, w0) = spec.initial_velocity_and_spin();
         let state = State {
             p: spec.position_m,
@@ -114,7 +119,11 @@ impl<'a> SeedRun<'a> {
             phase: 1,
             states_in_phase: 1,
             before_y_m: state.p.y,
-            out: Some(Builder::new(&state, options.record_steps, (1.2 / model.dt_s) as usize)),
+            out: Some(Builder::new(
+                &state,
+                options.record_steps,
+                (1.2 / model.dt_s) as usize,
+            )),
             result: None,
         }
     }
