@@ -40,6 +40,16 @@ impl AeroModel {
         .find(|m| m.name() == name)
     }
 
+    /// The drag coefficient of a model whose C_D does not depend on spin.
+    #[inline(always)]
+    pub const fn constant_drag(self) -> Option<f64> {
+        match self {
+            AeroModel::Cross2020 => Some(0.55),
+            AeroModel::Stepanek1988 => None,
+            AeroModel::Seed => Some(0.53),
+        }
+    }
+
     /// The model's own drag coefficient at spin parameter `s` (before any `--cd` override).
     ///
     /// Never inlined: LLVM treats `powf` as free of side effects and would otherwise compute
@@ -47,7 +57,7 @@ impl AeroModel {
     #[inline(never)]
     pub fn drag_coefficient(self, s: f64) -> f64 {
         match self {
-            AeroModel::Cross2020 => 0.55,
+            AeroModel::Cross2020 | AeroModel::Seed => self.constant_drag().unwrap_or_default(),
             AeroModel::Stepanek1988 => {
                 if s <= 0.0 {
                     0.508
@@ -55,7 +65,6 @@ impl AeroModel {
                     0.508 + (22.503 + 4.196 * s.powf(-2.5)).powf(-0.4)
                 }
             }
-            AeroModel::Seed => 0.53,
         }
     }
 
@@ -114,129 +123,29 @@ pub struct AeroParams {
 }
 
 impl AeroParams {
-    /// Acceleration (m/s²) and spin rate of change (rad/s²) for velocity `v` and spin `w`.
-    #[inline(always)]
+    /// Acceleration (m/s²) and spin rate of change (rad/s²) for velocity `v` and spin `w`
+    /// (the force law of [`super::forces::accelerations`], for one ball).
+    #[inline]
     pub fn derivatives(&self, v: DVec3, w: DVec3) -> (DVec3, DVec3) {
-        match self.model {
-            AeroModel::Cross2020 => self.kernel(v, w, cross2020_lift),
-            AeroModel::Seed => self.kernel(v, w, seed_lift),
-            AeroModel::Stepanek1988 => self.kernel(v, w, stepanek_lift),
-        }
-    }
-
-    /// The force evaluation shared by every model; `lift` gives (C_D, s) such that the lift
-    /// acceleration is s·(ω × v_rel). This runs four times per RK4 step, so it avoids square
-    /// roots and divisions where the algebra allows, and it is branch-free where it can be,
-    /// so that stepping several serves at once vectorizes.
-    #[inline(always)]
-    pub fn kernel(
-        &self,
-        v: DVec3,
-        w: DVec3,
-        lift: impl Fn(&Self, LiftInputs) -> (f64, f64),
-    ) -> (DVec3, DVec3) {
-        let v_rel = v - self.wind_mps;
-        let speed2 = v_rel.length_squared();
-        let speed = speed2.sqrt();
-        let w_cross_v = w.cross(v_rel);
-        let w_cross_v2 = w_cross_v.length_squared();
-        let (cd, scale) = lift(
+        use super::forces::{accelerations, Lanes3};
+        let (a, dw) = accelerations::<1>(
             self,
-            LiftInputs {
-                speed2,
-                speed,
-                w_cross_v2,
-                w,
+            &Lanes3 {
+                x: [v.x],
+                y: [v.y],
+                z: [v.z],
+            },
+            &Lanes3 {
+                x: [w.x],
+                y: [w.y],
+                z: [w.z],
             },
         );
-        let gravity = DVec3::new(0.0, 0.0, -self.gravity_mps2);
-        let a = gravity - (self.k_per_m * cd * speed) * v_rel + scale * w_cross_v;
-        let dw = (-self.spin_decay_per_m * speed) * w;
-        (a, dw)
+        (
+            DVec3::new(a.x[0], a.y[0], a.z[0]),
+            DVec3::new(dw.x[0], dw.y[0], dw.z[0]),
+        )
     }
-}
-
-/// What a lift law needs from the force evaluation.
-#[derive(Clone, Copy)]
-pub struct LiftInputs {
-    /// |v_rel|² (m²/s²).
-    pub speed2: f64,
-    /// |v_rel| (m/s).
-    pub speed: f64,
-    /// |ω × v_rel|².
-    pub w_cross_v2: f64,
-    /// ω (rad/s).
-    pub w: DVec3,
-}
-
-/// Cross 2020: below its cap, k·0.6S·|v|²·unit(ω × v) is exactly 0.6·k·R·(ω × v), with no
-/// square root or division; the cap C_L = 0.35 applies above S = 0.35/0.6 (S = R|ω × v|/|v|²).
-#[inline(always)]
-pub fn cross2020_lift(p: &AeroParams, i: LiftInputs) -> (f64, f64) {
-    const S_CAP: f64 = 0.35 / 0.6;
-    let (r, k) = (p.radius_m, p.k_per_m);
-    let capped = k * 0.35 * i.speed2 / i.w_cross_v2.sqrt();
-    let scale = if r * r * i.w_cross_v2 <= S_CAP * S_CAP * i.speed2 * i.speed2 {
-        0.6 * k * r
-    } else {
-        capped
-    };
-    (p.drag_override.unwrap_or(0.55), scale)
-}
-
-/// [`cross2020_lift`] for a ball below the cap (see [`cross2020_capped`]).
-#[inline(always)]
-pub fn cross2020_lift_uncapped(p: &AeroParams, _: LiftInputs) -> (f64, f64) {
-    (
-        p.drag_override.unwrap_or(0.55),
-        0.6 * p.k_per_m * p.radius_m,
-    )
-}
-
-/// Whether Cross 2020's lift cap applies at this velocity and spin (the same test as in
-/// [`cross2020_lift`]).
-#[inline(always)]
-pub fn cross2020_capped(p: &AeroParams, v: DVec3, w: DVec3) -> bool {
-    const S_CAP: f64 = 0.35 / 0.6;
-    let v_rel = v - p.wind_mps;
-    let speed2 = v_rel.length_squared();
-    let w_cross_v2 = w.cross(v_rel).length_squared();
-    // Written as "not below" so that a NaN never selects the capped branch, exactly as the
-    // `if … <= …` in `cross2020_lift` does.
-    let below_cap = p.radius_m * p.radius_m * w_cross_v2 <= S_CAP * S_CAP * speed2 * speed2;
-    !below_cap
-}
-
-/// The seed's C_L = 1/(2 + |v|/(R|ω|)) uses the full |ω|, not its perpendicular part.
-#[inline(always)]
-pub fn seed_lift(p: &AeroParams, i: LiftInputs) -> (f64, f64) {
-    let w_len = i.w.length();
-    let cl = 1.0 / (2.0 + i.speed / (p.radius_m * w_len));
-    let scale = p.k_per_m * cl * i.speed2 / i.w_cross_v2.sqrt();
-    let spinning = w_len > 0.0 && i.w_cross_v2 > 0.0;
-    (
-        p.drag_override.unwrap_or(0.53),
-        if spinning { scale } else { 0.0 },
-    )
-}
-
-/// Štěpánek 1988 (C_D depends on S too).
-#[inline(always)]
-pub fn stepanek_lift(p: &AeroParams, i: LiftInputs) -> (f64, f64) {
-    let len = i.w_cross_v2.sqrt();
-    if i.speed2 <= 0.0 {
-        return (0.508, 0.0);
-    }
-    let s = p.radius_m * len / i.speed2;
-    let cd = p
-        .drag_override
-        .unwrap_or_else(|| AeroModel::Stepanek1988.drag_coefficient(s));
-    let scale = if len > 0.0 {
-        p.k_per_m * AeroModel::Stepanek1988.lift_coefficient(s) * i.speed2 / len
-    } else {
-        0.0
-    };
-    (cd, scale)
 }
 
 #[cfg(test)]

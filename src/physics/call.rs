@@ -131,14 +131,20 @@ impl Footprint {
         };
         let travel_m = v_mean.length() * CONTACT_TIME_S;
         // Extent of the union of discs along the heading, sampled over the contact.
+        // sin(πf) on the sample grid by rotation, so a call costs two sines, not sixty-five.
         let (mut front, mut back) = (0.0_f64, 0.0_f64);
         const N: usize = 64;
+        let (step_sin, step_cos) = (std::f64::consts::PI / N as f64).sin_cos();
+        let (mut sin, mut cos) = (0.0_f64, 1.0_f64);
         for i in 0..=N {
-            let f = i as f64 / N as f64;
-            let centre = travel_m * f;
-            let radius = radius_at(delta_max * (std::f64::consts::PI * f).sin());
+            let centre = travel_m * (i as f64 / N as f64);
+            let radius = radius_at(delta_max * sin.max(0.0));
             front = front.max(centre + radius);
             back = back.min(centre - radius);
+            (sin, cos) = (
+                sin * step_cos + cos * step_sin,
+                cos * step_cos - sin * step_sin,
+            );
         }
         let contact = bounce.position_m.truncate();
         Self {

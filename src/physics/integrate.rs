@@ -4,6 +4,7 @@
 use glam::DVec3;
 
 use super::aero::AeroParams;
+use super::forces::{accelerations, Lanes3};
 
 /// The integrated state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -23,120 +24,55 @@ pub fn rk4(params: &AeroParams, s: &State, h: f64) -> State {
     next
 }
 
-/// Three components of `N` lanes, structure-of-arrays, so that per-lane loops vectorize.
-#[derive(Clone, Copy)]
-struct Soa<const N: usize> {
-    x: [f64; N],
-    y: [f64; N],
-    z: [f64; N],
-}
-
-impl<const N: usize> Soa<N> {
-    const ZERO: Self = Self {
-        x: [0.0; N],
-        y: [0.0; N],
-        z: [0.0; N],
-    };
-
-    #[inline(always)]
-    fn get(&self, i: usize) -> DVec3 {
-        DVec3::new(self.x[i], self.y[i], self.z[i])
-    }
-
-    #[inline(always)]
-    fn set(&mut self, i: usize, v: DVec3) {
-        self.x[i] = v.x;
-        self.y[i] = v.y;
-        self.z[i] = v.z;
-    }
-}
-
-/// `base + factor[i]·rate` per lane.
-#[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-fn advance<const N: usize>(base: &Soa<N>, factor: &[f64; N], rate: &Soa<N>) -> Soa<N> {
-    let mut out = Soa::ZERO;
-    for i in 0..N {
-        out.x[i] = base.x[i] + factor[i] * rate.x[i];
-        out.y[i] = base.y[i] + factor[i] * rate.y[i];
-        out.z[i] = base.z[i] + factor[i] * rate.z[i];
-    }
-    out
-}
-
-/// The force evaluation for every lane, with the model chosen once outside the lane loop.
-#[inline(always)]
-fn derivatives_soa<const N: usize>(
-    params: &AeroParams,
-    v: &Soa<N>,
-    w: &Soa<N>,
-) -> (Soa<N>, Soa<N>) {
-    use super::aero::{
-        cross2020_capped, cross2020_lift, cross2020_lift_uncapped, seed_lift, stepanek_lift,
-        AeroModel,
-    };
-    let mut a = Soa::ZERO;
-    let mut dw = Soa::ZERO;
-    macro_rules! lanes {
-        ($lift:expr) => {
-            for i in 0..N {
-                let (ai, dwi) = params.kernel(v.get(i), w.get(i), $lift);
-                a.set(i, ai);
-                dw.set(i, dwi);
-            }
-        };
-    }
-    match params.model {
-        AeroModel::Cross2020 => {
-            // The lift cap rarely applies; evaluate every lane without it (no square root or
-            // division, so the lanes vectorize), then redo the lanes above the cap in full.
-            lanes!(cross2020_lift_uncapped);
-            for i in 0..N {
-                if cross2020_capped(params, v.get(i), w.get(i)) {
-                    let (ai, dwi) = params.kernel(v.get(i), w.get(i), cross2020_lift);
-                    a.set(i, ai);
-                    dw.set(i, dwi);
-                }
-            }
-        }
-        AeroModel::Seed => lanes!(seed_lift),
-        AeroModel::Stepanek1988 => lanes!(stepanek_lift),
-    }
-    (a, dw)
-}
-
 /// Classical RK4 steps of `N` independent states at once, each with its own step length.
 ///
-/// Stage by stage across the lanes, structure-of-arrays, so the lanes' force evaluations run
+/// Stage by stage across the lanes, on component arrays, so the lanes' force evaluations run
 /// side by side in vector registers. Each lane's arithmetic is the same, operation for
 /// operation, whatever `N` is, so a serve gets the same bits alone or in a batch.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
 pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; N]) -> [State; N] {
-    let mut p = Soa::<N>::ZERO;
-    let mut v = Soa::<N>::ZERO;
-    let mut w = Soa::<N>::ZERO;
+    let mut p = Lanes3::<N>::ZERO;
+    let mut v = Lanes3::<N>::ZERO;
+    let mut w = Lanes3::<N>::ZERO;
     for i in 0..N {
-        p.set(i, s[i].p);
-        v.set(i, s[i].v);
-        w.set(i, s[i].w);
+        (p.x[i], p.y[i], p.z[i]) = (s[i].p.x, s[i].p.y, s[i].p.z);
+        (v.x[i], v.y[i], v.z[i]) = (s[i].v.x, s[i].v.y, s[i].v.z);
+        (w.x[i], w.y[i], w.z[i]) = (s[i].w.x, s[i].w.y, s[i].w.z);
     }
-    let half: [f64; N] = std::array::from_fn(|i| 0.5 * h[i]);
-    let (a1, dw1) = derivatives_soa(params, &v, &w);
-    let v2 = advance(&v, &half, &a1);
-    let (a2, dw2) = derivatives_soa(params, &v2, &advance(&w, &half, &dw1));
-    let v3 = advance(&v, &half, &a2);
-    let (a3, dw3) = derivatives_soa(params, &v3, &advance(&w, &half, &dw2));
-    let v4 = advance(&v, h, &a3);
-    let (a4, dw4) = derivatives_soa(params, &v4, &advance(&w, h, &dw3));
+    let mut half = [0.0; N];
+    let mut sixth = [0.0; N];
+    for i in 0..N {
+        half[i] = 0.5 * h[i];
+        sixth[i] = h[i] / 6.0;
+    }
+    let (a1, dw1) = accelerations(params, &v, &w);
+    let v2 = v.plus_scaled(&half, &a1);
+    let (a2, dw2) = accelerations(params, &v2, &w.plus_scaled(&half, &dw1));
+    let v3 = v.plus_scaled(&half, &a2);
+    let (a3, dw3) = accelerations(params, &v3, &w.plus_scaled(&half, &dw2));
+    let v4 = v.plus_scaled(h, &a3);
+    let (a4, dw4) = accelerations(params, &v4, &w.plus_scaled(h, &dw3));
+    // y + h/6·(k1 + 2k2 + 2k3 + k4), component by component.
+    let combine =
+        |y: &Lanes3<N>, k1: &Lanes3<N>, k2: &Lanes3<N>, k3: &Lanes3<N>, k4: &Lanes3<N>| {
+            let mut out = Lanes3::<N>::ZERO;
+            for i in 0..N {
+                out.x[i] = y.x[i] + sixth[i] * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
+                out.y[i] = y.y[i] + sixth[i] * (k1.y[i] + 2.0 * k2.y[i] + 2.0 * k3.y[i] + k4.y[i]);
+                out.z[i] = y.z[i] + sixth[i] * (k1.z[i] + 2.0 * k2.z[i] + 2.0 * k3.z[i] + k4.z[i]);
+            }
+            out
+        };
+    let p_next = combine(&p, &v, &v2, &v3, &v4);
+    let v_next = combine(&v, &a1, &a2, &a3, &a4);
+    let w_next = combine(&w, &dw1, &dw2, &dw3, &dw4);
     let mut out = *s;
     for i in 0..N {
-        let sixth = h[i] / 6.0;
-        let sum = |k1: DVec3, k2: DVec3, k3: DVec3, k4: DVec3| k1 + 2.0 * k2 + 2.0 * k3 + k4;
         out[i] = State {
-            p: s[i].p + sixth * sum(v.get(i), v2.get(i), v3.get(i), v4.get(i)),
-            v: s[i].v + sixth * sum(a1.get(i), a2.get(i), a3.get(i), a4.get(i)),
-            w: s[i].w + sixth * sum(dw1.get(i), dw2.get(i), dw3.get(i), dw4.get(i)),
+            p: DVec3::new(p_next.x[i], p_next.y[i], p_next.z[i]),
+            v: DVec3::new(v_next.x[i], v_next.y[i], v_next.z[i]),
+            w: DVec3::new(w_next.x[i], w_next.y[i], w_next.z[i]),
         };
     }
     out

@@ -19,6 +19,7 @@ pub mod court;
 pub mod cpr;
 pub mod error;
 mod flight;
+pub mod forces;
 pub mod integrate;
 pub mod model;
 mod seed;

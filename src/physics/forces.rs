@@ -1,0 +1,149 @@
+//! The force law, evaluated for `N` balls at once (structure of arrays).
+//!
+//! This is the program's inner loop: RK4 evaluates it four times per step. It is written on
+//! plain component arrays so that the lane loops compile to vector instructions, it avoids
+//! square roots and divisions where the algebra allows, and it is the only implementation of
+//! the forces: a lone ball is a batch of one, so a serve gets the same bits alone or batched.
+
+use super::aero::{AeroModel, AeroParams};
+
+/// Three components for `N` lanes.
+#[derive(Clone, Copy, Debug)]
+pub struct Lanes3<const N: usize> {
+    /// x components.
+    pub x: [f64; N],
+    /// y components.
+    pub y: [f64; N],
+    /// z components.
+    pub z: [f64; N],
+}
+
+impl<const N: usize> Lanes3<N> {
+    /// All zero.
+    pub const ZERO: Self = Self {
+        x: [0.0; N],
+        y: [0.0; N],
+        z: [0.0; N],
+    };
+
+    /// `self + factor[i]·rate` per lane.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+    pub fn plus_scaled(&self, factor: &[f64; N], rate: &Self) -> Self {
+        let mut out = Self::ZERO;
+        for i in 0..N {
+            out.x[i] = self.x[i] + factor[i] * rate.x[i];
+            out.y[i] = self.y[i] + factor[i] * rate.y[i];
+            out.z[i] = self.z[i] + factor[i] * rate.z[i];
+        }
+        out
+    }
+}
+
+/// Cross 2020's lift cap: C_L = min(0.6·S, 0.35), so the cap applies above S = 0.35/0.6.
+const S_CAP: f64 = 0.35 / 0.6;
+
+/// Acceleration (m/s²) and spin rate of change (rad/s²) of every lane, for velocities `v`
+/// and spins `w`.
+///
+/// m dv/dt = m g − ½ρA C_D |u| u + ½ρA C_L |u|²·unit(ω × u) with u = v − wind, and
+/// dω/dt = −k_s |u| ω. With k = ρA/(2m) and S = R|ω × u|/|u|², Cross 2020's lift below its cap
+/// is k·0.6S·|u|²·unit(ω × u) = 0.6·k·R·(ω × u): no square root, no division.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+pub fn accelerations<const N: usize>(
+    p: &AeroParams,
+    v: &Lanes3<N>,
+    w: &Lanes3<N>,
+) -> (Lanes3<N>, Lanes3<N>) {
+    let mut a = Lanes3::ZERO;
+    let mut dw = Lanes3::ZERO;
+    let mut c2s = [0.0; N];
+    let mut s2s = [0.0; N];
+    let (k, r) = (p.k_per_m, p.radius_m);
+    let (wind, g, decay) = (p.wind_mps, p.gravity_mps2, p.spin_decay_per_m);
+    // Štěpánek's C_D depends on S and is computed per lane below.
+    let cd = p
+        .drag_override
+        .or(p.model.constant_drag())
+        .unwrap_or_default();
+    // One lane's relative velocity, speed and ω × u, shared by every model.
+    macro_rules! lane_common {
+        ($i:expr) => {{
+            let (ux, uy, uz) = (v.x[$i] - wind.x, v.y[$i] - wind.y, v.z[$i] - wind.z);
+            let (wx, wy, wz) = (w.x[$i], w.y[$i], w.z[$i]);
+            let s2 = ux * ux + uy * uy + uz * uz;
+            let speed = s2.sqrt();
+            let (cx, cy, cz) = (wy * uz - uy * wz, wz * ux - uz * wx, wx * uy - ux * wy);
+            let c2 = cx * cx + cy * cy + cz * cz;
+            (ux, uy, uz, s2, speed, cx, cy, cz, c2)
+        }};
+    }
+    macro_rules! lane_store {
+        ($i:expr, $cd:expr, $scale:expr, $u:expr, $c:expr, $speed:expr) => {{
+            let (ux, uy, uz) = $u;
+            let (cx, cy, cz) = $c;
+            let drag = k * $cd * $speed;
+            a.x[$i] = $scale * cx - drag * ux;
+            a.y[$i] = $scale * cy - drag * uy;
+            a.z[$i] = ($scale * cz - drag * uz) - g;
+            let spin_down = -decay * $speed;
+            dw.x[$i] = spin_down * w.x[$i];
+            dw.y[$i] = spin_down * w.y[$i];
+            dw.z[$i] = spin_down * w.z[$i];
+        }};
+    }
+    match p.model {
+        AeroModel::Cross2020 => {
+            let uncapped = 0.6 * k * r;
+            for i in 0..N {
+                let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
+                lane_store!(i, cd, uncapped, (ux, uy, uz), (cx, cy, cz), speed);
+                c2s[i] = c2;
+                s2s[i] = s2;
+            }
+            // Rarely taken: the lanes above the cap get C_L = 0.35, i.e. a lift of
+            // 0.35·k·|u|²/|ω × u| per unit of ω × u.
+            for i in 0..N {
+                let below_cap = r * r * c2s[i] <= S_CAP * S_CAP * s2s[i] * s2s[i];
+                if !below_cap {
+                    let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
+                    let capped = 0.35 * k * s2 / c2.sqrt();
+                    lane_store!(i, cd, capped, (ux, uy, uz), (cx, cy, cz), speed);
+                }
+            }
+        }
+        AeroModel::Seed => {
+            for i in 0..N {
+                let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
+                // C_L = 1/(2 + |u|/(R|ω|)) with the full |ω|, along unit(ω × u).
+                let w_len = (w.x[i] * w.x[i] + w.y[i] * w.y[i] + w.z[i] * w.z[i]).sqrt();
+                let cl = 1.0 / (2.0 + speed / (r * w_len));
+                let lifting = k * cl * s2 / c2.sqrt();
+                let scale = if w_len > 0.0 && c2 > 0.0 {
+                    lifting
+                } else {
+                    0.0
+                };
+                lane_store!(i, cd, scale, (ux, uy, uz), (cx, cy, cz), speed);
+            }
+        }
+        AeroModel::Stepanek1988 => {
+            for i in 0..N {
+                let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
+                let c_len = c2.sqrt();
+                let s = if s2 > 0.0 { r * c_len / s2 } else { 0.0 };
+                let cd = p
+                    .drag_override
+                    .unwrap_or_else(|| AeroModel::Stepanek1988.drag_coefficient(s));
+                let scale = if c_len > 0.0 {
+                    k * AeroModel::Stepanek1988.lift_coefficient(s) * s2 / c_len
+                } else {
+                    0.0
+                };
+                lane_store!(i, cd, scale, (ux, uy, uz), (cx, cy, cz), speed);
+            }
+        }
+    }
+    (a, dw)
+}
