@@ -5,13 +5,14 @@
 //! tests/golden/ and commit them.
 //!
 //! Tolerance: a pixel "differs" when any channel differs by more than 16 of 255; at most
-//! 0.3 % of the pixels may differ and the mean absolute difference over all channels must
-//! stay under 0.5. What bounded it, from below: the goldens were drawn by llvmpipe through
-//! Vulkan (lavapipe); drawn through OpenGL (`WGPU_BACKEND=gl`) the same scenes had 0.002 %
-//! differing pixels and a mean |Δ| of 0.007, so the margin covers other Mesa versions'
-//! edge rasterization and MSAA resolve. From above: two extra trails on the kick picture
-//! (the overlay scene) must fail it, which `the_tolerance_catches_two_extra_trails` checks
-//! (they differ in 1.5 % of the pixels, five times the limit).
+//! 0.1 % of the pixels may differ and the mean absolute difference over all channels must
+//! stay under 0.25. What bounded it, from below: the goldens were drawn by llvmpipe through
+//! Vulkan (lavapipe); drawn through OpenGL (`WGPU_BACKEND=gl`) the same scenes had at most
+//! 0.002 % differing pixels and a mean |Δ| of 0.007, so the margin (50× and 35×) covers
+//! other Mesa versions' edge rasterization and MSAA resolve. From above: two extra trails on
+//! the kick picture (the overlay scene) must fail it, which
+//! `the_tolerance_catches_two_extra_trails` checks (they differ in 0.58 % of the pixels with a
+//! mean |Δ| of 0.40: about six times the pixel limit and above the mean limit).
 
 mod common;
 
@@ -22,8 +23,8 @@ use spinlab::render::ViewName;
 use spinlab::snapshot::{write_png_atomic, Picture, SnapshotOptions, ViewChoice};
 
 const CHANNEL_TOLERANCE: u8 = 16;
-const MAX_DIFFERING_FRACTION: f64 = 0.003;
-const MAX_MEAN_ABS_DIFFERENCE: f64 = 0.5;
+const MAX_DIFFERING_FRACTION: f64 = 0.001;
+const MAX_MEAN_ABS_DIFFERENCE: f64 = 0.25;
 
 fn golden_path(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

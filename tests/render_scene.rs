@@ -127,8 +127,22 @@ fn a_long_serve_leaves_its_mark_beyond_the_service_line() {
     // The mark: the serve's orange at 92 % over the blue court.
     let mark = around(&picture, centre.extend(0.0), 0)[0].2;
     assert!(mark[0] >= 180 && mark[2] <= 100, "mark {mark:?}");
-    // The service line 0.6 m to the side of the path (the trail passes over it), white.
-    let line_point = Vec3::new(centre.x + 0.6, service_y - 0.025, 0.0);
+    // Where the path is above a court line y, so probes can keep 0.6 m clear of its trail.
+    let path_x_at = |y: f32| {
+        simulated[0]
+            .trajectory
+            .samples
+            .iter()
+            .min_by(|a, b| {
+                let da = (a.position_m.y as f32 - y).abs();
+                let db = (b.position_m.y as f32 - y).abs();
+                da.total_cmp(&db)
+            })
+            .map(|s| s.position_m.x as f32)
+            .unwrap()
+    };
+    // The service line, beside the path (the trail passes over it), white.
+    let line_point = Vec3::new(path_x_at(service_y) + 0.6, service_y - 0.025, 0.0);
     assert!(
         any_near(&picture, line_point, 1, is_white),
         "line {:?}",
@@ -147,15 +161,14 @@ fn a_long_serve_leaves_its_mark_beyond_the_service_line() {
         mark_px.x > line_px.x + 20.0,
         "mark at {mark_px}, line at {line_px}"
     );
-    // Between them, only court.
-    let between = Vec3::new(
-        centre.x + 0.3,
-        service_y + 0.5 * (centre.y - service_y) * 0.5,
-        0.0,
+    // Between them, beside the path, only court.
+    let between_y = service_y + 0.5 * (centre.y - service_y);
+    let between = Vec3::new(path_x_at(between_y) + 0.6, between_y, 0.0);
+    let between_pixels = around(&picture, between, 1);
+    assert!(
+        between_pixels.iter().all(|(_, _, c)| is_court_blue(*c)),
+        "between: {between_pixels:?}"
     );
-    assert!(around(&picture, between, 1)
-        .iter()
-        .all(|(_, _, c)| is_court_blue(*c)));
 }
 
 #[test]

@@ -43,14 +43,14 @@ fn close_up(preset: &str) -> Picture {
     picture
 }
 
-/// The pixels well inside the ball's disc: the drawn radius (0.1 m at 0.7 m with a 20° field
-/// of view) is 0.1/(0.7·tan 10°) = 0.81 of the half-height, 65 px; keep 45 px.
+/// The pixels inside the ball's disc: the drawn radius (0.1 m at 0.7 m with a 20° field of
+/// view) is 0.1/(0.7·tan 10°) = 0.81 of the half-height, 65 px; keep 60 px, clear of the rim.
 fn disc(picture: &Picture) -> Vec<[u8; 3]> {
     let mut out = Vec::new();
     for y in 0..SIZE[1] {
         for x in 0..SIZE[0] {
             let (dx, dy) = (x as f32 + 0.5 - 80.0, y as f32 + 0.5 - 80.0);
-            if dx * dx + dy * dy < 45.0 * 45.0 {
+            if dx * dx + dy * dy < 60.0 * 60.0 {
                 out.push(picture.rgb_at(x, y).unwrap());
             }
         }

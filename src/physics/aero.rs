@@ -40,10 +40,24 @@ impl AeroModel {
         .find(|m| m.name() == name)
     }
 
+    /// The drag coefficient of a model whose C_D does not depend on spin.
+    #[inline(always)]
+    pub const fn constant_drag(self) -> Option<f64> {
+        match self {
+            AeroModel::Cross2020 => Some(0.55),
+            AeroModel::Stepanek1988 => None,
+            AeroModel::Seed => Some(0.53),
+        }
+    }
+
     /// The model's own drag coefficient at spin parameter `s` (before any `--cd` override).
+    ///
+    /// Never inlined: LLVM treats `powf` as free of side effects and would otherwise compute
+    /// Štěpánek's powers speculatively inside every other model's force evaluation.
+    #[inline(never)]
     pub fn drag_coefficient(self, s: f64) -> f64 {
         match self {
-            AeroModel::Cross2020 => 0.55,
+            AeroModel::Cross2020 | AeroModel::Seed => self.constant_drag().unwrap_or_default(),
             AeroModel::Stepanek1988 => {
                 if s <= 0.0 {
                     0.508
@@ -51,7 +65,6 @@ impl AeroModel {
                     0.508 + (22.503 + 4.196 * s.powf(-2.5)).powf(-0.4)
                 }
             }
-            AeroModel::Seed => 0.53,
         }
     }
 
@@ -110,63 +123,28 @@ pub struct AeroParams {
 }
 
 impl AeroParams {
-    /// Acceleration (m/s²) and spin rate of change (rad/s²) for velocity `v` and spin `w`.
-    ///
-    /// This runs four times per step, so it avoids square roots and divisions where the
-    /// algebra allows: below its cap, Cross 2020's lift k·0.6S·|v|²·unit(ω × v) is exactly
-    /// 0.6·k·R·(ω × v).
-    #[inline(always)]
+    /// Acceleration (m/s²) and spin rate of change (rad/s²) for velocity `v` and spin `w`
+    /// (the force law of [`super::forces::accelerations`], for one ball).
+    #[inline]
     pub fn derivatives(&self, v: DVec3, w: DVec3) -> (DVec3, DVec3) {
-        let v_rel = v - self.wind_mps;
-        let speed2 = v_rel.length_squared();
-        let gravity = DVec3::new(0.0, 0.0, -self.gravity_mps2);
-        if speed2 <= 0.0 {
-            return (gravity, DVec3::ZERO);
-        }
-        let speed = speed2.sqrt();
-        let w_cross_v = w.cross(v_rel);
-        let w_cross_v2 = w_cross_v.length_squared();
-        let r = self.radius_m;
-        let k = self.k_per_m;
-        let (cd, lift) = match self.model {
-            AeroModel::Cross2020 => {
-                // S = R|ω × v|/|v|²; the cap C_L = 0.35 applies above S = 0.35/0.6.
-                const S_CAP: f64 = 0.35 / 0.6;
-                let lift = if r * r * w_cross_v2 <= S_CAP * S_CAP * speed2 * speed2 {
-                    (0.6 * k * r) * w_cross_v
-                } else {
-                    (k * 0.35 * speed2 / w_cross_v2.sqrt()) * w_cross_v
-                };
-                (self.drag_override.unwrap_or(0.55), lift)
-            }
-            AeroModel::Stepanek1988 => {
-                let len = w_cross_v2.sqrt();
-                let s = r * len / speed2;
-                let cd = self
-                    .drag_override
-                    .unwrap_or_else(|| self.model.drag_coefficient(s));
-                let lift = if len > 0.0 {
-                    (k * self.model.lift_coefficient(s) * speed2 / len) * w_cross_v
-                } else {
-                    DVec3::ZERO
-                };
-                (cd, lift)
-            }
-            AeroModel::Seed => {
-                // The seed's C_L = 1/(2 + |v|/(R|ω|)) uses the full |ω|, not its perpendicular part.
-                let w_len = w.length();
-                let lift = if w_len > 0.0 && w_cross_v2 > 0.0 {
-                    let cl = 1.0 / (2.0 + speed / (r * w_len));
-                    (k * cl * speed2 / w_cross_v2.sqrt()) * w_cross_v
-                } else {
-                    DVec3::ZERO
-                };
-                (self.drag_override.unwrap_or(0.53), lift)
-            }
-        };
-        let a = gravity - (k * cd * speed) * v_rel + lift;
-        let dw = (-self.spin_decay_per_m * speed) * w;
-        (a, dw)
+        use super::forces::{accelerations, Lanes3};
+        let (a, dw) = accelerations::<1>(
+            self,
+            &Lanes3 {
+                x: [v.x],
+                y: [v.y],
+                z: [v.z],
+            },
+            &Lanes3 {
+                x: [w.x],
+                y: [w.y],
+                z: [w.z],
+            },
+        );
+        (
+            DVec3::new(a.x[0], a.y[0], a.z[0]),
+            DVec3::new(dw.x[0], dw.y[0], dw.z[0]),
+        )
     }
 }
 
@@ -178,9 +156,10 @@ mod tests {
     fn coefficients_match_their_formulas() {
         assert_eq!(AeroModel::Cross2020.lift_coefficient(0.3), 0.18);
         assert_eq!(AeroModel::Cross2020.lift_coefficient(0.9), 0.35);
-        // Štěpánek at S = 0.2: 0.508 + (22.503 + 4.196·0.2^−2.5)^−0.4 = 0.508 + 0.1826.
+        // Štěpánek at S = 0.2: 4.196·0.2^−2.5 = 234.59; 0.508 + (22.503 + 234.59)^−0.4
+        // = 0.508 + 0.10864.
         let cd = AeroModel::Stepanek1988.drag_coefficient(0.2);
-        assert!((cd - 0.6906).abs() < 1e-3, "{cd}");
+        assert!((cd - 0.61664).abs() < 1e-4, "{cd}");
         assert!(
             (AeroModel::Stepanek1988.lift_coefficient(0.2) - 1.0 / (2.022 + 4.905)).abs() < 1e-12
         );

@@ -4,9 +4,10 @@
 use glam::DVec3;
 
 use super::aero::AeroParams;
+use super::forces::{accelerations, Lanes3};
 
 /// The integrated state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct State {
     /// Ball centre (m).
     pub p: DVec3,
@@ -17,30 +18,64 @@ pub struct State {
 }
 
 /// One classical RK4 step of length `h` (s).
-#[inline(always)]
+#[inline]
 pub fn rk4(params: &AeroParams, s: &State, h: f64) -> State {
-    let (a1, dw1) = params.derivatives(s.v, s.w);
-    let (p1, v1) = (s.v, a1);
+    let [next] = rk4_lanes(params, &[*s], &[h]);
+    next
+}
 
-    let half = 0.5 * h;
-    let v_2 = s.v + half * a1;
-    let (a2, dw2) = params.derivatives(v_2, s.w + half * dw1);
-    let (p2, v2) = (v_2, a2);
-
-    let v_3 = s.v + half * a2;
-    let (a3, dw3) = params.derivatives(v_3, s.w + half * dw2);
-    let (p3, v3) = (v_3, a3);
-
-    let v_4 = s.v + h * a3;
-    let (a4, dw4) = params.derivatives(v_4, s.w + h * dw3);
-    let (p4, v4) = (v_4, a4);
-
-    let sixth = h / 6.0;
-    State {
-        p: s.p + sixth * (p1 + 2.0 * p2 + 2.0 * p3 + p4),
-        v: s.v + sixth * (v1 + 2.0 * v2 + 2.0 * v3 + v4),
-        w: s.w + sixth * (dw1 + 2.0 * dw2 + 2.0 * dw3 + dw4),
+/// Classical RK4 steps of `N` independent states at once, each with its own step length.
+///
+/// Stage by stage across the lanes, on component arrays, so the lanes' force evaluations run
+/// side by side in vector registers. Each lane's arithmetic is the same, operation for
+/// operation, whatever `N` is, so a serve gets the same bits alone or in a batch.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; N]) -> [State; N] {
+    let mut p = Lanes3::<N>::ZERO;
+    let mut v = Lanes3::<N>::ZERO;
+    let mut w = Lanes3::<N>::ZERO;
+    for i in 0..N {
+        (p.x[i], p.y[i], p.z[i]) = (s[i].p.x, s[i].p.y, s[i].p.z);
+        (v.x[i], v.y[i], v.z[i]) = (s[i].v.x, s[i].v.y, s[i].v.z);
+        (w.x[i], w.y[i], w.z[i]) = (s[i].w.x, s[i].w.y, s[i].w.z);
     }
+    let mut half = [0.0; N];
+    let mut sixth = [0.0; N];
+    for i in 0..N {
+        half[i] = 0.5 * h[i];
+        sixth[i] = h[i] / 6.0;
+    }
+    let (a1, dw1) = accelerations(params, &v, &w);
+    let v2 = v.plus_scaled(&half, &a1);
+    let (a2, dw2) = accelerations(params, &v2, &w.plus_scaled(&half, &dw1));
+    let v3 = v.plus_scaled(&half, &a2);
+    let (a3, dw3) = accelerations(params, &v3, &w.plus_scaled(&half, &dw2));
+    let v4 = v.plus_scaled(h, &a3);
+    let (a4, dw4) = accelerations(params, &v4, &w.plus_scaled(h, &dw3));
+    // y + h/6·(k1 + 2k2 + 2k3 + k4), component by component.
+    let combine =
+        |y: &Lanes3<N>, k1: &Lanes3<N>, k2: &Lanes3<N>, k3: &Lanes3<N>, k4: &Lanes3<N>| {
+            let mut out = Lanes3::<N>::ZERO;
+            for i in 0..N {
+                out.x[i] = y.x[i] + sixth[i] * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
+                out.y[i] = y.y[i] + sixth[i] * (k1.y[i] + 2.0 * k2.y[i] + 2.0 * k3.y[i] + k4.y[i]);
+                out.z[i] = y.z[i] + sixth[i] * (k1.z[i] + 2.0 * k2.z[i] + 2.0 * k3.z[i] + k4.z[i]);
+            }
+            out
+        };
+    let p_next = combine(&p, &v, &v2, &v3, &v4);
+    let v_next = combine(&v, &a1, &a2, &a3, &a4);
+    let w_next = combine(&w, &dw1, &dw2, &dw3, &dw4);
+    let mut out = *s;
+    for i in 0..N {
+        out[i] = State {
+            p: DVec3::new(p_next.x[i], p_next.y[i], p_next.z[i]),
+            v: DVec3::new(v_next.x[i], v_next.y[i], v_next.z[i]),
+            w: DVec3::new(w_next.x[i], w_next.y[i], w_next.z[i]),
+        };
+    }
+    out
 }
 
 /// Cubic Hermite interpolation of position (and its derivative) over a step of length `h`

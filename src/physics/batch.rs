@@ -1,0 +1,185 @@
+//! Drives resumable runs: one serve alone, or several interleaved on one thread.
+//!
+//! An RK4 step is a chain of four dependent force evaluations, each waiting on a square root,
+//! so a lone serve leaves most of a core idle. Stepping [`LANES`] serves side by side lets the
+//! processor overlap their chains; each serve's arithmetic is exactly what it would be alone,
+//! so results are bit-identical to [`super::simulate_with`].
+
+use super::aero::AeroParams;
+use super::error::SimError;
+use super::flight::FlightRun;
+use super::integrate::{rk4_lanes, State};
+use super::model::{Model, Stepping};
+use super::seed::SeedRun;
+use super::spec::ServeSpec;
+use super::trajectory::Trajectory;
+use super::SimOptions;
+
+/// How many serves a batch steps side by side.
+pub const LANES: usize = 4;
+
+/// A serve being simulated, one step at a time.
+pub trait Run {
+    /// The state to step from and the step length, or `None` once the run has ended.
+    fn pending(&mut self) -> Result<Option<(State, f64)>, SimError>;
+    /// Takes the RK4 result of the pending step.
+    fn accept(&mut self, next: State) -> Result<(), SimError>;
+    /// The finished trajectory (`None` if the run has not ended).
+    fn into_trajectory(self) -> Option<Trajectory>;
+}
+
+enum AnyRun<'a> {
+    Flight(FlightRun<'a>),
+    Seed(SeedRun<'a>),
+}
+
+impl Run for AnyRun<'_> {
+    fn pending(&mut self) -> Result<Option<(State, f64)>, SimError> {
+        match self {
+            AnyRun::Flight(r) => r.pending(),
+            AnyRun::Seed(r) => r.pending(),
+        }
+    }
+    fn accept(&mut self, next: State) -> Result<(), SimError> {
+        match self {
+            AnyRun::Flight(r) => r.accept(next),
+            AnyRun::Seed(r) => r.accept(next),
+        }
+    }
+    fn into_trajectory(self) -> Option<Trajectory> {
+        match self {
+            AnyRun::Flight(r) => r.into_trajectory(),
+            AnyRun::Seed(r) => r.into_trajectory(),
+        }
+    }
+}
+
+fn start<'a>(
+    spec: &ServeSpec,
+    model: &'a Model,
+    params: &'a AeroParams,
+    options: &SimOptions,
+) -> AnyRun<'a> {
+    match model.stepping {
+        Stepping::EventLocated => AnyRun::Flight(FlightRun::new(spec, model, params, options)),
+        Stepping::Seed => AnyRun::Seed(SeedRun::new(spec, model, params, options)),
+    }
+}
+
+/// One RK4 step of every lane, in 256-bit vector registers where the processor has them.
+/// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
+fn step_lanes(params: &AeroParams, states: &[State; LANES], hs: &[f64; LANES]) -> [State; LANES] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has just been checked for AVX2.
+        return unsafe { step_lanes_avx2(params, states, hs) };
+    }
+    rk4_lanes(params, states, hs)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn step_lanes_avx2(
+    params: &AeroParams,
+    states: &[State; LANES],
+    hs: &[f64; LANES],
+) -> [State; LANES] {
+    rk4_lanes(params, states, hs)
+}
+
+/// Simulates one serve (inputs checked by the caller).
+pub fn run_one(
+    spec: &ServeSpec,
+    model: &Model,
+    options: &SimOptions,
+) -> Result<Trajectory, SimError> {
+    let params = model.aero_params();
+    let mut run = start(spec, model, &params, options);
+    while let Some((state, h)) = run.pending()? {
+        let [next] = rk4_lanes(&params, &[state], &[h]);
+        run.accept(next)?;
+    }
+    Ok(run
+        .into_trajectory()
+        .expect("a run without a pending step has ended"))
+}
+
+/// Simulates every serve under one model, [`LANES`] at a time on this thread. The result for
+/// each serve is identical to simulating it alone.
+pub fn run_batch(
+    specs: &[ServeSpec],
+    model: &Model,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
+    if let Err(e) = model.check() {
+        return specs.iter().map(|_| Err(e.clone().into())).collect();
+    }
+    let params = model.aero_params();
+    let mut failures: Vec<Option<SimError>> = specs
+        .iter()
+        .map(|s| s.check().err().map(SimError::from))
+        .collect();
+    let mut runs: Vec<AnyRun> = specs
+        .iter()
+        .map(|s| start(s, model, &params, options))
+        .collect();
+    // Each lane holds the index of the run it steps; runs stay where they are.
+    let mut lanes: [Option<usize>; LANES] = [None; LANES];
+    let mut next_run = 0usize;
+    let mut states = [State::default(); LANES];
+    let mut hs = [0.0; LANES];
+    loop {
+        let mut active = 0;
+        for k in 0..LANES {
+            loop {
+                let i = match lanes[k] {
+                    Some(i) => i,
+                    None if next_run < runs.len() => {
+                        next_run += 1;
+                        lanes[k] = Some(next_run - 1);
+                        next_run - 1
+                    }
+                    None => break,
+                };
+                if failures[i].is_some() {
+                    lanes[k] = None;
+                    continue;
+                }
+                match runs[i].pending() {
+                    Ok(Some((state, h))) => {
+                        states[k] = state;
+                        hs[k] = h;
+                        active += 1;
+                        break;
+                    }
+                    Ok(None) => lanes[k] = None,
+                    Err(e) => {
+                        failures[i] = Some(e);
+                        lanes[k] = None;
+                    }
+                }
+            }
+        }
+        if active == 0 {
+            break;
+        }
+        let nexts = step_lanes(&params, &states, &hs);
+        for k in 0..LANES {
+            if let Some(i) = lanes[k] {
+                if let Err(e) = runs[i].accept(nexts[k]) {
+                    failures[i] = Some(e);
+                    lanes[k] = None;
+                }
+            }
+        }
+    }
+    runs.into_iter()
+        .zip(failures)
+        .map(|(run, failure)| match failure {
+            Some(e) => Err(e),
+            None => Ok(run
+                .into_trajectory()
+                .expect("every run without a failure has ended")),
+        })
+        .collect()
+}
