@@ -3,7 +3,6 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::Args;
 
 use spinlab::render::ViewName;
@@ -77,6 +76,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
     match snapshot_to_file(&serves, &options, &args.out) {
         Ok(_) => Ok(()),
         Err(error @ SnapshotError::Size { .. }) => Err(usage(error.to_string())),
-        Err(error) => Err(error).with_context(|| format!("snapshot {}", args.out.display())),
+        // The library's messages name the file or the adapter already.
+        Err(error) => Err(error.into()),
     }
 }
