@@ -15,7 +15,33 @@ pub struct Throughput {
     pub samples_per_serve: usize,
 }
 
-/// Simulates `spec` under `model` repeatedly for at least `budget` and reports the rate.
+/// How many timing windows a figure is the median of (robust to another process taking the
+/// core for a moment).
+pub const WINDOWS: usize = 5;
+
+/// The median rate over [`WINDOWS`] windows of `budget / WINDOWS` each, and the serves run.
+fn median_rate(
+    budget: Duration,
+    mut run_once: impl FnMut() -> Result<u64, SimError>,
+) -> Result<(f64, u64), SimError> {
+    let window = budget / WINDOWS as u32;
+    let mut rates = Vec::with_capacity(WINDOWS);
+    let mut total = 0;
+    for _ in 0..WINDOWS {
+        let start = Instant::now();
+        let mut serves = 0u64;
+        while start.elapsed() < window || serves == 0 {
+            serves += run_once()?;
+        }
+        rates.push(serves as f64 / start.elapsed().as_secs_f64());
+        total += serves;
+    }
+    rates.sort_by(f64::total_cmp);
+    Ok((rates[WINDOWS / 2], total))
+}
+
+/// Simulates `spec` under `model` one serve at a time for about `budget` and reports the
+/// median rate.
 pub fn serves_per_second(
     spec: &ServeSpec,
     model: &Model,
@@ -23,18 +49,14 @@ pub fn serves_per_second(
 ) -> Result<Throughput, SimError> {
     // Warm up caches and the branch predictor.
     let warm = simulate(spec, model)?;
-    let start = Instant::now();
-    let mut serves = 0u64;
-    while start.elapsed() < budget {
-        for _ in 0..64 {
-            let t = simulate(spec, model)?;
-            std::hint::black_box(&t);
+    let (serves_per_s, serves) = median_rate(budget, || {
+        for _ in 0..16 {
+            std::hint::black_box(simulate(spec, model)?);
         }
-        serves += 64;
-    }
-    let elapsed = start.elapsed().as_secs_f64();
+        Ok(16)
+    })?;
     Ok(Throughput {
-        serves_per_s: serves as f64 / elapsed,
+        serves_per_s,
         serves,
         samples_per_serve: warm.samples.len(),
     })
@@ -59,8 +81,8 @@ pub fn variations(spec: &ServeSpec, count: usize) -> Vec<ServeSpec> {
         .collect()
 }
 
-/// Simulates `specs` as batches (several serves interleaved on this one thread) for at least
-/// `budget` and reports the rate.
+/// Simulates `specs` as batches (several serves interleaved on this one thread) for about
+/// `budget` and reports the median rate.
 pub fn batch_serves_per_second(
     specs: &[ServeSpec],
     model: &Model,
@@ -73,15 +95,12 @@ pub fn batch_serves_per_second(
         Some(Err(e)) => return Err(e.clone()),
         None => 0,
     };
-    let start = Instant::now();
-    let mut serves = 0u64;
-    while start.elapsed() < budget {
-        let results = simulate_batch(specs, model, &options);
-        std::hint::black_box(&results);
-        serves += specs.len() as u64;
-    }
+    let (serves_per_s, serves) = median_rate(budget, || {
+        std::hint::black_box(simulate_batch(specs, model, &options));
+        Ok(specs.len() as u64)
+    })?;
     Ok(Throughput {
-        serves_per_s: serves as f64 / start.elapsed().as_secs_f64(),
+        serves_per_s,
         serves,
         samples_per_serve,
     })

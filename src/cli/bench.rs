@@ -14,7 +14,7 @@ pub struct BenchArgs {
     /// Print a JSON object instead of text.
     #[arg(long)]
     pub json: bool,
-    /// Seconds to spend on each figure.
+    /// Seconds to spend on each figure (the median of five windows).
     #[arg(long, default_value_t = 1.0, value_parser = seconds)]
     pub seconds: f64,
 }

@@ -40,6 +40,16 @@ impl<const N: usize> Lanes3<N> {
     }
 }
 
+/// An array built lane by lane; small enough to become one vector instruction.
+#[inline(always)]
+fn lanes<const N: usize>(f: impl Fn(usize) -> f64) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = f(i);
+    }
+    out
+}
+
 /// Cross 2020's lift cap: C_L = min(0.6·S, 0.35), so the cap applies above S = 0.35/0.6.
 const S_CAP: f64 = 0.35 / 0.6;
 
@@ -58,8 +68,6 @@ pub fn accelerations<const N: usize>(
 ) -> (Lanes3<N>, Lanes3<N>) {
     let mut a = Lanes3::ZERO;
     let mut dw = Lanes3::ZERO;
-    let mut c2s = [0.0; N];
-    let mut s2s = [0.0; N];
     let (k, r) = (p.k_per_m, p.radius_m);
     let (wind, g, decay) = (p.wind_mps, p.gravity_mps2, p.spin_decay_per_m);
     // Štěpánek's C_D depends on S and is computed per lane below.
@@ -95,21 +103,35 @@ pub fn accelerations<const N: usize>(
     }
     match p.model {
         AeroModel::Cross2020 => {
+            // Whole-array steps, one operation at a time, compile to one vector instruction
+            // each (four lanes per 256-bit register).
+            let ux = lanes::<N>(|i| v.x[i] - wind.x);
+            let uy = lanes::<N>(|i| v.y[i] - wind.y);
+            let uz = lanes::<N>(|i| v.z[i] - wind.z);
+            let s2 = lanes::<N>(|i| ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+            let speed = lanes::<N>(|i| s2[i].sqrt());
+            let cx = lanes::<N>(|i| w.y[i] * uz[i] - uy[i] * w.z[i]);
+            let cy = lanes::<N>(|i| w.z[i] * ux[i] - uz[i] * w.x[i]);
+            let cz = lanes::<N>(|i| w.x[i] * uy[i] - ux[i] * w.y[i]);
+            let drag = lanes::<N>(|i| k * cd * speed[i]);
             let uncapped = 0.6 * k * r;
-            for i in 0..N {
-                let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
-                lane_store!(i, cd, uncapped, (ux, uy, uz), (cx, cy, cz), speed);
-                c2s[i] = c2;
-                s2s[i] = s2;
-            }
+            a.x = lanes::<N>(|i| uncapped * cx[i] - drag[i] * ux[i]);
+            a.y = lanes::<N>(|i| uncapped * cy[i] - drag[i] * uy[i]);
+            a.z = lanes::<N>(|i| (uncapped * cz[i] - drag[i] * uz[i]) - g);
+            let spin_down = lanes::<N>(|i| -decay * speed[i]);
+            dw.x = lanes::<N>(|i| spin_down[i] * w.x[i]);
+            dw.y = lanes::<N>(|i| spin_down[i] * w.y[i]);
+            dw.z = lanes::<N>(|i| spin_down[i] * w.z[i]);
+            let c2 = lanes::<N>(|i| cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i]);
             // Rarely taken: the lanes above the cap get C_L = 0.35, i.e. a lift of
             // 0.35·k·|u|²/|ω × u| per unit of ω × u.
             for i in 0..N {
-                let below_cap = r * r * c2s[i] <= S_CAP * S_CAP * s2s[i] * s2s[i];
+                let below_cap = r * r * c2[i] <= S_CAP * S_CAP * s2[i] * s2[i];
                 if !below_cap {
-                    let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
-                    let capped = 0.35 * k * s2 / c2.sqrt();
-                    lane_store!(i, cd, capped, (ux, uy, uz), (cx, cy, cz), speed);
+                    let capped = 0.35 * k * s2[i] / c2[i].sqrt();
+                    a.x[i] = capped * cx[i] - drag[i] * ux[i];
+                    a.y[i] = capped * cy[i] - drag[i] * uy[i];
+                    a.z[i] = (capped * cz[i] - drag[i] * uz[i]) - g;
                 }
             }
         }
