@@ -42,16 +42,29 @@ fn allocations_do_not_grow_with_the_number_of_steps() {
     // This test binary runs one test, so no other thread allocates meanwhile.
     for model in [Model::validated(), Model::seed()] {
         for record_steps in [false, true] {
-            let options = SimOptions { record_steps, ..SimOptions::default() };
-            let coarse = Model { dt_s: 4e-3, ..model.clone() };
+            let options = SimOptions {
+                record_steps,
+                ..SimOptions::default()
+            };
+            let coarse = Model {
+                dt_s: 4e-3,
+                ..model.clone()
+            };
             let (few, steps_few) = allocations_for("flat", &coarse, &options);
             let (many, steps_many) = allocations_for("flat", &model, &options);
             if record_steps {
-                assert!(steps_many > 3 * steps_few, "{steps_many} vs {steps_few} samples");
+                assert!(
+                    steps_many > 3 * steps_few,
+                    "{steps_many} vs {steps_few} samples"
+                );
             }
             // The sample buffer is reserved once for about 1.2 s of flight; a serve that flies
             // longer grows it a few times (amortized doubling), never once per step.
-            assert!(many <= few + 3, "{:?} record_steps={record_steps}: {many} allocations vs {few}", model.stepping);
+            assert!(
+                many <= few + 3,
+                "{:?} record_steps={record_steps}: {many} allocations vs {few}",
+                model.stepping
+            );
             assert!(many <= 8, "{many} allocations for {steps_many} samples");
         }
     }

@@ -16,7 +16,7 @@ use super::trajectory::Trajectory;
 use super::SimOptions;
 
 /// How many serves a batch steps side by side.
-pub const LANES: usize = 4;
+pub const LANES: usize = 8;
 
 /// A serve being simulated, one step at a time.
 pub trait Run {
@@ -70,10 +70,25 @@ fn start<'a>(
 /// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
 fn step_lanes(params: &AeroParams, states: &[State; LANES], hs: &[f64; LANES]) -> [State; LANES] {
     #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor has just been checked for AVX-512F.
+        return unsafe { step_lanes_avx512(params, states, hs) };
+    }
+    #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has just been checked for AVX2.
         return unsafe { step_lanes_avx2(params, states, hs) };
     }
+    rk4_lanes(params, states, hs)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn step_lanes_avx512(
+    params: &AeroParams,
+    states: &[State; LANES],
+    hs: &[f64; LANES],
+) -> [State; LANES] {
     rk4_lanes(params, states, hs)
 }
 
