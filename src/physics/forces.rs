@@ -138,10 +138,11 @@ pub fn accelerations<const N: usize>(
         AeroModel::Seed => {
             for i in 0..N {
                 let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
-                // C_L = 1/(2 + |u|/(R|ω|)) with the full |ω|, along unit(ω × u).
+                // C_L = 1/(2 + |u|/(R|ω|)) = R|ω|/(2R|ω| + |u|), with the full |ω|, along
+                // unit(ω × u): one division instead of three.
                 let w_len = (w.x[i] * w.x[i] + w.y[i] * w.y[i] + w.z[i] * w.z[i]).sqrt();
-                let cl = 1.0 / (2.0 + speed / (r * w_len));
-                let lifting = k * cl * s2 / c2.sqrt();
+                let r_w = r * w_len;
+                let lifting = k * s2 * r_w / ((2.0 * r_w + speed) * c2.sqrt());
                 let scale = if w_len > 0.0 && c2 > 0.0 {
                     lifting
                 } else {
