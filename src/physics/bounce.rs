@@ -4,8 +4,11 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use super::ball::Ball;
+use super::error::SimError;
+use super::model::Model;
+use super::seed::seed_bounce;
 use super::surface::Surface;
-use super::trajectory::BounceRegime;
+use super::trajectory::{Bounce, BounceRegime};
 use super::vector::{horizontal, unit_or_zero};
 
 /// Which bounce model runs at a ground contact.
@@ -86,6 +89,33 @@ pub fn cross_bounce(v1: DVec3, w1: DVec3, ball: &Ball, surface: &Surface) -> Bou
         spin_rad_s: w2,
         regime,
     }
+}
+
+/// A ground contact at `t_s` with the ball centre at `position_m`, arriving with velocity
+/// `v_in` and spin `w_in`, under `model`'s bounce model.
+pub fn bounce_with(
+    model: &Model,
+    t_s: f64,
+    position_m: DVec3,
+    v_in: DVec3,
+    w_in: DVec3,
+) -> Result<Bounce, SimError> {
+    let (velocity_out_mps, spin_out_rad_s, regime) = match model.bounce {
+        BounceModel::Cross => {
+            let b = cross_bounce(v_in, w_in, &model.ball, &model.surface);
+            (b.velocity_mps, b.spin_rad_s, b.regime)
+        }
+        BounceModel::Seed => seed_bounce(v_in, w_in, t_s)?,
+    };
+    Ok(Bounce {
+        t_s,
+        position_m,
+        velocity_in_mps: v_in,
+        velocity_out_mps,
+        spin_in_rad_s: w_in,
+        spin_out_rad_s,
+        regime,
+    })
 }
 
 #[cfg(test)]

@@ -64,6 +64,16 @@ impl Builder {
         }
     }
 
+    /// Records a bounce; returns why the trajectory ends if it was the last bounce asked for.
+    pub fn bounce(&mut self, bounce: Bounce, stop_at_bounce: u8) -> Option<EndReason> {
+        self.bounces.push(bounce);
+        match self.bounces.len() {
+            n if n < stop_at_bounce as usize => None,
+            1 => Some(EndReason::FirstBounce),
+            _ => Some(EndReason::SecondBounce),
+        }
+    }
+
     /// Ends the trajectory and makes the call.
     pub fn finish(self, reason: EndReason, t_s: f64, position_m: DVec3, ball: &Ball) -> Trajectory {
         let call = if reason == EndReason::Net {

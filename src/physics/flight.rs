@@ -6,15 +6,14 @@
 
 use super::aero::AeroParams;
 use super::batch::Run;
-use super::bounce::{cross_bounce, BounceModel};
+use super::bounce::bounce_with;
 use super::builder::{classify_net_crossing, Builder};
 use super::court::NET_Y_M;
 use super::error::SimError;
 use super::integrate::{apex_height, locate, Crossing, State};
 use super::model::Model;
-use super::seed::seed_bounce;
 use super::spec::ServeSpec;
-use super::trajectory::{Bounce, EndReason, NetOutcome, Trajectory};
+use super::trajectory::{EndReason, NetOutcome, Trajectory};
 use super::SimOptions;
 
 /// One serve being stepped by the event-located loop.
@@ -38,12 +37,7 @@ impl<'a> FlightRun<'a> {
         params: &'a AeroParams,
         options: &SimOptions,
     ) -> Self {
-        let (v0, w0) = spec.initial_velocity_and_spin();
-        let state = State {
-            p: spec.position_m,
-            v: v0,
-            w: w0,
-        };
+        let state = State::at_launch(spec);
         let expected_steps = (1.2 / model.dt_s) as usize;
         Self {
             model,
@@ -125,29 +119,9 @@ impl Run for FlightRun<'_> {
             }
             let t_contact = t + tau;
             out.event(t_contact, &contact, phase);
-            let (v_out, w_out, regime) = match self.model.bounce {
-                BounceModel::Cross => {
-                    let b =
-                        cross_bounce(contact.v, contact.w, &self.model.ball, &self.model.surface);
-                    (b.velocity_mps, b.spin_rad_s, b.regime)
-                }
-                BounceModel::Seed => seed_bounce(contact.v, contact.w, t_contact)?,
-            };
-            out.bounces.push(Bounce {
-                t_s: t_contact,
-                position_m: contact.p,
-                velocity_in_mps: contact.v,
-                velocity_out_mps: v_out,
-                spin_in_rad_s: contact.w,
-                spin_out_rad_s: w_out,
-                regime,
-            });
-            if out.bounces.len() >= self.options.stop_at_bounce as usize {
-                let reason = if out.bounces.len() == 1 {
-                    EndReason::FirstBounce
-                } else {
-                    EndReason::SecondBounce
-                };
+            let bounce = bounce_with(self.model, t_contact, contact.p, contact.v, contact.w)?;
+            let (v_out, w_out) = (bounce.velocity_out_mps, bounce.spin_out_rad_s);
+            if let Some(reason) = out.bounce(bounce, self.options.stop_at_bounce) {
                 self.finish(reason, t_contact, contact);
                 return Ok(());
             }

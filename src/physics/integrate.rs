@@ -17,6 +17,18 @@ pub struct State {
     pub w: DVec3,
 }
 
+impl State {
+    /// The state at contact with the racket.
+    pub fn at_launch(spec: &super::spec::ServeSpec) -> Self {
+        let (v, w) = spec.initial_velocity_and_spin();
+        Self {
+            p: spec.position_m,
+            v,
+            w,
+        }
+    }
+}
+
 /// One classical RK4 step of length `h` (s).
 #[inline]
 pub fn rk4(params: &AeroParams, s: &State, h: f64) -> State {

@@ -12,14 +12,14 @@ use glam::DVec3;
 
 use super::aero::AeroParams;
 use super::batch::Run;
-use super::bounce::{cross_bounce, BounceModel};
+use super::bounce::bounce_with;
 use super::builder::{classify_net_crossing, Builder};
 use super::court::NET_Y_M;
 use super::error::SimError;
 use super::integrate::State;
 use super::model::Model;
 use super::spec::ServeSpec;
-use super::trajectory::{Bounce, BounceRegime, EndReason, Trajectory};
+use super::trajectory::{BounceRegime, EndReason, Trajectory};
 use super::vector::unit_or_zero;
 use super::SimOptions;
 
@@ -105,12 +105,7 @@ impl<'a> SeedRun<'a> {
         _params: &'a AeroParams,
         options: &SimOptions,
     ) -> Self {
-        let (v0, w0) = spec.initial_velocity_and_spin();
-        let state = State {
-            p: spec.position_m,
-            v: v0,
-            w: w0,
-        };
+        let state = State::at_launch(spec);
         Self {
             model,
             options: *options,
@@ -164,28 +159,9 @@ impl Run for SeedRun<'_> {
                 self.finish(EndReason::TimeCap);
                 return Ok(None);
             }
-            let (v_out, w_out, regime) = match self.model.bounce {
-                BounceModel::Seed => seed_bounce(state.v, state.w, t)?,
-                BounceModel::Cross => {
-                    let b = cross_bounce(state.v, state.w, &self.model.ball, &self.model.surface);
-                    (b.velocity_mps, b.spin_rad_s, b.regime)
-                }
-            };
-            out.bounces.push(Bounce {
-                t_s: t,
-                position_m: state.p,
-                velocity_in_mps: state.v,
-                velocity_out_mps: v_out,
-                spin_in_rad_s: state.w,
-                spin_out_rad_s: w_out,
-                regime,
-            });
-            if out.bounces.len() >= self.options.stop_at_bounce as usize {
-                let reason = if out.bounces.len() == 1 {
-                    EndReason::FirstBounce
-                } else {
-                    EndReason::SecondBounce
-                };
+            let bounce = bounce_with(self.model, t, state.p, state.v, state.w)?;
+            let (v_out, w_out) = (bounce.velocity_out_mps, bounce.spin_out_rad_s);
+            if let Some(reason) = out.bounce(bounce, self.options.stop_at_bounce) {
                 self.finish(reason);
                 return Ok(None);
             }
