@@ -239,16 +239,17 @@ impl ViewName {
                 far_m: 400.0,
             },
             ViewName::Server => {
-                // Just behind and above the contact point of the first serve.
+                // Behind and above the contact point of the first serve, looking down the
+                // path (from nearer, the first metres of trail fill the picture end-on).
                 let contact = path_points_m
                     .first()
                     .copied()
                     .unwrap_or(Vec3::new(0.5, 0.3, 2.8));
                 Camera {
-                    eye_m: contact + Vec3::new(0.0, -3.0, 0.6),
+                    eye_m: contact + Vec3::new(0.0, -6.0, 2.2),
                     target_m: Vec3::new(contact.x * 0.5, court::FAR_SERVICE_LINE_Y_M as f32, 0.0),
                     up: Vec3::Z,
-                    fov_y_rad: 55f32.to_radians(),
+                    fov_y_rad: 45f32.to_radians(),
                     near_m: 0.3,
                     far_m: 400.0,
                 }

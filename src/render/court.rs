@@ -88,7 +88,9 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
 /// Backdrop wall height (m).
 const BACKDROP_HEIGHT_M: f32 = 1.6;
 /// Depth of each end stand, along the court (m).
-const STAND_DEPTH_M: f32 = 22.0;
+const STAND_DEPTH_M: f32 = 15.0;
+/// Rows of seats each stand is drawn with, alternately lighter and darker.
+const STAND_TIERS: usize = 18;
 /// Rake of the stands (degrees above horizontal).
 const STAND_RAKE_DEG: f32 = 32.0;
 /// Half the width of the backdrop and stands (m).
@@ -132,16 +134,28 @@ pub fn stands_mesh(look: SurfaceLook, path_y_range_m: Option<(f32, f32)>) -> Mes
             v(w, y0, h, wall_normal, backdrop),
             v(-w, y0, h, wall_normal, backdrop),
         );
-        // The stand rises away from the court from the top of the wall.
+        // The stand rises away from the court from the top of the wall, in tiers of seats.
         let stand_normal = [0.0, -away * rake.sin(), rake.cos()];
-        let y1 = y0 + away * STAND_DEPTH_M;
-        let z1 = h + STAND_DEPTH_M * rake.tan();
-        mesh.push_quad(
-            v(-w, y0, h, stand_normal, stand_low),
-            v(w, y0, h, stand_normal, stand_low),
-            v(w, y1, z1, stand_normal, stand_high),
-            v(-w, y1, z1, stand_normal, stand_high),
-        );
+        for tier in 0..STAND_TIERS {
+            let f0 = tier as f32 / STAND_TIERS as f32;
+            let f1 = (tier + 1) as f32 / STAND_TIERS as f32;
+            let shade = if tier % 2 == 0 { 1.0 } else { 0.88 };
+            let colour = palette::scaled(palette::mix(stand_low, stand_high, f0), shade);
+            let (y_a, z_a) = (
+                y0 + away * STAND_DEPTH_M * f0,
+                h + STAND_DEPTH_M * f0 * rake.tan(),
+            );
+            let (y_b, z_b) = (
+                y0 + away * STAND_DEPTH_M * f1,
+                h + STAND_DEPTH_M * f1 * rake.tan(),
+            );
+            mesh.push_quad(
+                v(-w, y_a, z_a, stand_normal, colour),
+                v(w, y_a, z_a, stand_normal, colour),
+                v(w, y_b, z_b, stand_normal, colour),
+                v(-w, y_b, z_b, stand_normal, colour),
+            );
+        }
     }
     mesh
 }

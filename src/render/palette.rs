@@ -48,9 +48,9 @@ pub const BACKDROP_HARD_SRGB: u32 = 0x1B3350;
 /// Backdrop boards behind clay and grass courts (dark green).
 pub const BACKDROP_GREEN_SRGB: u32 = 0x1F4A36;
 /// Stands, lowest rows (the crowd in shade).
-pub const STAND_LOW_SRGB: u32 = 0x3C4654;
+pub const STAND_LOW_SRGB: u32 = 0x46505E;
 /// Stands, top rows.
-pub const STAND_HIGH_SRGB: u32 = 0x5A6472;
+pub const STAND_HIGH_SRGB: u32 = 0x6A7482;
 /// Sky at the zenith.
 pub const SKY_ZENITH_SRGB: u32 = 0x4F86C6;
 /// Sky at the horizon.
