@@ -208,3 +208,56 @@ fn sizes_of_zero_or_beyond_the_device_are_refused_as_usage_errors() {
         assert!(error.is_usage(), "{size_px:?}: {error}");
     }
 }
+
+#[test]
+fn the_court_is_coloured_by_its_surface() {
+    // Up-facing ground is lit by 0.3 + 0.15 + 0.6·sin 60° = 0.97 of its colour (lit.wgsl), a
+    // shift of about 3 sRGB levels; grass stripes add ±5 % (about ±8 levels). Tolerances:
+    // 12 levels for flat colours, 20 for grass.
+    let mut snapshotter = snapshotter();
+    let service_box = Vec3::new(-2.0, 15.0, 0.0);
+    let beside = Vec3::new(-7.5, 8.0, 0.0);
+    let close = |rgb: [u8; 3], hex: u32, tolerance: u8| {
+        rgb.iter()
+            .zip(palette::srgb_bytes(hex))
+            .all(|(a, b)| a.abs_diff(b) <= tolerance)
+    };
+    for (surface, inside_hex, surround_hex, tolerance) in [
+        (
+            "hard",
+            palette::HARD_INSIDE_SRGB,
+            palette::HARD_SURROUND_SRGB,
+            12,
+        ),
+        (
+            "clay",
+            palette::CLAY_INSIDE_SRGB,
+            palette::CLAY_SURROUND_SRGB,
+            12,
+        ),
+        ("grass", palette::GRASS_SRGB, palette::GRASS_SRGB, 20),
+    ] {
+        let serve = serve_with(
+            "flat",
+            ServeLayer {
+                model: Some(spinlab::serve_file::ModelLayer {
+                    surface: Some(surface.into()),
+                    ..Default::default()
+                }),
+                ..Default::default()
+            },
+        );
+        let (picture, simulated) = picture(&mut snapshotter, &[serve], &broadcast([320, 180]));
+        assert_eq!(simulated[0].surface_name, surface);
+        let inside = around(&picture, service_box, 0)[0].2;
+        let outside = around(&picture, beside, 0)[0].2;
+        assert!(
+            close(inside, inside_hex, tolerance),
+            "{surface} inside: {inside:?}"
+        );
+        assert!(
+            close(outside, surround_hex, tolerance),
+            "{surface} surround: {outside:?}"
+        );
+    }
+}
