@@ -190,6 +190,9 @@ impl Renderer {
 
     /// Encodes the 3D pass of `prepared`, seen by `camera`, into `target` (a view of a
     /// [`TARGET_FORMAT`] texture of `size_px`, cleared first).
+    ///
+    /// The camera goes to the GPU through `queue.write_buffer`, which takes effect at the next
+    /// submit: encode one picture per submit (as a window frame or a snapshot does).
     pub fn encode(
         &mut self,
         gpu: &Gpu,
