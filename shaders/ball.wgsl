@@ -1,6 +1,8 @@
 // Ball pipeline: instanced unit spheres placed by world_from_ball (translation, the spin's
 // rotation, the drawn radius), optic yellow felt with a white seam drawn from the ball's own
-// coordinates, lit by the sun with a soft sheen.
+// coordinates, lit by the sun with a soft sheen. A ball that would be smaller than
+// MIN_BALL_RADIUS_PX on screen is grown about its centre to that size, so a far ball stays a
+// visible ball and is not hidden by the end of its own trail.
 
 struct Frame {
     clip_from_world: mat4x4<f32>,
@@ -31,6 +33,12 @@ struct VertexOut {
     @location(4) seam_colour: vec4<f32>,
 };
 
+const MIN_BALL_RADIUS_PX: f32 = 3.0;
+
+fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
+    return clip.xy / clip.w * 0.5 * frame.viewport_px.xy;
+}
+
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     let world_from_ball = mat4x4<f32>(
@@ -39,7 +47,25 @@ fn vs_main(in: VertexIn) -> VertexOut {
         in.world_from_ball_2,
         in.world_from_ball_3,
     );
-    let world = world_from_ball * vec4<f32>(in.position, 1.0);
+    let centre_m = in.world_from_ball_3.xyz;
+    let radius_m = length(in.world_from_ball_0.xyz);
+    let to_eye = frame.camera_position_m.xyz - centre_m;
+    var side = cross(vec3<f32>(0.0, 0.0, 1.0), to_eye);
+    if (length(side) < 1e-6) {
+        side = vec3<f32>(1.0, 0.0, 0.0);
+    }
+    side = normalize(side);
+    let centre_clip = frame.clip_from_world * vec4<f32>(centre_m, 1.0);
+    let edge_clip = frame.clip_from_world * vec4<f32>(centre_m + side * radius_m, 1.0);
+    var grow = 1.0;
+    if (centre_clip.w > 1e-4 && edge_clip.w > 1e-4) {
+        let radius_px = length(to_pixels(edge_clip) - to_pixels(centre_clip));
+        if (radius_px < MIN_BALL_RADIUS_PX) {
+            grow = min(MIN_BALL_RADIUS_PX / max(radius_px, 1e-4), 16.0);
+        }
+    }
+    let placed = world_from_ball * vec4<f32>(in.position, 1.0);
+    let world = vec4<f32>(centre_m + (placed.xyz - centre_m) * grow, 1.0);
     var out: VertexOut;
     out.clip = frame.clip_from_world * world;
     out.ball_position = in.position;

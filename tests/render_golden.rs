@@ -11,8 +11,8 @@
 //! 0.002 % differing pixels and a mean |Δ| of 0.007, so the margin (50× and 35×) covers
 //! other Mesa versions' edge rasterization and MSAA resolve. From above: two extra trails on
 //! the kick picture (the overlay scene) must fail it, which
-//! `the_tolerance_catches_two_extra_trails` checks (they differ in 1.1 % of the pixels with a
-//! mean |Δ| of 0.45: eleven times the pixel limit and above the mean limit); and a slight
+//! `the_tolerance_catches_two_extra_trails` checks (they differ in 1.6 % of the pixels with a
+//! mean |Δ| of 0.79: sixteen times the pixel limit, three times the mean limit); and a slight
 //! recolouring of the stands (under 16 levels, so no pixel "differs") raised the mean to 0.57
 //! and failed it too.
 

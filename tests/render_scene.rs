@@ -149,14 +149,8 @@ fn a_long_serve_leaves_its_mark_beyond_the_service_line() {
         around(&picture, line_point, 1)
     );
     // The mark lies beyond the line in the picture too, by its true distance at this scale.
-    let mark_px = picture
-        .camera
-        .pixel_of(centre.extend(0.0), picture.size_px)
-        .unwrap();
-    let line_px = picture
-        .camera
-        .pixel_of(line_point, picture.size_px)
-        .unwrap();
+    let mark_px = picture.pixel_of(centre.extend(0.0)).unwrap();
+    let line_px = picture.pixel_of(line_point).unwrap();
     assert!(
         mark_px.x > line_px.x + 20.0,
         "mark at {mark_px}, line at {line_px}"
@@ -260,4 +254,32 @@ fn the_court_is_coloured_by_its_surface() {
             "{surface} surround: {outside:?}"
         );
     }
+}
+
+#[test]
+fn with_the_ui_the_court_is_framed_beside_the_panel() {
+    let mut snapshotter = snapshotter();
+    let mut options = broadcast([640, 360]);
+    options.ui = true;
+    let (picture, _) = picture(&mut snapshotter, &serves(&["kick"]), &options);
+    // The panel (230 points at 0.5 px per point, dark theme fill) covers the left; the scene
+    // fills the rest.
+    let [x0, _, width, _] = picture.viewport_px;
+    assert!(x0 >= 115 && x0 + width == 640, "{:?}", picture.viewport_px);
+    // The near baseline's left end (outer doubles corner) is right of the panel and white.
+    let corner = Vec3::new(
+        -(court::DOUBLES_HALF_WIDTH_M as f32) + 0.1,
+        (court::BASELINE_WIDTH_M / 2.0) as f32,
+        0.003,
+    );
+    let p = picture.pixel_of(corner).unwrap();
+    assert!(p.x > x0 as f32 + 2.0, "corner at {p}, panel to {x0}");
+    assert!(
+        any_near(&picture, corner, 1, is_white),
+        "{:?}",
+        around(&picture, corner, 1)
+    );
+    // Under the panel: egui's dark panel fill, not court.
+    let panel = picture.rgb_at(x0 / 2, 300).unwrap();
+    assert!(panel.iter().all(|&c| c < 40), "panel {panel:?}");
 }

@@ -198,7 +198,7 @@ impl ViewName {
                     Vec3::new(0.0, far_y + 1.0, 0.0),
                     Vec3::new(0.0, net_y, court::NET_POST_HEIGHT_M as f32),
                 ];
-                let direction = Vec3::new(1.0, 0.0, 0.25).normalize();
+                let direction = Vec3::new(1.0, 0.0, 0.18).normalize();
                 fit(
                     bounds_centre(&court_ends, path_points_m),
                     direction,

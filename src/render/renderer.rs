@@ -202,18 +202,37 @@ impl Renderer {
         camera: &Camera,
         prepared: &PreparedScene,
     ) {
+        let full = [0, 0, size_px[0], size_px[1]];
+        self.encode_in_viewport(gpu, encoder, target, size_px, full, camera, prepared);
+    }
+
+    /// [`Self::encode`] into the rectangle `viewport_px` (x, y, width, height from the top
+    /// left) of the target: the camera frames that rectangle, the rest stays cleared (for a
+    /// UI panel drawn over it). The rectangle must lie inside the target and not be empty.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode_in_viewport(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size_px: [u32; 2],
+        viewport_px: [u32; 4],
+        camera: &Camera,
+        prepared: &PreparedScene,
+    ) {
         self.ensure_targets(&gpu.device, size_px);
-        let clip_from_world = camera.clip_from_world(size_px);
+        let view_size_px = [viewport_px[2].max(1), viewport_px[3].max(1)];
+        let clip_from_world = camera.clip_from_world(view_size_px);
         let frame = FrameUniform {
             clip_from_world: clip_from_world.to_cols_array_2d(),
             world_from_clip: clip_from_world.inverse().to_cols_array_2d(),
             camera_position_m: camera.eye_m.extend(1.0).to_array(),
             sun_direction: sun_direction().extend(0.0).to_array(),
             viewport_px: [
-                size_px[0] as f32,
-                size_px[1] as f32,
+                view_size_px[0] as f32,
+                view_size_px[1] as f32,
                 MIN_STRIP_WIDTH_PX,
-                0.0,
+                MIN_TRAIL_WIDTH_PX,
             ],
         };
         gpu.queue
@@ -256,6 +275,14 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        pass.set_viewport(
+            viewport_px[0] as f32,
+            viewport_px[1] as f32,
+            view_size_px[0] as f32,
+            view_size_px[1] as f32,
+            0.0,
+            1.0,
+        );
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
 
         pass.set_pipeline(&self.pipelines.lit);

@@ -10,6 +10,8 @@ use crate::physics::Trajectory;
 /// pixels across in a full-court view at 1280×720, too small to see its seam or spin; drawn
 /// at 3× (radius 0.10 m) it reads like a TV graphic. Only the ball and its shadow are
 /// enlarged: trails follow the ball's true centre and the bounce mark is the true footprint.
+/// Far away the ball shader also keeps it at least 3 px in radius on screen
+/// (`MIN_BALL_RADIUS_PX` in `shaders/ball.wgsl`).
 pub const BALL_VISUAL_SCALE: f32 = 3.0;
 
 /// The look of the court (colours only; the physics of the surface is in the model).

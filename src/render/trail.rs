@@ -4,7 +4,7 @@
 //! The ribbon follows the ball's true centre. Where the centre is closer to the court than
 //! the ribbon's half width plus the ball's radius (the few centimetres either side of a
 //! bounce) the ribbon is left open, so it never cuts into the court and the bounce mark
-//! under it stays visible.
+//! under it stays visible; it also stops at the surface of the (enlarged) ball.
 
 use glam::Vec3;
 
@@ -44,10 +44,18 @@ pub fn trails_mesh(scene: &Scene<'_>) -> Mesh<TrailVertex> {
             .fold(1e-6, f64::max) as f32;
         let colour = linear_rgba(serve.colour_srgb, 1.0);
         let floor = serve.ball_radius_m + TRAIL_HALF_WIDTH_M;
+        // The trail stops at the drawn ball's surface: the ball is enlarged, and a trail
+        // running on to its centre would cover it from any camera the ball comes toward.
+        let drawn_radius = serve.ball_radius_m * scene.ball_visual_scale;
+        let ball_centre = samples.last().map(|s| {
+            let p = s.position_m.as_vec3();
+            Vec3::new(p.x, p.y, p.z.max(drawn_radius))
+        });
         let mut run: Vec<(Vec3, f32)> = Vec::new();
         for s in &samples {
             let p = s.position_m.as_vec3();
-            if p.z < floor {
+            let in_ball = ball_centre.is_some_and(|c| c.distance(p) < drawn_radius);
+            if p.z < floor || in_ball {
                 push_run(&mut mesh, &run, colour, max_speed);
                 run.clear();
                 continue;

@@ -164,9 +164,21 @@ pub struct Picture {
     pub rgba: Vec<u8>,
     /// The camera it was drawn with (to project world points in tests).
     pub camera: Camera,
+    /// The rectangle the 3D scene fills (x, y, width, height, px): the whole picture, or
+    /// the part right of the UI panel.
+    pub viewport_px: [u32; 4],
 }
 
 impl Picture {
+    /// Where a world point lands in the picture (px from the top left), through the camera
+    /// and viewport it was drawn with; `None` behind the eye.
+    pub fn pixel_of(&self, world_m: Vec3) -> Option<glam::Vec2> {
+        let [x, y, w, h] = self.viewport_px;
+        self.camera
+            .pixel_of(world_m, [w, h])
+            .map(|p| p + glam::Vec2::new(x as f32, y as f32))
+    }
+
     /// The RGB of pixel (x, y), or `None` outside the picture.
     pub fn rgb_at(&self, x: u32, y: u32) -> Option<[u8; 3]> {
         if x >= self.size_px[0] || y >= self.size_px[1] {
@@ -242,10 +254,18 @@ impl Snapshotter {
                 .collect(),
             options.time_s,
         );
+        // With the UI the scene fills the part right of the panel, when that part is usable.
+        let panel_px = overlay::panel_width_px(size_px);
+        let viewport_px = if options.ui && size_px[0] >= panel_px + 64 {
+            [panel_px, 0, size_px[0] - panel_px, size_px[1]]
+        } else {
+            [0, 0, size_px[0], size_px[1]]
+        };
+        let view_size_px = [viewport_px[2], viewport_px[3]];
         let camera = match options.view {
             ViewChoice::Named(view) => {
                 let points: Vec<Vec3> = scene.path_points_m();
-                view.camera(&points, size_px)
+                view.camera(&points, view_size_px)
             }
             ViewChoice::Camera(camera) => camera,
         };
@@ -266,11 +286,12 @@ impl Snapshotter {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("snapshot"),
             });
-        self.renderer.encode(
+        self.renderer.encode_in_viewport(
             &self.gpu,
             &mut encoder,
             &target.view,
             size_px,
+            viewport_px,
             &camera,
             &prepared,
         );
@@ -295,6 +316,7 @@ impl Snapshotter {
             size_px,
             rgba,
             camera,
+            viewport_px,
         })
     }
 }

@@ -48,6 +48,19 @@ impl ServeRow {
     }
 }
 
+/// Width of the serve panel (points).
+const PANEL_WIDTH_PT: f32 = 230.0;
+
+/// egui's scale: text sized for 720 lines, scaled with the picture (never below half size).
+fn pixels_per_point(size_px: [u32; 2]) -> f32 {
+    (size_px[1] as f32 / 720.0).clamp(0.5, 3.0)
+}
+
+/// How much of a picture's left side the serve panel covers (px, rounded up).
+pub fn panel_width_px(size_px: [u32; 2]) -> u32 {
+    (PANEL_WIDTH_PT * pixels_per_point(size_px)).ceil() as u32 + 1
+}
+
 /// egui state and its wgpu renderer, kept across snapshots.
 pub struct Overlay {
     context: egui::Context,
@@ -77,8 +90,7 @@ impl Overlay {
         size_px: [u32; 2],
         rows: &[ServeRow],
     ) -> Vec<wgpu::CommandBuffer> {
-        // Text sized for 720 lines, scaled with the picture (but never below half size).
-        let pixels_per_point = (size_px[1] as f32 / 720.0).clamp(0.5, 3.0);
+        let pixels_per_point = pixels_per_point(size_px);
         let screen = egui::Rect::from_min_size(
             egui::Pos2::ZERO,
             egui::vec2(size_px[0] as f32, size_px[1] as f32) / pixels_per_point,
@@ -158,7 +170,7 @@ impl Overlay {
 fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
     egui::Panel::left("serves")
         .resizable(false)
-        .exact_size(230.0)
+        .exact_size(PANEL_WIDTH_PT)
         .show(ui, |ui| {
             ui.add_space(6.0);
             ui.heading("Serves");

@@ -42,8 +42,7 @@ pub fn snapshotter() -> Snapshotter {
 /// The pixels within `radius` of where `world_m` projects, as (x, y, rgb).
 pub fn around(picture: &Picture, world_m: Vec3, radius: i32) -> Vec<(u32, u32, [u8; 3])> {
     let p = picture
-        .camera
-        .pixel_of(world_m, picture.size_px)
+        .pixel_of(world_m)
         .expect("point in front of the camera");
     let (cx, cy) = (p.x.floor() as i32, p.y.floor() as i32);
     let mut out = Vec::new();
