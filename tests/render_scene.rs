@@ -283,3 +283,32 @@ fn with_the_ui_the_court_is_framed_beside_the_panel() {
     let panel = picture.rgb_at(x0 / 2, 300).unwrap();
     assert!(panel.iter().all(|&c| c < 40), "panel {panel:?}");
 }
+
+#[test]
+fn a_far_trail_is_at_least_two_pixels_wide() {
+    // At 320×180 the kick's 6 cm trail beyond the net is about a third of a pixel wide at its
+    // true size; the trail shader widens it to MIN_TRAIL_WIDTH_PX = 2. Across a row through
+    // the trail (it runs up the picture there), at least two pixels must carry its colour.
+    let mut snapshotter = snapshotter();
+    let (picture, simulated) =
+        picture(&mut snapshotter, &serves(&["kick"]), &broadcast([320, 180]));
+    let t = simulated[0].trajectory.first_bounce().unwrap().t_s - 0.05;
+    let point = simulated[0]
+        .trajectory
+        .state_at(t)
+        .unwrap()
+        .position_m
+        .as_vec3();
+    let p = picture.pixel_of(point).unwrap();
+    let y = p.y.floor() as u32;
+    let orange = |c: [u8; 3]| c[0] >= 120 && c[0] > c[2] + 60 && c[1] > c[2];
+    let x0 = p.x.floor() as i32;
+    let covered = (x0 - 5..=x0 + 5)
+        .filter_map(|x| picture.rgb_at(x as u32, y))
+        .filter(|c| orange(*c))
+        .count();
+    assert!(
+        covered >= 2,
+        "{covered} px of trail in row {y} around x {x0}"
+    );
+}
