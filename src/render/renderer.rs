@@ -22,7 +22,7 @@ use super::scene::{Scene, SurfaceLook};
 use super::trail::trails_mesh;
 use super::{DEPTH_FORMAT, TARGET_FORMAT};
 
-/// The narrowest a strip (court line, tape) or trail is drawn on screen (px). Lines are
+/// The narrowest a strip (court line, net tape, centre strap) is drawn on screen (px). Lines are
 /// widened to this in their own plane when their true width would cover less, so they stay
 /// continuous under 4× MSAA at any distance.
 pub const MIN_STRIP_WIDTH_PX: f32 = 1.25;
