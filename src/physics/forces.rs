@@ -50,6 +50,32 @@ fn lanes<const N: usize>(f: impl Fn(usize) -> f64) -> [f64; N] {
     out
 }
 
+/// Redoes the lanes above Cross 2020's lift cap with C_L = 0.35, i.e. a lift of
+/// 0.35·k·|u|²/|ω × u| per unit of ω × u. Out of line, so that the common uncapped case stays
+/// free of square roots and divisions.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn cross2020_cap<const N: usize>(
+    a: &mut Lanes3<N>,
+    capped_lane: &[f64; N],
+    k: f64,
+    g: f64,
+    (ux, uy, uz): (&[f64; N], &[f64; N], &[f64; N]),
+    (cx, cy, cz): (&[f64; N], &[f64; N], &[f64; N]),
+    s2: &[f64; N],
+    c2: &[f64; N],
+    drag: &[f64; N],
+) {
+    for i in 0..N {
+        if capped_lane[i] != 0.0 {
+            let capped = 0.35 * k * s2[i] / c2[i].sqrt();
+            a.x[i] = capped * cx[i] - drag[i] * ux[i];
+            a.y[i] = capped * cy[i] - drag[i] * uy[i];
+            a.z[i] = (capped * cz[i] - drag[i] * uz[i]) - g;
+        }
+    }
+}
+
 /// Cross 2020's lift cap: C_L = min(0.6·S, 0.35), so the cap applies above S = 0.35/0.6.
 const S_CAP: f64 = 0.35 / 0.6;
 
@@ -125,14 +151,21 @@ pub fn accelerations<const N: usize>(
             let c2 = lanes::<N>(|i| cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i]);
             // Rarely taken: the lanes above the cap get C_L = 0.35, i.e. a lift of
             // 0.35·k·|u|²/|ω × u| per unit of ω × u.
-            for i in 0..N {
+            // After the bounce a ball spinning at thousands of rpm flies slowly enough for the
+            // cap to apply (S > 0.58); before it, hardly ever. The cheap test runs for all
+            // lanes first, and the square root and division only where some lane needs them.
+            let capped_lane = lanes::<N>(|i| {
                 let below_cap = r * r * c2[i] <= S_CAP * S_CAP * s2[i] * s2[i];
-                if !below_cap {
-                    let capped = 0.35 * k * s2[i] / c2[i].sqrt();
-                    a.x[i] = capped * cx[i] - drag[i] * ux[i];
-                    a.y[i] = capped * cy[i] - drag[i] * uy[i];
-                    a.z[i] = (capped * cz[i] - drag[i] * uz[i]) - g;
+                if below_cap {
+                    0.0
+                } else {
+                    1.0
                 }
+            });
+            if capped_lane.iter().any(|&c| c != 0.0) {
+                let u = (&ux, &uy, &uz);
+                let c = (&cx, &cy, &cz);
+                cross2020_cap(&mut a, &capped_lane, k, g, u, c, &s2, &c2, &drag);
             }
         }
         AeroModel::Seed => {
