@@ -138,50 +138,42 @@ pub fn run_batch(
         .iter()
         .map(|s| start(s, model, &params, options))
         .collect();
-    // Each lane holds the index of the run it steps; runs stay where they are.
+    // Each lane holds the index of the run it steps (runs stay where they are) and that run's
+    // pending step.
     let mut lanes: [Option<usize>; LANES] = [None; LANES];
     let mut next_run = 0usize;
     let mut states = [State::default(); LANES];
     let mut hs = [0.0; LANES];
     loop {
-        let mut active = 0;
+        // Give every idle lane the next run that has a step to take.
         for k in 0..LANES {
-            loop {
-                let i = match lanes[k] {
-                    Some(i) => i,
-                    None if next_run < runs.len() => {
-                        next_run += 1;
-                        lanes[k] = Some(next_run - 1);
-                        next_run - 1
-                    }
-                    None => break,
-                };
+            while lanes[k].is_none() && next_run < runs.len() {
+                let i = next_run;
+                next_run += 1;
                 if failures[i].is_some() {
-                    lanes[k] = None;
                     continue;
                 }
                 match runs[i].pending() {
                     Ok(Some((state, h))) => {
-                        states[k] = state;
-                        hs[k] = h;
-                        active += 1;
-                        break;
+                        (states[k], hs[k]) = (state, h);
+                        lanes[k] = Some(i);
                     }
-                    Ok(None) => lanes[k] = None,
-                    Err(e) => {
-                        failures[i] = Some(e);
-                        lanes[k] = None;
-                    }
+                    Ok(None) => {}
+                    Err(e) => failures[i] = Some(e),
                 }
             }
         }
-        if active == 0 {
+        if lanes.iter().all(Option::is_none) {
             break;
         }
+        // Idle lanes step whatever state they last held; their results are dropped.
         let nexts = step_lanes(&params, &states, &hs);
         for k in 0..LANES {
-            if let Some(i) = lanes[k] {
-                if let Err(e) = runs[i].accept(nexts[k]) {
+            let Some(i) = lanes[k] else { continue };
+            match runs[i].accept(nexts[k]).and_then(|()| runs[i].pending()) {
+                Ok(Some((state, h))) => (states[k], hs[k]) = (state, h),
+                Ok(None) => lanes[k] = None,
+                Err(e) => {
                     failures[i] = Some(e);
                     lanes[k] = None;
                 }
