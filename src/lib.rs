@@ -8,10 +8,18 @@
 //! - [`render`]: the wgpu picture of a serve (court, net, trails, balls), into any texture.
 //! - [`snapshot`]: headless pictures: scene from serves, offscreen render, egui overlay, PNG.
 //! - [`bench`]: throughput measurements behind `spinlab bench`.
+//! - [`sim`]: the simulation thread of the window (latest-wins requests, `Arc` results).
+//! - [`ui`]: the window's egui panels (no wgpu, no winit; tested headless).
+//! - [`settings`]: the window's state file in the platform config directory.
+//! - [`app`]: the desktop window (winit + egui-winit + egui-wgpu + sim + render).
 pub mod analysis;
+pub mod app;
 pub mod bench;
 pub mod physics;
 pub mod render;
 pub mod serve_file;
+pub mod settings;
+pub mod sim;
 pub mod snapshot;
+pub mod ui;
 pub mod validation;

@@ -1,4 +1,4 @@
-//! The command line: subcommands run headless; no subcommand will open the window.
+//! The command line: subcommands run headless; no subcommand opens the window.
 
 mod bench;
 mod cpr;
@@ -18,6 +18,14 @@ pub use serve_args::{ModelArgs, ServeArgs};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// With no subcommand: print the time to the first frame and per-frame times to stderr
+    /// (also SPINLAB_FRAME_STATS=1).
+    #[arg(long, global = true)]
+    pub frame_stats: bool,
+    /// With no subcommand: MSAA samples for the 3D view, 1 or 4 (default 4 where supported;
+    /// also SPINLAB_MSAA).
+    #[arg(long, value_parser = ["1", "4"])]
+    pub msaa: Option<String>,
 }
 
 /// The subcommands.
@@ -69,9 +77,22 @@ pub fn is_usage_error(error: &anyhow::Error) -> bool {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         None => {
-            use clap::CommandFactory;
-            Cli::command().print_help()?;
-            println!();
+            let env_flag = |name: &str| {
+                std::env::var(name).is_ok_and(|v| !v.is_empty() && v != "0")
+            };
+            let msaa = cli
+                .msaa
+                .or_else(|| std::env::var("SPINLAB_MSAA").ok())
+                .map(|m| match m.as_str() {
+                    "1" => Ok(1),
+                    "4" => Ok(4),
+                    other => Err(usage(format!("SPINLAB_MSAA: '{other}'; accepted 1 or 4"))),
+                })
+                .transpose()?;
+            spinlab::app::run(spinlab::app::AppOptions {
+                frame_stats: cli.frame_stats || env_flag(spinlab::app::FRAME_STATS_ENV),
+                msaa_samples: msaa,
+            })?;
             Ok(())
         }
         Some(Command::Simulate(args)) => simulate::run(&args),

@@ -19,7 +19,7 @@ use crate::render::{
 };
 use crate::serve_file::NamedServe;
 
-pub use overlay::ServeRow;
+pub use overlay::{encode_egui_pass, EguiFrame, ServeRow};
 pub use png::write_png_atomic;
 
 /// What can go wrong making a snapshot.

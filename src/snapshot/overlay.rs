@@ -108,50 +108,89 @@ impl Overlay {
         let primitives = self
             .context
             .tessellate(output.shapes, output.pixels_per_point);
-        let screen_descriptor = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: size_px,
-            pixels_per_point: output.pixels_per_point,
-        };
-        for (id, deltas) in std::mem::take(&mut textures.set) {
-            for delta in deltas {
-                self.renderer
-                    .update_texture(&gpu.device, &gpu.queue, id, &delta);
-            }
-        }
-        let commands = self.renderer.update_buffers(
-            &gpu.device,
-            &gpu.queue,
+        encode_egui_pass(
+            &mut self.renderer,
+            gpu,
             encoder,
-            &primitives,
-            &screen_descriptor,
-        );
-        {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: target,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            self.renderer
-                .render(&mut pass, &primitives, &screen_descriptor);
-        }
-        for id in std::mem::take(&mut textures.free) {
-            self.renderer.free_texture(&id);
-        }
-        commands
+            target,
+            EguiFrame {
+                size_px,
+                pixels_per_point: output.pixels_per_point,
+                primitives: &primitives,
+                textures,
+                load: wgpu::LoadOp::Load,
+            },
+        )
     }
+}
+
+/// One frame of tessellated egui output, ready to paint.
+pub struct EguiFrame<'a> {
+    /// The target's size (px).
+    pub size_px: [u32; 2],
+    /// Pixels per egui point.
+    pub pixels_per_point: f32,
+    /// The tessellated shapes.
+    pub primitives: &'a [egui::ClippedPrimitive],
+    /// Texture uploads and frees of the frame (every delta is applied here).
+    pub textures: egui::TexturesDelta,
+    /// Load the target's picture (egui on top of the 3D pass) or clear it.
+    pub load: wgpu::LoadOp<wgpu::Color>,
+}
+
+/// Uploads `frame`'s textures and buffers and encodes one egui pass over `target` (the
+/// composition shared by the snapshot overlay and the window). Returns command buffers that
+/// must be submitted before `encoder`'s.
+pub fn encode_egui_pass(
+    renderer: &mut egui_wgpu::Renderer,
+    gpu: &Gpu,
+    encoder: &mut wgpu::CommandEncoder,
+    target: &wgpu::TextureView,
+    frame: EguiFrame<'_>,
+) -> Vec<wgpu::CommandBuffer> {
+    let EguiFrame {
+        size_px,
+        pixels_per_point,
+        primitives,
+        mut textures,
+        load,
+    } = frame;
+    let screen_descriptor = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: size_px,
+        pixels_per_point,
+    };
+    for (id, deltas) in std::mem::take(&mut textures.set) {
+        for delta in deltas {
+            renderer.update_texture(&gpu.device, &gpu.queue, id, &delta);
+        }
+    }
+    let commands =
+        renderer.update_buffers(&gpu.device, &gpu.queue, encoder, primitives, &screen_descriptor);
+    {
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("egui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            })
+            .forget_lifetime();
+        renderer.render(&mut pass, primitives, &screen_descriptor);
+    }
+    for id in std::mem::take(&mut textures.free) {
+        renderer.free_texture(&id);
+    }
+    commands
 }
 
 /// The serve list: a swatch of each trail colour, the name, speed, call and margin.

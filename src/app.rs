@@ -1,0 +1,536 @@
+//! The desktop window: a winit 0.30 [`ApplicationHandler`] that owns the window, the wgpu
+//! surface and renderer, egui (through egui-winit for input and egui-wgpu for painting), the
+//! simulation thread and the UI.
+//!
+//! A frame: take the newest simulation result (never waiting), run the UI (which says
+//! which camera and size the 3D view needs), send the serves to the simulation if they
+//! changed, draw the 3D pass into the view texture, draw egui (which shows that texture)
+//! onto the surface, present. The simulation thread wakes the event loop with a user event
+//! when a result is published, so a slider move is on screen one frame later.
+
+mod frame_stats;
+mod view_target;
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use winit::application::ApplicationHandler;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
+use winit::window::{Window, WindowId};
+
+use crate::render::{Gpu, Renderer, Scene, SceneServe, SurfaceLook};
+use crate::settings;
+use crate::sim::SimThread;
+use crate::snapshot::{encode_egui_pass, EguiFrame};
+use crate::ui::{SpinLabUi, UiState, ViewImage};
+
+pub use frame_stats::{FrameTimes, FRAME_STATS_ENV};
+
+use frame_stats::FrameStats;
+
+/// How often the state is saved while the window is open, when it changed (s).
+const SAVE_INTERVAL: Duration = Duration::from_secs(5);
+
+/// How the window is opened.
+#[derive(Clone, Debug, Default)]
+pub struct AppOptions {
+    /// Print frame statistics to stderr.
+    pub frame_stats: bool,
+    /// MSAA sample count override (1 or 4); `None` uses 4 where supported.
+    pub msaa_samples: Option<u32>,
+}
+
+/// Why the window could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// No display to open a window on.
+    #[error("cannot open the window: {0} (the headless subcommands, e.g. `spinlab snapshot`, need no display)")]
+    NoDisplay(String),
+    /// The window could not be created.
+    #[error("cannot create the window: {0}")]
+    Window(String),
+    /// No graphics adapter could draw into the window.
+    #[error("no graphics adapter can draw into the window: {0}")]
+    NoAdapter(String),
+    /// The device could not be opened.
+    #[error("cannot open the graphics device: {0}")]
+    Device(String),
+    /// The simulation thread could not start.
+    #[error(transparent)]
+    Sim(#[from] crate::sim::SpawnError),
+    /// The event loop failed.
+    #[error("event loop: {0}")]
+    EventLoop(String),
+}
+
+/// Wakes the event loop from other threads.
+#[derive(Clone, Copy, Debug)]
+pub enum UserEvent {
+    /// The simulation thread published a result.
+    SimFinished,
+}
+
+/// Opens the window and runs until it is closed.
+pub fn run(options: AppOptions) -> Result<(), AppError> {
+    let started = Instant::now();
+    let event_loop = EventLoop::<UserEvent>::with_user_event()
+        .build()
+        .map_err(|e| AppError::NoDisplay(without_source_location(&e.to_string())))?;
+    let mut app = App {
+        started,
+        options,
+        proxy: event_loop.create_proxy(),
+        running: None,
+        error: None,
+    };
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| AppError::EventLoop(e.to_string()))?;
+    match app.error {
+        Some(error) => Err(error),
+        None => Ok(()),
+    }
+}
+
+/// winit's OS errors start "os error at /path/file.rs:765: "; users need only the reason.
+fn without_source_location(message: &str) -> String {
+    match message.split_once(".rs:") {
+        Some((_, rest)) if message.starts_with("os error at ") => rest
+            .split_once(": ")
+            .map_or(message, |(_, reason)| reason)
+            .trim_end_matches('.')
+            .to_string(),
+        _ => message.to_string(),
+    }
+}
+
+struct App {
+    started: Instant,
+    options: AppOptions,
+    proxy: EventLoopProxy<UserEvent>,
+    running: Option<Running>,
+    error: Option<AppError>,
+}
+
+impl ApplicationHandler<UserEvent> for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.running.is_some() {
+            return;
+        }
+        match Running::new(event_loop, &self.options, self.started, self.proxy.clone()) {
+            Ok(running) => {
+                running.window.request_redraw();
+                self.running = Some(running);
+            }
+            Err(error) => {
+                self.error = Some(error);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn user_event(&mut self, _event_loop: &ActiveEventLoop, event: UserEvent) {
+        match event {
+            UserEvent::SimFinished => {
+                if let Some(running) = &self.running {
+                    running.window.request_redraw();
+                }
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(running) = self.running.as_mut() else {
+            return;
+        };
+        // egui's answer to RedrawRequested says "repaint": asking again would loop at full CPU.
+        if !matches!(event, WindowEvent::RedrawRequested) {
+            let response = running.egui_state.on_window_event(&running.window, &event);
+            if response.repaint {
+                running.window.request_redraw();
+            }
+        }
+        match event {
+            WindowEvent::CloseRequested | WindowEvent::Destroyed => {
+                running.save_state();
+                event_loop.exit();
+            }
+            WindowEvent::Resized(size) => {
+                running.resize([size.width, size.height]);
+                running.window.request_redraw();
+            }
+            WindowEvent::RedrawRequested => {
+                running.redraw(event_loop);
+            }
+            _ => {}
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        if let Some(running) = &mut self.running {
+            match running.next_repaint {
+                Some(at) if at <= Instant::now() => {
+                    running.next_repaint = None;
+                    running.window.request_redraw();
+                    event_loop.set_control_flow(ControlFlow::Wait);
+                }
+                Some(at) => event_loop.set_control_flow(ControlFlow::WaitUntil(at)),
+                None => event_loop.set_control_flow(ControlFlow::Wait),
+            }
+        }
+    }
+
+    fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
+        if let Some(running) = &mut self.running {
+            running.save_state();
+        }
+    }
+}
+
+/// Everything that exists while the window is open.
+struct Running {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    surface_config: wgpu::SurfaceConfiguration,
+    gpu: Gpu,
+    renderer: Renderer,
+    egui_state: egui_winit::State,
+    egui_renderer: egui_wgpu::Renderer,
+    view: view_target::ViewTarget,
+    sim: SimThread,
+    ui: SpinLabUi,
+    stats: FrameStats,
+    config_dir: Option<PathBuf>,
+    saved_state: Option<UiState>,
+    last_save: Instant,
+    next_repaint: Option<Instant>,
+}
+
+impl Running {
+    fn new(
+        event_loop: &ActiveEventLoop,
+        options: &AppOptions,
+        started: Instant,
+        proxy: EventLoopProxy<UserEvent>,
+    ) -> Result<Self, AppError> {
+        let config_dir = settings::config_dir();
+        let (state, notice) = match &config_dir {
+            Some(dir) => settings::load(dir),
+            None => (
+                UiState::default(),
+                Some("no config directory (set SPINLAB_CONFIG_DIR or HOME): settings are not kept".into()),
+            ),
+        };
+        if let Some(notice) = &notice {
+            log::warn!("{notice}");
+            eprintln!("spinlab: {notice}");
+        }
+
+        let attributes = Window::default_attributes()
+            .with_title("SpinLab — tennis serve physics")
+            .with_inner_size(winit::dpi::LogicalSize::new(1280.0, 800.0))
+            .with_min_inner_size(winit::dpi::LogicalSize::new(800.0, 500.0));
+        let window = Arc::new(
+            event_loop
+                .create_window(attributes)
+                .map_err(|e| AppError::Window(e.to_string()))?,
+        );
+        let (gpu, surface) = open_gpu(event_loop, &window)?;
+        let size = window.inner_size();
+        let surface_config = surface_configuration(&gpu, &surface, [size.width, size.height])?;
+        surface.configure(&gpu.device, &surface_config);
+
+        let samples = options.msaa_samples.unwrap_or_else(|| gpu.msaa_samples());
+        let renderer = Renderer::new(&gpu, if samples >= 4 { gpu.msaa_samples() } else { 1 });
+        let mut egui_renderer = egui_wgpu::Renderer::new(
+            &gpu.device,
+            surface_config.format,
+            egui_wgpu::RendererOptions::default(),
+        );
+        let view = view_target::ViewTarget::new(&gpu, &mut egui_renderer, [640, 400]);
+        let context = egui::Context::default();
+        let egui_state = egui_winit::State::new(
+            context,
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            window.theme(),
+            Some(gpu.max_texture_side_px() as usize),
+        );
+        let sim = SimThread::spawn(move || {
+            // The loop is gone only while the program exits.
+            let _ = proxy.send_event(UserEvent::SimFinished);
+        })?;
+        let mut ui = SpinLabUi::new(state.clone());
+        ui.notice = notice;
+        log::info!("window adapter: {}", gpu.adapter_description());
+        Ok(Self {
+            window,
+            surface,
+            surface_config,
+            gpu,
+            renderer,
+            egui_state,
+            egui_renderer,
+            view,
+            sim,
+            ui,
+            stats: FrameStats::new(options.frame_stats, started),
+            config_dir,
+            saved_state: Some(state),
+            last_save: Instant::now(),
+            next_repaint: None,
+        })
+    }
+
+    fn resize(&mut self, size_px: [u32; 2]) {
+        if size_px[0] == 0 || size_px[1] == 0 {
+            return; // minimised
+        }
+        self.surface_config.width = size_px[0];
+        self.surface_config.height = size_px[1];
+        self.surface.configure(&self.gpu.device, &self.surface_config);
+    }
+
+    fn save_state(&mut self) {
+        let Some(dir) = &self.config_dir else {
+            return;
+        };
+        if self.saved_state.as_ref() == Some(&self.ui.state) {
+            return;
+        }
+        match settings::save(dir, &self.ui.state) {
+            Ok(_) => self.saved_state = Some(self.ui.state.clone()),
+            Err(e) => {
+                log::error!("{e}");
+                self.ui.notice = Some(format!("settings not saved: {e}"));
+            }
+        }
+        self.last_save = Instant::now();
+    }
+
+    fn redraw(&mut self, event_loop: &ActiveEventLoop) {
+        let frame_start = Instant::now();
+        if let Some(result) = self.sim.latest() {
+            self.ui.set_results(result);
+        }
+        let raw_input = self.egui_state.take_egui_input(&self.window);
+        let image = ViewImage {
+            texture: Some(self.view.texture_id),
+        };
+        let ui = &mut self.ui;
+        let mut request = None;
+        let context = self.egui_state.egui_ctx().clone();
+        let output = context.run_ui(raw_input, |egui_ui| request = Some(ui.ui(egui_ui, image)));
+        self.egui_state
+            .handle_platform_output_with_event_loop(&self.window, event_loop, output.platform_output);
+        if let Some(serves) = self.ui.take_changed_serves() {
+            self.sim.request(serves);
+        }
+
+        let primitives = context.tessellate(output.shapes, output.pixels_per_point);
+        let ui_done = Instant::now();
+
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.gpu.device, &self.surface_config);
+                self.window.request_redraw();
+                return;
+            }
+            wgpu::CurrentSurfaceTexture::Timeout
+            | wgpu::CurrentSurfaceTexture::Occluded
+            | wgpu::CurrentSurfaceTexture::Validation => {
+                self.window.request_redraw();
+                return;
+            }
+        };
+        let acquired = Instant::now();
+        let target = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let mut commands = Vec::new();
+        if let Some(request) = request {
+            self.view
+                .resize(&self.gpu, &mut self.egui_renderer, request.size_px);
+            let scene = scene(&self.ui, request.time_s);
+            let prepared = self.renderer.prepare(&self.gpu, &scene);
+            self.renderer.encode(
+                &self.gpu,
+                &mut encoder,
+                &self.view.render_view,
+                self.view.size_px,
+                &request.camera,
+                &prepared,
+            );
+        }
+        let size_px = [self.surface_config.width, self.surface_config.height];
+        commands.extend(encode_egui_pass(
+            &mut self.egui_renderer,
+            &self.gpu,
+            &mut encoder,
+            &target,
+            EguiFrame {
+                size_px,
+                pixels_per_point: output.pixels_per_point,
+                primitives: &primitives,
+                textures: output.textures_delta,
+                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            },
+        ));
+        commands.push(encoder.finish());
+        self.gpu.queue.submit(commands);
+        let drawn = Instant::now();
+        self.window.pre_present_notify();
+        self.gpu.queue.present(frame);
+        let presented = Instant::now();
+
+        let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
+        self.stats.record(
+            FrameTimes {
+                ui_ms: ms(frame_start, ui_done),
+                draw_ms: ms(acquired, drawn),
+                present_ms: ms(ui_done, acquired) + ms(drawn, presented),
+                total_ms: ms(frame_start, presented),
+            },
+            self.ui.state.serves.len(),
+            self.view.size_px,
+        );
+
+        let repaint_delay = output
+            .viewport_output
+            .get(&egui::ViewportId::ROOT)
+            .map_or(Duration::MAX, |v| v.repaint_delay);
+        if repaint_delay.is_zero() {
+            self.window.request_redraw();
+        } else if repaint_delay < Duration::from_secs(3600) {
+            self.next_repaint = Some(Instant::now() + repaint_delay);
+        }
+        if self.last_save.elapsed() >= SAVE_INTERVAL {
+            self.save_state();
+        }
+        if self.ui.quit_requested {
+            self.save_state();
+            event_loop.exit();
+        }
+    }
+
+}
+
+/// The scene of the newest result at playback time `time_s`.
+fn scene(ui: &SpinLabUi, time_s: f64) -> Scene<'_> {
+        let serves = ui
+            .trajectories()
+            .into_iter()
+            .map(|(i, trajectory)| SceneServe {
+                trajectory,
+                colour_srgb: crate::render::palette::trail_colour_srgb(i),
+                ball_radius_m: ui
+                    .results
+                    .as_ref()
+                    .and_then(|r| r.serves.get(i))
+                    .map_or(0.0335, |s| s.ball_radius_m as f32),
+            })
+            .collect();
+        Scene::new(
+            SurfaceLook::of_surface_name(&ui.state.conditions.surface),
+            serves,
+            Some(time_s),
+        )
+}
+
+/// Opens an adapter that can present to `window`: the primary backends (Vulkan here) first,
+/// then GL, unless `WGPU_BACKEND` chooses.
+fn open_gpu(
+    event_loop: &ActiveEventLoop,
+    window: &Arc<Window>,
+) -> Result<(Gpu, wgpu::Surface<'static>), AppError> {
+    let attempts = match wgpu::Backends::from_env() {
+        Some(chosen) => vec![chosen],
+        None => vec![wgpu::Backends::PRIMARY, wgpu::Backends::SECONDARY],
+    };
+    let mut last_error = String::from("no backend enabled (WGPU_BACKEND)");
+    for backends in attempts {
+        let descriptor = wgpu::InstanceDescriptor {
+            backends,
+            ..wgpu::InstanceDescriptor::new_with_display_handle(Box::new(
+                event_loop.owned_display_handle(),
+            ))
+        };
+        let instance = wgpu::Instance::new(descriptor.with_env());
+        let surface = match instance.create_surface(window.clone()) {
+            Ok(surface) => surface,
+            Err(e) => {
+                last_error = e.to_string();
+                continue;
+            }
+        };
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::from_env()
+                .unwrap_or(wgpu::PowerPreference::HighPerformance),
+            force_fallback_adapter: false,
+            compatible_surface: Some(&surface),
+            apply_limit_buckets: false,
+        }));
+        let adapter = match adapter {
+            Ok(adapter) => adapter,
+            Err(e) => {
+                last_error = e.to_string();
+                continue;
+            }
+        };
+        let adapter_info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("spinlab window"),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| AppError::Device(format!("{}: {e}", adapter_info.name)))?;
+        return Ok((
+            Gpu {
+                instance,
+                adapter,
+                device,
+                queue,
+                adapter_info,
+            },
+            surface,
+        ));
+    }
+    Err(AppError::NoAdapter(last_error))
+}
+
+/// A gamma-space (non-sRGB) format egui paints best into, the size of the window.
+fn surface_configuration(
+    gpu: &Gpu,
+    surface: &wgpu::Surface<'static>,
+    size_px: [u32; 2],
+) -> Result<wgpu::SurfaceConfiguration, AppError> {
+    let capabilities = surface.get_capabilities(&gpu.adapter);
+    let format = [wgpu::TextureFormat::Bgra8Unorm, wgpu::TextureFormat::Rgba8Unorm]
+        .into_iter()
+        .find(|f| capabilities.formats.contains(f))
+        .or_else(|| capabilities.formats.first().copied())
+        .ok_or_else(|| AppError::NoAdapter("the surface offers no format".into()))?;
+    let alpha_mode = capabilities
+        .alpha_modes
+        .first()
+        .copied()
+        .unwrap_or(wgpu::CompositeAlphaMode::Auto);
+    let mut config = surface
+        .get_default_config(&gpu.adapter, size_px[0].max(1), size_px[1].max(1))
+        .ok_or_else(|| AppError::NoAdapter("the surface is not supported by the adapter".into()))?;
+    config.format = format;
+    config.alpha_mode = alpha_mode;
+    config.present_mode = wgpu::PresentMode::AutoVsync;
+    config.desired_maximum_frame_latency = 2;
+    config.view_formats = vec![];
+    Ok(config)
+}

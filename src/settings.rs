@@ -1,0 +1,167 @@
+//! The window's state file: [`UiState`] as TOML in the platform config directory,
+//! written atomically (a temporary file in the same directory, then a rename), read back at
+//! start. A file that is unreadable, corrupt or of another version is reported and
+//! replaced by defaults; it never stops the program.
+//!
+//! Directory: `$SPINLAB_CONFIG_DIR` if set (tests point it at a temporary directory), else
+//! `$XDG_CONFIG_HOME/spinlab`, else `$HOME/.config/spinlab`.
+
+use std::path::{Path, PathBuf};
+
+use crate::ui::{UiState, STATE_VERSION};
+
+/// The environment variable that overrides the config directory.
+pub const CONFIG_DIR_ENV: &str = "SPINLAB_CONFIG_DIR";
+/// The state file's name inside the config directory.
+pub const STATE_FILE: &str = "window.toml";
+
+/// Why the state file could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum SettingsError {
+    /// No config directory could be worked out (no `$HOME`).
+    #[error("no config directory: set {CONFIG_DIR_ENV}, XDG_CONFIG_HOME or HOME")]
+    NoDirectory,
+    /// The state could not be encoded.
+    #[error("cannot encode the window state: {0}")]
+    Encode(#[from] toml::ser::Error),
+    /// A file operation failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file or directory.
+        path: String,
+        /// The error.
+        source: std::io::Error,
+    },
+}
+
+/// The config directory, from the environment.
+pub fn config_dir() -> Option<PathBuf> {
+    let non_empty = |name: &str| std::env::var_os(name).filter(|v| !v.is_empty());
+    if let Some(dir) = non_empty(CONFIG_DIR_ENV) {
+        return Some(PathBuf::from(dir));
+    }
+    if let Some(xdg) = non_empty("XDG_CONFIG_HOME") {
+        return Some(PathBuf::from(xdg).join("spinlab"));
+    }
+    non_empty("HOME").map(|home| PathBuf::from(home).join(".config").join("spinlab"))
+}
+
+/// The state read from `dir`, and a message for the user if the file had to be replaced
+/// by defaults (a missing file is not worth a message: it is the first run).
+pub fn load(dir: &Path) -> (UiState, Option<String>) {
+    let path = dir.join(STATE_FILE);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return (UiState::default(), None),
+        Err(e) => {
+            return (
+                UiState::default(),
+                Some(format!("{}: {e}; using defaults", path.display())),
+            )
+        }
+    };
+    match parse(&text) {
+        Ok(state) => (state, None),
+        Err(reason) => (
+            UiState::default(),
+            Some(format!(
+                "{}: {reason}; replaced by defaults",
+                path.display()
+            )),
+        ),
+    }
+}
+
+/// Parses a state file's text; the reason in words if it is not a current state file.
+pub fn parse(text: &str) -> Result<UiState, String> {
+    let value: toml::Table = toml::from_str(text).map_err(|e| {
+        format!(
+            "not a valid state file ({})",
+            e.message().lines().next().unwrap_or("parse error")
+        )
+    })?;
+    let version = value.get("version").and_then(toml::Value::as_integer);
+    if version != Some(i64::from(STATE_VERSION)) {
+        return Err(format!(
+            "state file version {} is not the version {STATE_VERSION} this program writes",
+            version.map_or_else(|| "missing".to_string(), |v| v.to_string())
+        ));
+    }
+    let state: UiState = value
+        .try_into()
+        .map_err(|e: toml::de::Error| format!("not a valid state file ({})", e.message()))?;
+    Ok(state.sanitized())
+}
+
+/// Writes `state` to `dir` atomically, creating the directory if needed.
+pub fn save(dir: &Path, state: &UiState) -> Result<PathBuf, SettingsError> {
+    let io = |path: &Path| {
+        let path = path.display().to_string();
+        move |source| SettingsError::Io { path, source }
+    };
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let text = toml::to_string(state)?;
+    let path = dir.join(STATE_FILE);
+    let temp = dir.join(format!(".{STATE_FILE}.{}.tmp", std::process::id()));
+    std::fs::write(&temp, text).map_err(io(&temp))?;
+    if let Err(e) = std::fs::rename(&temp, &path) {
+        let _ = std::fs::remove_file(&temp);
+        return Err(io(&path)(e));
+    }
+    Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn temp_dir(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("spinlab-settings-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    #[test]
+    fn a_saved_state_loads_back_equal() {
+        let dir = temp_dir("roundtrip");
+        let mut state = UiState::default();
+        state.units = crate::ui::SpeedUnit::Mph;
+        state.serves.push(crate::ui::ServeEdit::from_preset("kick").unwrap());
+        state.selected = 1;
+        state.layout.editor_width = 333.0;
+        save(&dir, &state).unwrap();
+        let (loaded, note) = load(&dir);
+        assert_eq!(note, None);
+        assert_eq!(loaded, state);
+        // No temporary file is left behind.
+        let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(names, vec![std::ffi::OsString::from(STATE_FILE)]);
+    }
+
+    #[test]
+    fn a_corrupt_file_is_reported_and_replaced_by_defaults() {
+        let dir = temp_dir("corrupt");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(STATE_FILE), "version = 1\nserves = \"oops\u{0}").unwrap();
+        let (state, note) = load(&dir);
+        assert_eq!(state, UiState::default());
+        assert!(note.unwrap().contains("replaced by defaults"));
+    }
+
+    #[test]
+    fn an_old_version_is_reported_and_replaced_by_defaults() {
+        let dir = temp_dir("old");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(STATE_FILE), "version = 0\nselected = 3\n").unwrap();
+        let (state, note) = load(&dir);
+        assert_eq!(state, UiState::default());
+        assert!(note.unwrap().contains("version 0"));
+    }
+
+    #[test]
+    fn a_missing_file_is_the_first_run_without_a_message() {
+        let (state, note) = load(&temp_dir("missing"));
+        assert_eq!(state, UiState::default());
+        assert_eq!(note, None);
+    }
+}

@@ -1,0 +1,181 @@
+//! The simulation thread: the window sends it the edited set of serves, it simulates them
+//! and publishes immutable [`Arc`] results.
+//!
+//! Requests are latest-wins: a burst of slider moves that arrives while a set is being
+//! simulated is coalesced, and only the newest set is simulated next. The UI thread never
+//! waits on this thread: it sends with [`SimThread::request`] (an unbounded channel, never
+//! blocks) and picks up whatever has finished with [`SimThread::latest`] (never blocks). After
+//! publishing, the thread calls the `notify` hook so the window can ask for a repaint.
+//!
+//! Depends on [`crate::physics`] and [`crate::serve_file`] only: no UI, no GPU.
+
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crossbeam_channel::{Receiver, RecvTimeoutError, Sender};
+
+use crate::physics::{self, Trajectory};
+use crate::serve_file::NamedServe;
+
+/// The thread's name, as debuggers and `top -H` show it.
+pub const THREAD_NAME: &str = "spinlab-sim";
+
+/// One serve's outcome.
+#[derive(Clone, Debug)]
+pub struct ServeResult {
+    /// The serve's name.
+    pub name: String,
+    /// The simulated path, or why the serve could not be simulated.
+    pub trajectory: Result<Trajectory, String>,
+    /// The ball's true radius (m).
+    pub ball_radius_m: f64,
+}
+
+/// The result of one request: every serve of the set, in the order sent.
+#[derive(Clone, Debug)]
+pub struct SimResult {
+    /// The request's generation (increasing by one per [`SimThread::request`]).
+    pub generation: u64,
+    /// The serves, in the order of the request.
+    pub serves: Vec<ServeResult>,
+    /// How long simulating the set took (ms).
+    pub compute_ms: f64,
+}
+
+impl SimResult {
+    /// Simulates `serves` on the calling thread (what the thread does for each request; also
+    /// used by headless callers and tests that want the same answer without a thread).
+    pub fn compute(generation: u64, serves: &[NamedServe]) -> Self {
+        let start = Instant::now();
+        let serves = serves
+            .iter()
+            .map(|serve| ServeResult {
+                name: serve.name.clone(),
+                trajectory: physics::simulate(&serve.spec, &serve.model)
+                    .map_err(|e| e.to_string()),
+                ball_radius_m: serve.model.ball.radius_m,
+            })
+            .collect();
+        Self {
+            generation,
+            serves,
+            compute_ms: start.elapsed().as_secs_f64() * 1e3,
+        }
+    }
+}
+
+enum Command {
+    Simulate { generation: u64, serves: Vec<NamedServe> },
+    Quit,
+}
+
+/// Why the thread could not be started.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot start the simulation thread: {0}")]
+pub struct SpawnError(#[from] std::io::Error);
+
+/// The simulation thread and its two channels.
+pub struct SimThread {
+    commands: Sender<Command>,
+    results: Receiver<Arc<SimResult>>,
+    next_generation: u64,
+    handle: Option<JoinHandle<()>>,
+}
+
+impl SimThread {
+    /// Starts the thread; `notify` runs on it after each result is published (the window
+    /// passes a hook that wakes its event loop).
+    pub fn spawn(notify: impl Fn() + Send + 'static) -> Result<Self, SpawnError> {
+        let (commands, command_rx) = crossbeam_channel::unbounded::<Command>();
+        let (result_tx, results) = crossbeam_channel::unbounded::<Arc<SimResult>>();
+        let handle = std::thread::Builder::new()
+            .name(THREAD_NAME.into())
+            .spawn(move || run(&command_rx, &result_tx, &notify))?;
+        Ok(Self {
+            commands,
+            results,
+            next_generation: 1,
+            handle: Some(handle),
+        })
+    }
+
+    /// Asks for `serves` to be simulated; returns the request's generation. Never blocks.
+    pub fn request(&mut self, serves: Vec<NamedServe>) -> u64 {
+        let generation = self.next_generation;
+        self.next_generation += 1;
+        // A send fails only when the thread has gone (it panicked); the UI then keeps the
+        // last result, which is the best it can do.
+        if self
+            .commands
+            .send(Command::Simulate { generation, serves })
+            .is_err()
+        {
+            log::error!("the simulation thread has stopped; results will not update");
+        }
+        generation
+    }
+
+    /// The newest result published since the last call, if any. Never blocks.
+    pub fn latest(&self) -> Option<Arc<SimResult>> {
+        self.results.try_iter().last()
+    }
+
+    /// Waits up to `timeout` for the result of `generation` (or a later one). For tests
+    /// and headless callers only: the window never calls it.
+    pub fn wait_for(&self, generation: u64, timeout: Duration) -> Option<Arc<SimResult>> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.results.recv_timeout(left) {
+                Ok(result) if result.generation >= generation => return Some(result),
+                Ok(_) => continue,
+                Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => return None,
+            }
+        }
+    }
+}
+
+impl Drop for SimThread {
+    fn drop(&mut self) {
+        let _ = self.commands.send(Command::Quit);
+        if let Some(handle) = self.handle.take() {
+            let _ = handle.join();
+        }
+    }
+}
+
+fn run(commands: &Receiver<Command>, results: &Sender<Arc<SimResult>>, notify: &dyn Fn()) {
+    while let Ok(first) = commands.recv() {
+        // Latest wins: drain whatever queued up behind the first command.
+        let mut newest = first;
+        for command in commands.try_iter() {
+            if matches!(newest, Command::Quit) {
+                break;
+            }
+            newest = command;
+        }
+        let Command::Simulate { generation, serves } = newest else {
+            return;
+        };
+        let result = Arc::new(SimResult::compute(generation, &serves));
+        if results.send(result).is_err() {
+            return;
+        }
+        notify();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quit_ends_the_thread_on_drop() {
+        let mut sim = SimThread::spawn(|| {}).unwrap();
+        let generation = sim.request(Vec::new());
+        let result = sim.wait_for(generation, Duration::from_secs(5)).unwrap();
+        assert!(result.serves.is_empty());
+        drop(sim); // joins: the test would hang if Quit were ignored
+    }
+}

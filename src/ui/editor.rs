@@ -1,0 +1,280 @@
+//! The serve editor: the serve list, presets, launch and spin sliders, the model choices,
+//! and the court and air shared by every serve.
+
+use egui::{ComboBox, RichText, Ui};
+
+use crate::physics::aero::AeroModel;
+use crate::physics::bounce::BounceModel;
+use crate::physics::surface::SURFACE_PRESETS;
+use crate::serve_file::presets;
+
+use super::serve_edit::{ServeEdit, BALL_WEAR};
+use super::value_slider::value_slider;
+use super::{SpinLabUi, UiState, MAX_SERVES};
+
+/// Slider ranges, in SI or the unit the label names.
+pub mod ranges {
+    /// Launch speed (m/s): 54–270 km/h.
+    pub const SPEED_MPS: (f64, f64) = (15.0, 75.0);
+    /// Elevation (degrees).
+    pub const ELEVATION_DEG: (f64, f64) = (-15.0, 15.0);
+    /// Azimuth (degrees).
+    pub const AZIMUTH_DEG: (f64, f64) = (-20.0, 20.0);
+    /// Contact height (m).
+    pub const CONTACT_HEIGHT_M: (f64, f64) = (1.5, 3.4);
+    /// Lateral position (m): from the left to the right singles sideline.
+    pub const LATERAL_M: (f64, f64) = (-4.1, 4.1);
+    /// Topspin (rpm; negative = backspin).
+    pub const TOPSPIN_RPM: (f64, f64) = (-2000.0, 5000.0);
+    /// Sidespin (rpm).
+    pub const SIDESPIN_RPM: (f64, f64) = (-4000.0, 4000.0);
+    /// Gyro spin (rpm).
+    pub const GYRO_RPM: (f64, f64) = (-4000.0, 4000.0);
+    /// Air temperature (°C).
+    pub const TEMPERATURE_C: (f64, f64) = (-10.0, 45.0);
+    /// Altitude (m).
+    pub const ALTITUDE_M: (f64, f64) = (-100.0, 3000.0);
+    /// Wind speed (m/s).
+    pub const WIND_MPS: (f64, f64) = (0.0, 15.0);
+}
+
+/// Draws the editor for `state`'s selected serve and the shared conditions.
+pub fn editor_ui(ui: &mut Ui, state: &mut UiState) {
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            serve_list(ui, state);
+            ui.separator();
+            let units = state.units;
+            let selected = state.selected;
+            if let Some(serve) = state.serves.get_mut(selected) {
+                preset_picker(ui, serve);
+                launch_sliders(ui, serve, units);
+                ui.separator();
+                model_choices(ui, serve);
+            }
+            ui.separator();
+            conditions_ui(ui, state);
+        });
+}
+
+fn serve_list(ui: &mut Ui, state: &mut UiState) {
+    ui.heading("Serves");
+    let mut remove = None;
+    for i in 0..state.serves.len() {
+        ui.horizontal(|ui| {
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
+            ui.painter().rect_filled(rect, 3.0, SpinLabUi::colour(i));
+            let name = state.serves[i].name.clone();
+            if ui
+                .selectable_label(state.selected == i, format!("{}. {name}", i + 1))
+                .clicked()
+            {
+                state.selected = i;
+            }
+            if state.serves.len() > 1 && ui.small_button("x").on_hover_text("Remove").clicked() {
+                remove = Some(i);
+            }
+        });
+    }
+    if let Some(i) = remove {
+        state.serves.remove(i);
+        state.selected = state.selected.min(state.serves.len() - 1);
+    }
+    ui.horizontal(|ui| {
+        let can_add = state.serves.len() < MAX_SERVES;
+        if ui
+            .add_enabled(can_add, egui::Button::new("+ Add serve"))
+            .on_hover_text("A copy of the selected serve")
+            .clicked()
+        {
+            let copy = state.serves[state.selected].clone();
+            state.serves.push(copy);
+            state.selected = state.serves.len() - 1;
+        }
+    });
+}
+
+fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
+    ui.horizontal(|ui| {
+        ui.label("Preset");
+        ComboBox::from_id_salt("preset")
+            .selected_text(&serve.name)
+            .show_ui(ui, |ui| {
+                for name in presets::names() {
+                    if ui.selectable_label(serve.name == name, name).clicked() {
+                        match ServeEdit::from_preset(name) {
+                            Ok(preset) => *serve = preset,
+                            Err(e) => log::error!("preset {name}: {e}"),
+                        }
+                    }
+                }
+            });
+    });
+}
+
+fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
+    ui.label(RichText::new("Launch").strong());
+    let mut speed = units.from_mps(serve.speed_mps);
+    let (lo, hi) = ranges::SPEED_MPS;
+    let decimals = usize::from(units == super::SpeedUnit::Mps);
+    if value_slider(
+        ui,
+        "Speed",
+        &mut speed,
+        units.from_mps(lo)..=units.from_mps(hi),
+        units.symbol(),
+        decimals,
+    )
+    .changed()
+    {
+        serve.speed_mps = units.to_mps(speed);
+    }
+    slider(ui, "Elevation", &mut serve.elevation_deg, ranges::ELEVATION_DEG, "°", 1);
+    slider(ui, "Azimuth", &mut serve.azimuth_deg, ranges::AZIMUTH_DEG, "°", 1);
+    ui.label(RichText::new("Contact").strong());
+    slider(
+        ui,
+        "Contact height",
+        &mut serve.contact_height_m,
+        ranges::CONTACT_HEIGHT_M,
+        "m",
+        2,
+    );
+    slider(
+        ui,
+        "Lateral position",
+        &mut serve.lateral_m,
+        ranges::LATERAL_M,
+        "m",
+        2,
+    );
+    ui.label(RichText::new("Spin").strong());
+    slider(ui, "Topspin", &mut serve.topspin_rpm, ranges::TOPSPIN_RPM, "rpm", 0);
+    slider(ui, "Sidespin", &mut serve.sidespin_rpm, ranges::SIDESPIN_RPM, "rpm", 0);
+    slider(ui, "Gyro spin", &mut serve.gyro_rpm, ranges::GYRO_RPM, "rpm", 0);
+    let spin = serve.spin_vector_rad_s();
+    let total_rpm = crate::physics::units::rad_s_to_rpm(spin.length());
+    let tilt_deg = if spin.length() > 1e-9 {
+        (spin.z / spin.length()).asin().to_degrees()
+    } else {
+        0.0
+    };
+    ui.label(format!(
+        "Spin axis: {total_rpm:.0} rpm, tilted {tilt_deg:+.0}° from the court (arrow on the ball)"
+    ));
+}
+
+fn slider(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f64,
+    (lo, hi): (f64, f64),
+    unit: &str,
+    decimals: usize,
+) {
+    value_slider(ui, label, value, lo..=hi, unit, decimals);
+}
+
+fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
+    ui.label(RichText::new("Model").strong());
+    egui::Grid::new("model choices")
+        .num_columns(2)
+        .show(ui, |ui| {
+            ui.label("Aero");
+            ComboBox::from_id_salt("aero")
+                .selected_text(serve.aero.name())
+                .show_ui(ui, |ui| {
+                    for aero in [
+                        AeroModel::Cross2020,
+                        AeroModel::Stepanek1988,
+                        AeroModel::Seed,
+                    ] {
+                        ui.selectable_value(&mut serve.aero, aero, aero.name());
+                    }
+                });
+            ui.end_row();
+            ui.label("Bounce");
+            ComboBox::from_id_salt("bounce")
+                .selected_text(serve.bounce.name())
+                .show_ui(ui, |ui| {
+                    for bounce in [BounceModel::Cross, BounceModel::Seed] {
+                        ui.selectable_value(&mut serve.bounce, bounce, bounce.name());
+                    }
+                });
+            ui.end_row();
+            ui.label("Ball wear");
+            let current = BALL_WEAR
+                .iter()
+                .find(|(_, cd)| *cd == serve.drag_coefficient)
+                .map_or_else(
+                    || format!("C_D {:.3}", serve.drag_coefficient.unwrap_or_default()),
+                    |(label, _)| (*label).to_string(),
+                );
+            ComboBox::from_id_salt("ball wear")
+                .selected_text(current)
+                .width(170.0)
+                .show_ui(ui, |ui| {
+                    for (label, cd) in BALL_WEAR {
+                        ui.selectable_value(&mut serve.drag_coefficient, cd, label);
+                    }
+                });
+            ui.end_row();
+        });
+}
+
+fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
+    ui.label(RichText::new("Court and air (all serves)").strong());
+    let conditions = &mut state.conditions;
+    ui.horizontal(|ui| {
+        ui.label("Surface");
+        ComboBox::from_id_salt("surface")
+            .selected_text(&conditions.surface)
+            .show_ui(ui, |ui| {
+                for name in SURFACE_PRESETS {
+                    ui.selectable_value(&mut conditions.surface, name.to_string(), name);
+                }
+            });
+    });
+    slider(
+        ui,
+        "Temperature",
+        &mut conditions.temperature_c,
+        ranges::TEMPERATURE_C,
+        "°C",
+        0,
+    );
+    slider(
+        ui,
+        "Altitude",
+        &mut conditions.altitude_m,
+        ranges::ALTITUDE_M,
+        "m",
+        0,
+    );
+    ui.label(format!(
+        "Air density {:.3} kg/m³ (50 % humidity)",
+        conditions.air_density_kg_m3()
+    ));
+    slider(
+        ui,
+        "Wind speed",
+        &mut conditions.wind_speed_mps,
+        ranges::WIND_MPS,
+        "m/s",
+        1,
+    );
+    slider(
+        ui,
+        "Wind toward",
+        &mut conditions.wind_toward_deg,
+        (-180.0, 180.0),
+        "°",
+        0,
+    );
+    ui.label(
+        RichText::new("Wind toward 0° = tailwind down the court, ±180° = headwind, 90° = toward the server's right")
+            .small()
+            .weak(),
+    );
+}

@@ -1,0 +1,355 @@
+//! The window's egui panels: the serve editor (left), the readouts (right), the plots and
+//! the timeline (bottom) and the 3D view (centre, a texture the app draws into).
+//!
+//! This module edits [`ServeEdit`]s, [`Conditions`] and view state, and shows simulation
+//! results. It must not step physics (the simulation thread does, see [`crate::sim`]), touch
+//! wgpu or winit: the app hands it a texture id and asks it, each frame, which camera and
+//! size the 3D view needs. So the whole UI runs in tests without a window (egui_kittest).
+
+pub mod camera_rig;
+pub mod editor;
+pub mod plots;
+pub mod readouts;
+pub mod serve_edit;
+pub mod shortcuts;
+pub mod timeline;
+pub mod units;
+pub mod value_slider;
+pub mod view;
+
+use std::sync::Arc;
+
+use glam::Vec3;
+use serde::{Deserialize, Serialize};
+
+use crate::physics::Trajectory;
+use crate::render::{palette, Camera};
+use crate::serve_file::NamedServe;
+use crate::sim::SimResult;
+
+pub use camera_rig::{CameraRig, OrbitPose};
+pub use serve_edit::{Conditions, ServeEdit};
+pub use timeline::Playback;
+pub use units::SpeedUnit;
+
+/// The most serves shown at once.
+pub const MAX_SERVES: usize = 8;
+
+/// Version of [`UiState`]'s file layout; files of another version are replaced by defaults.
+pub const STATE_VERSION: u32 = 1;
+
+/// Sizes and switches of the panels.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PanelLayout {
+    /// Width of the serve editor (points).
+    pub editor_width: f32,
+    /// Width of the readouts (points).
+    pub readouts_width: f32,
+    /// Height of the plots (points).
+    pub plots_height: f32,
+    /// Show the plots.
+    pub show_plots: bool,
+    /// egui's dark theme (else light).
+    pub dark_theme: bool,
+}
+
+impl Default for PanelLayout {
+    fn default() -> Self {
+        Self {
+            editor_width: 300.0,
+            readouts_width: 250.0,
+            plots_height: 170.0,
+            show_plots: true,
+            dark_theme: true,
+        }
+    }
+}
+
+/// Everything the window remembers across runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct UiState {
+    /// File layout version ([`STATE_VERSION`]).
+    pub version: u32,
+    /// The serves, each with its own trail colour (by index).
+    pub serves: Vec<ServeEdit>,
+    /// The serve the editor, readouts and plots are about.
+    pub selected: usize,
+    /// Court and air.
+    pub conditions: Conditions,
+    /// Speed unit shown and typed.
+    pub units: SpeedUnit,
+    /// Camera.
+    pub camera: OrbitPose,
+    /// Panels.
+    pub layout: PanelLayout,
+    /// Slow-motion rate (time and play state start fresh).
+    pub playback: Playback,
+}
+
+impl Default for UiState {
+    fn default() -> Self {
+        Self {
+            version: STATE_VERSION,
+            serves: vec![ServeEdit::default()],
+            selected: 0,
+            conditions: Conditions::default(),
+            units: SpeedUnit::default(),
+            camera: OrbitPose::default(),
+            layout: PanelLayout::default(),
+            playback: Playback::default(),
+        }
+    }
+}
+
+impl UiState {
+    /// Repairs what a hand-edited file could break: no serves, a selection past the end,
+    /// too many serves.
+    pub fn sanitized(mut self) -> Self {
+        if self.serves.is_empty() {
+            self.serves.push(ServeEdit::default());
+        }
+        self.serves.truncate(MAX_SERVES);
+        self.selected = self.selected.min(self.serves.len() - 1);
+        self
+    }
+
+    /// The serves as the simulation takes them.
+    pub fn named_serves(&self) -> Vec<NamedServe> {
+        self.serves
+            .iter()
+            .map(|s| s.to_named_serve(&self.conditions))
+            .collect()
+    }
+}
+
+/// The texture the app drew the 3D view into, for the UI to show.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ViewImage {
+    /// egui's id of the texture; `None` draws a placeholder (tests, first frame).
+    pub texture: Option<egui::TextureId>,
+}
+
+/// What the app must draw into the view texture this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewRequest {
+    /// The view's size (px).
+    pub size_px: [u32; 2],
+    /// The camera.
+    pub camera: Camera,
+    /// Playback time (s).
+    pub time_s: f64,
+}
+
+/// The UI: persisted state plus what lives only while the window is open.
+pub struct SpinLabUi {
+    /// What persists.
+    pub state: UiState,
+    /// The camera and its transitions.
+    pub rig: CameraRig,
+    /// The newest simulation result received.
+    pub results: Option<Arc<SimResult>>,
+    /// Shortcut help shown.
+    pub show_help: bool,
+    /// A message for the user (e.g. the settings file was replaced), until dismissed.
+    pub notice: Option<String>,
+    /// The user asked to quit (Ctrl+Q); the app saves and closes.
+    pub quit_requested: bool,
+    /// The serves last handed to the simulation, to tell when to send again.
+    last_sent: Option<Vec<NamedServe>>,
+    /// What the view asked for last frame.
+    last_view: Option<ViewRequest>,
+}
+
+impl SpinLabUi {
+    /// A UI showing `state`.
+    pub fn new(state: UiState) -> Self {
+        let state = state.sanitized();
+        Self {
+            rig: CameraRig::at(state.camera),
+            state,
+            results: None,
+            show_help: false,
+            notice: None,
+            quit_requested: false,
+            last_sent: None,
+            last_view: None,
+        }
+    }
+
+    /// The serves to simulate, if they changed since the last call (the first call always
+    /// returns them).
+    pub fn take_changed_serves(&mut self) -> Option<Vec<NamedServe>> {
+        let serves = self.state.named_serves();
+        if self.last_sent.as_ref() == Some(&serves) {
+            return None;
+        }
+        self.last_sent = Some(serves.clone());
+        Some(serves)
+    }
+
+    /// Swaps in a new result (an older generation than the one shown is ignored).
+    pub fn set_results(&mut self, result: Arc<SimResult>) {
+        let newer = self
+            .results
+            .as_ref()
+            .is_none_or(|old| result.generation >= old.generation);
+        if newer {
+            self.results = Some(result);
+        }
+    }
+
+    /// The trajectory of serve `index`, if it has been simulated.
+    pub fn trajectory(&self, index: usize) -> Option<&Trajectory> {
+        self.results
+            .as_ref()?
+            .serves
+            .get(index)?
+            .trajectory
+            .as_ref()
+            .ok()
+    }
+
+    /// Every simulated trajectory with its serve index.
+    pub fn trajectories(&self) -> Vec<(usize, &Trajectory)> {
+        (0..self.state.serves.len())
+            .filter_map(|i| self.trajectory(i).map(|t| (i, t)))
+            .collect()
+    }
+
+    /// The end of the longest path (s), for the timeline.
+    pub fn end_time_s(&self) -> f64 {
+        self.trajectories()
+            .iter()
+            .map(|(_, t)| t.end.t_s)
+            .fold(0.0, f64::max)
+    }
+
+    /// Points along every path, for framing the named views.
+    pub fn path_points_m(&self) -> Vec<Vec3> {
+        let mut points = Vec::new();
+        for (_, t) in self.trajectories() {
+            points.extend(
+                t.samples
+                    .iter()
+                    .step_by(10)
+                    .chain(t.samples.last())
+                    .map(|s| s.position_m.as_vec3()),
+            );
+        }
+        points
+    }
+
+    /// What the view asked for in the last frame.
+    pub fn view_request(&self) -> Option<ViewRequest> {
+        self.last_view
+    }
+
+    /// The trail colour of serve `index` as egui draws it.
+    pub fn colour(index: usize) -> egui::Color32 {
+        let [r, g, b] = palette::srgb_bytes(palette::trail_colour_srgb(index));
+        egui::Color32::from_rgb(r, g, b)
+    }
+
+    /// Lays out one frame of the whole window inside `ui`; returns what the 3D view needs.
+    pub fn ui(&mut self, ui: &mut egui::Ui, image: ViewImage) -> ViewRequest {
+        let ctx = ui.ctx().clone();
+        if ctx.global_style().visuals.dark_mode != self.state.layout.dark_theme {
+            ctx.set_visuals(if self.state.layout.dark_theme {
+                egui::Visuals::dark()
+            } else {
+                egui::Visuals::light()
+            });
+        }
+        let dt_s = ui.input(|i| i.stable_dt).min(0.1);
+        let end_s = self.end_time_s();
+        shortcuts::handle(self, &ctx, end_s);
+
+        self.state.playback.advance(f64::from(dt_s), end_s);
+        if self.state.playback.playing {
+            ctx.request_repaint();
+        }
+        if self.rig.update(dt_s) {
+            ctx.request_repaint();
+        }
+
+        self.top_bar(ui);
+        let editor = egui::Panel::left("serve editor")
+            .resizable(true)
+            .default_size(self.state.layout.editor_width)
+            .size_range(240.0..=420.0)
+            .show(ui, |ui| editor::editor_ui(ui, &mut self.state));
+        self.state.layout.editor_width = editor.response.rect.width();
+        let readouts = egui::Panel::right("readouts")
+            .resizable(true)
+            .default_size(self.state.layout.readouts_width)
+            .size_range(200.0..=400.0)
+            .show(ui, |ui| readouts::readouts_ui(ui, self));
+        self.state.layout.readouts_width = readouts.response.rect.width();
+        egui::Panel::bottom("timeline")
+            .resizable(false)
+            .show(ui, |ui| {
+                ui.add_space(2.0);
+                timeline::timeline_ui(ui, &mut self.state.playback, end_s);
+                ui.add_space(2.0);
+            });
+        if self.state.layout.show_plots {
+            let plots = egui::Panel::bottom("plots")
+                .resizable(true)
+                .default_size(self.state.layout.plots_height)
+                .size_range(110.0..=400.0)
+                .show(ui, |ui| plots::plots_ui(ui, self));
+            self.state.layout.plots_height = plots.response.rect.height();
+        }
+        let request = egui::CentralPanel::no_frame()
+            .show(ui, |ui| view::view_ui(ui, self, image))
+            .inner;
+        if self.show_help {
+            shortcuts::help_window(&ctx, &mut self.show_help);
+        }
+        self.state.camera = self.rig.pose;
+        self.last_view = Some(request);
+        request
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::top("top bar").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.strong("SpinLab");
+                ui.separator();
+                ui.label("Speed in");
+                for unit in SpeedUnit::ALL {
+                    ui.selectable_value(&mut self.state.units, unit, unit.symbol());
+                }
+                ui.separator();
+                ui.checkbox(&mut self.state.layout.show_plots, "Plots");
+                ui.checkbox(&mut self.state.layout.dark_theme, "Dark theme");
+                ui.separator();
+                ui.label("View:");
+                for (i, view) in crate::render::ViewName::ALL.into_iter().enumerate() {
+                    let selected = self.rig.view == Some(view);
+                    let button = ui
+                        .selectable_label(selected, view.name())
+                        .on_hover_text(format!("key {}", i + 1));
+                    if button.clicked() {
+                        let points = self.path_points_m();
+                        let size = self.last_view.map_or([1280, 720], |v| v.size_px);
+                        self.rig.go_to(view, &points, size);
+                    }
+                }
+                if ui.button("?").on_hover_text("Shortcuts (F1)").clicked() {
+                    self.show_help = !self.show_help;
+                }
+            });
+            if let Some(notice) = self.notice.clone() {
+                ui.horizontal(|ui| {
+                    ui.colored_label(egui::Color32::from_rgb(0xE6, 0x9F, 0x00), notice);
+                    if ui.small_button("dismiss").clicked() {
+                        self.notice = None;
+                    }
+                });
+            }
+        });
+    }
+}

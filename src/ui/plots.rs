@@ -1,0 +1,101 @@
+//! The plots: height against distance down the court, and speed against time, for every
+//! serve in its trail colour, with the playback time marked.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
+
+use crate::physics::court::{NET_CENTRE_HEIGHT_M, NET_Y_M};
+
+use super::SpinLabUi;
+
+/// At most this many points per curve (the trajectories hold one sample per ms).
+pub const MAX_POINTS_PER_CURVE: usize = 400;
+
+/// Draws both plots side by side.
+pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
+    let t_s = app.state.playback.time_s;
+    let units = app.state.units;
+    let trajectories = app.trajectories();
+    let height = ui.available_height();
+    let width = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;
+    ui.horizontal(|ui| {
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            Plot::new("height against distance")
+                .height(height - 4.0)
+                .x_axis_label("distance down the court (m)")
+                .y_axis_label("height (m)")
+                .include_x(0.0)
+                .include_x(24.0)
+                .include_y(0.0)
+                .include_y(3.0)
+                .allow_scroll(false)
+                .legend(Legend::default())
+                .show(ui, |plot| {
+                    plot.line(
+                        Line::new(
+                            "net",
+                            PlotPoints::new(vec![[NET_Y_M, 0.0], [NET_Y_M, NET_CENTRE_HEIGHT_M]]),
+                        )
+                        .color(egui::Color32::GRAY)
+                        .width(3.0),
+                    );
+                    for &(i, trajectory) in &trajectories {
+                        let name = app.state.serves[i].name.clone();
+                        let points = decimated(trajectory, |s| [s.position_m.y, s.position_m.z]);
+                        plot.line(
+                            Line::new(name.clone(), PlotPoints::new(points))
+                                .color(SpinLabUi::colour(i)),
+                        );
+                        if let Some(s) = trajectory.state_at(t_s) {
+                            plot.points(
+                                Points::new(
+                                    format!("{name} ball"),
+                                    PlotPoints::new(vec![[s.position_m.y, s.position_m.z]]),
+                                )
+                                .radius(4.0)
+                                .color(SpinLabUi::colour(i)),
+                            );
+                        }
+                    }
+                });
+        });
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            Plot::new("speed against time")
+                .height(height - 4.0)
+                .x_axis_label("time (s)")
+                .y_axis_label(format!("speed ({})", units.symbol()))
+                .include_x(0.0)
+                .include_y(0.0)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    for &(i, trajectory) in &trajectories {
+                        let points =
+                            decimated(trajectory, |s| [s.t_s, units.from_mps(s.velocity_mps.length())]);
+                        plot.line(
+                            Line::new(app.state.serves[i].name.clone(), PlotPoints::new(points))
+                                .color(SpinLabUi::colour(i)),
+                        );
+                    }
+                    plot.vline(VLine::new("playback time", t_s).color(egui::Color32::WHITE));
+                });
+        });
+    });
+}
+
+fn decimated(
+    trajectory: &crate::physics::Trajectory,
+    point: impl Fn(&crate::physics::Sample) -> [f64; 2],
+) -> Vec<[f64; 2]> {
+    let samples = &trajectory.samples;
+    let step = samples.len().div_ceil(MAX_POINTS_PER_CURVE).max(1);
+    let mut points: Vec<[f64; 2]> = samples.iter().step_by(step).map(&point).collect();
+    // Keep every event row (net plane, bounce in and out) so the kink at the bounce is sharp.
+    points.extend(samples.iter().filter(|s| s.event).map(&point));
+    if let Some(last) = samples.last() {
+        points.push(point(last));
+    }
+    points.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    points
+}

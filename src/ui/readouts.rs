@@ -1,0 +1,181 @@
+//! The readouts beside the view: launch, net, flight, the line call (as a line-calling
+//! replay shows it) and the bounce of the selected serve.
+
+use egui::{Color32, RichText, Ui};
+use glam::DVec3;
+
+use crate::physics::units::rad_s_to_rpm;
+use crate::physics::{CallResult, Miss, NetOutcome, Trajectory};
+
+use super::{SpeedUnit, SpinLabUi};
+
+/// The call as a replay graphic writes it: "IN", "OUT" or "NET".
+pub fn verdict_text(result: CallResult) -> &'static str {
+    match result {
+        CallResult::In => "IN",
+        CallResult::Out => "OUT",
+        CallResult::Net => "NET",
+    }
+}
+
+/// Colour of a verdict: green in, red out or net (the Hawk-Eye convention, with the
+/// Okabe–Ito bluish green and vermillion so colour-blind viewers tell them apart).
+pub fn verdict_colour(result: CallResult) -> Color32 {
+    match result {
+        CallResult::In => Color32::from_rgb(0x00, 0x9E, 0x73),
+        CallResult::Out | CallResult::Net => Color32::from_rgb(0xD5, 0x5E, 0x00),
+    }
+}
+
+fn miss_text(miss: Miss) -> &'static str {
+    match miss {
+        Miss::Long => "long",
+        Miss::Wide => "wide",
+        Miss::LongAndWide => "long and wide",
+        Miss::Short => "short of the net",
+        Miss::NoBounce => "no bounce",
+    }
+}
+
+/// The call line: "out (long), deuce box, −123 mm".
+pub fn call_text(trajectory: &Trajectory) -> String {
+    let call = &trajectory.call;
+    let mut text = call.result.name().to_string();
+    if let Some(miss) = call.miss {
+        text += &format!(" ({})", miss_text(miss));
+    }
+    text += &format!(", {} box", call.box_side.name());
+    if let Some(margin) = call.margin_mm {
+        text += &format!(", {margin:+.0} mm");
+    }
+    text
+}
+
+/// The rows of readouts for one trajectory: (label, value).
+pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static str, String)> {
+    let mut rows = Vec::new();
+    if let Some(first) = trajectory.samples.first() {
+        let v = first.velocity_mps;
+        let angle = v.z.atan2(v.truncate().length()).to_degrees();
+        rows.push(("Launch speed", units.format(v.length())));
+        rows.push(("Launch angle", format!("{angle:+.1}°")));
+    }
+    let net = match trajectory.net {
+        Some(net) => match (net.outcome, net.clearance_m) {
+            (NetOutcome::Clear, Some(c)) => format!("{:.0} cm over the cord", c * 100.0),
+            (NetOutcome::Net, _) => "into the net".to_string(),
+            (NetOutcome::Post, _) => "hit the post".to_string(),
+            (_, _) => "outside the posts".to_string(),
+        },
+        None => "did not reach the net".to_string(),
+    };
+    rows.push(("Net clearance", net));
+    if let Some(t) = trajectory.flight_time_s() {
+        rows.push(("Flight time", format!("{t:.3} s")));
+    }
+    if let Some(b) = trajectory.first_bounce() {
+        let p = b.position_m;
+        rows.push(("Landing point", format!("x {:+.2} m, y {:.2} m", p.x, p.y)));
+    }
+    rows.push(("Call", call_text(trajectory)));
+    if let Some(b) = trajectory.first_bounce() {
+        rows.push((
+            "At the bounce",
+            format!(
+                "{} at {:.1}° down",
+                units.format(b.velocity_in_mps.length()),
+                b.incidence_deg()
+            ),
+        ));
+        rows.push((
+            "After the bounce",
+            format!(
+                "{} at {:.1}° up",
+                units.format(b.velocity_out_mps.length()),
+                b.rebound_deg()
+            ),
+        ));
+        rows.push(("Bounce regime", b.regime.name().to_string()));
+        rows.push(("Spin after", spin_text(b.spin_out_rad_s, b.velocity_out_mps)));
+    }
+    if let Some(peak) = trajectory.peak_after_bounce_m {
+        rows.push(("Peak after bounce", format!("{peak:.2} m")));
+    }
+    rows
+}
+
+/// Total spin and its topspin part about the direction of travel.
+fn spin_text(spin_rad_s: DVec3, velocity_mps: DVec3) -> String {
+    let total = rad_s_to_rpm(spin_rad_s.length());
+    let heading = velocity_mps.truncate();
+    if heading.length() < 1e-6 {
+        return format!("{total:.0} rpm");
+    }
+    let d = DVec3::new(heading.x, heading.y, 0.0) / heading.length();
+    let top = rad_s_to_rpm(spin_rad_s.dot(DVec3::Z.cross(d)));
+    let kind = if top >= 0.0 { "topspin" } else { "backspin" };
+    format!("{total:.0} rpm ({kind} {:.0})", top.abs())
+}
+
+/// Draws the readouts of the selected serve.
+pub fn readouts_ui(ui: &mut Ui, app: &SpinLabUi) {
+    let selected = app.state.selected;
+    ui.horizontal(|ui| {
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
+        ui.painter()
+            .rect_filled(rect, 3.0, SpinLabUi::colour(selected));
+        let name = app.state.serves.get(selected).map_or("", |s| s.name.as_str());
+        ui.heading(name);
+    });
+    let Some(result) = app.results.as_ref() else {
+        ui.label("Simulating…");
+        return;
+    };
+    let trajectory = match result.serves.get(selected).map(|s| &s.trajectory) {
+        Some(Ok(t)) => t,
+        Some(Err(e)) => {
+            ui.colored_label(Color32::from_rgb(0xD5, 0x5E, 0x00), e);
+            return;
+        }
+        None => {
+            ui.label("Simulating…");
+            return;
+        }
+    };
+    let call = &trajectory.call;
+    ui.horizontal(|ui| {
+        ui.label(
+            RichText::new(verdict_text(call.result))
+                .size(30.0)
+                .strong()
+                .color(verdict_colour(call.result)),
+        );
+        if let Some(margin) = call.margin_mm {
+            ui.label(RichText::new(format!("{margin:+.0} mm")).size(20.0));
+        }
+    });
+    ui.separator();
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            egui::Grid::new("readouts")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (label, value) in readout_rows(trajectory, app.state.units) {
+                        ui.label(RichText::new(label).weak());
+                        ui.label(value);
+                        ui.end_row();
+                    }
+                });
+            ui.add_space(6.0);
+            ui.label(
+                RichText::new(format!(
+                    "simulated in {:.1} ms (generation {})",
+                    result.compute_ms, result.generation
+                ))
+                .small()
+                .weak(),
+            );
+        });
+}

@@ -1,0 +1,266 @@
+//! What the sliders edit: one serve's launch ([`ServeEdit`]) and the conditions shared by
+//! every serve on the court ([`Conditions`]), in named units, turned into the physics'
+//! [`NamedServe`] only when the set is sent to the simulation.
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use crate::physics::aero::AeroModel;
+use crate::physics::air::density_from_weather;
+use crate::physics::bounce::BounceModel;
+use crate::physics::units::{rad_s_to_rpm, rpm_to_rad_s};
+use crate::physics::{Launch, LaunchAngles, Model, ServeSpec, Stepping, Surface};
+use crate::serve_file::{presets, NamedServe, ServeFileError};
+
+/// One serve as the editor shows it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ServeEdit {
+    /// Name in the serve list (the preset's, until edited).
+    pub name: String,
+    /// Launch speed (m/s).
+    pub speed_mps: f64,
+    /// Elevation above the horizontal (degrees; negative = downward).
+    pub elevation_deg: f64,
+    /// Azimuth from straight down the court toward the server's right (degrees).
+    pub azimuth_deg: f64,
+    /// Height of the ball's centre at contact (m).
+    pub contact_height_m: f64,
+    /// Lateral position at contact (m; positive = right of the centre mark, the deuce side).
+    pub lateral_m: f64,
+    /// Distance inside the baseline at contact (m; presets put it at 0.3 m).
+    pub forward_m: f64,
+    /// Topspin (rpm; negative = backspin).
+    pub topspin_rpm: f64,
+    /// Sidespin (rpm; positive = slice for a right-hander).
+    pub sidespin_rpm: f64,
+    /// Gyro (rifle) spin about the direction of travel (rpm).
+    pub gyro_rpm: f64,
+    /// Drag and lift model.
+    pub aero: AeroModel,
+    /// Bounce model.
+    pub bounce: BounceModel,
+    /// A fixed drag coefficient for the ball's wear; `None` keeps the aero model's own.
+    pub drag_coefficient: Option<f64>,
+    /// The seed program's stepping and gravity (the `seed-*` presets), else the validated.
+    pub seed_stepping: bool,
+}
+
+impl Default for ServeEdit {
+    fn default() -> Self {
+        // The `flat` preset is embedded in the binary and its test resolves it.
+        Self::from_preset("flat").unwrap_or_else(|_| Self::fallback())
+    }
+}
+
+/// Ball wear choices and the drag coefficient each stands for (PHYSICS.md §2).
+pub const BALL_WEAR: [(&str, Option<f64>); 4] = [
+    ("model's own C_D", None),
+    ("new ball, free flight (0.507)", Some(0.507)),
+    ("new ball, Hawk-Eye (0.579)", Some(0.579)),
+    ("used ball, Hawk-Eye (0.603)", Some(0.603)),
+];
+
+impl ServeEdit {
+    fn fallback() -> Self {
+        Self {
+            name: "flat".into(),
+            speed_mps: 190.0 / 3.6,
+            elevation_deg: -4.0,
+            azimuth_deg: -1.5,
+            contact_height_m: 2.84,
+            lateral_m: 0.5,
+            forward_m: 0.3,
+            topspin_rpm: 600.0,
+            sidespin_rpm: 0.0,
+            gyro_rpm: 0.0,
+            aero: AeroModel::Cross2020,
+            bounce: BounceModel::Cross,
+            drag_coefficient: None,
+            seed_stepping: false,
+        }
+    }
+
+    /// The shipped preset `name`, as the editor shows it.
+    pub fn from_preset(name: &str) -> Result<Self, ServeFileError> {
+        let serve = presets::serve(name)?;
+        Ok(Self::from_named_serve(&serve))
+    }
+
+    /// A resolved serve as the editor shows it (raw velocity and spin vectors are turned into
+    /// speed, angles and launch-frame spins).
+    pub fn from_named_serve(serve: &NamedServe) -> Self {
+        let angles = match serve.spec.launch {
+            Launch::Angles(a) => a,
+            Launch::Vectors {
+                velocity_mps,
+                spin_rad_s,
+            } => angles_of_vectors(velocity_mps, spin_rad_s),
+        };
+        let p = serve.spec.position_m;
+        Self {
+            name: serve.name.clone(),
+            speed_mps: angles.speed_mps,
+            elevation_deg: angles.elevation_rad.to_degrees(),
+            azimuth_deg: angles.azimuth_rad.to_degrees(),
+            contact_height_m: p.z,
+            lateral_m: p.x,
+            forward_m: p.y,
+            topspin_rpm: rad_s_to_rpm(angles.topspin_rad_s),
+            sidespin_rpm: rad_s_to_rpm(angles.sidespin_rad_s),
+            gyro_rpm: rad_s_to_rpm(angles.gyro_rad_s),
+            aero: serve.model.aero,
+            bounce: serve.model.bounce,
+            drag_coefficient: serve.model.drag_coefficient,
+            seed_stepping: serve.model.stepping == Stepping::Seed,
+        }
+    }
+
+    /// The launch in the physics' SI form.
+    pub fn launch_angles(&self) -> LaunchAngles {
+        LaunchAngles {
+            speed_mps: self.speed_mps,
+            elevation_rad: self.elevation_deg.to_radians(),
+            azimuth_rad: self.azimuth_deg.to_radians(),
+            topspin_rad_s: rpm_to_rad_s(self.topspin_rpm),
+            sidespin_rad_s: rpm_to_rad_s(self.sidespin_rpm),
+            gyro_rad_s: rpm_to_rad_s(self.gyro_rpm),
+        }
+    }
+
+    /// The physical spin vector at contact (rad/s, world frame): the arrow on the ball.
+    pub fn spin_vector_rad_s(&self) -> DVec3 {
+        self.launch_angles().vectors().1
+    }
+
+    /// This serve under `conditions`, ready to simulate.
+    pub fn to_named_serve(&self, conditions: &Conditions) -> NamedServe {
+        let mut model = if self.seed_stepping {
+            Model::seed()
+        } else {
+            Model::validated()
+        };
+        model.aero = self.aero;
+        model.bounce = self.bounce;
+        model.drag_coefficient = self.drag_coefficient;
+        model.surface = Surface::from_name(&conditions.surface).unwrap_or_default();
+        model.air.density_kg_m3 = conditions.air_density_kg_m3();
+        model.air.wind_mps = conditions.wind_vector_mps();
+        NamedServe {
+            name: self.name.clone(),
+            spec: ServeSpec {
+                position_m: DVec3::new(self.lateral_m, self.forward_m, self.contact_height_m),
+                launch: Launch::Angles(self.launch_angles()),
+            },
+            model,
+        }
+    }
+}
+
+/// Speed, angles and launch-frame spins of raw vectors (the inverse of
+/// [`LaunchAngles::vectors`] for a velocity that is not vertical).
+fn angles_of_vectors(velocity_mps: DVec3, spin_rad_s: DVec3) -> LaunchAngles {
+    let speed_mps = velocity_mps.length();
+    let horizontal = velocity_mps.truncate().length();
+    let azimuth_rad = velocity_mps.x.atan2(velocity_mps.y);
+    let d = DVec3::new(azimuth_rad.sin(), azimuth_rad.cos(), 0.0);
+    LaunchAngles {
+        speed_mps,
+        elevation_rad: velocity_mps.z.atan2(horizontal),
+        azimuth_rad,
+        topspin_rad_s: spin_rad_s.dot(DVec3::Z.cross(d)),
+        sidespin_rad_s: spin_rad_s.z,
+        gyro_rad_s: spin_rad_s.dot(d),
+    }
+}
+
+/// The court and the air, shared by every serve.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Conditions {
+    /// Surface preset name (`hard`, `clay`, `grass`, `itf-lab`).
+    pub surface: String,
+    /// Air temperature (°C).
+    pub temperature_c: f64,
+    /// Altitude above sea level (m).
+    pub altitude_m: f64,
+    /// Wind speed (m/s).
+    pub wind_speed_mps: f64,
+    /// Where the wind blows toward, clockwise from straight down the court (degrees; 0 =
+    /// behind the server, a tailwind; 180 = a headwind).
+    pub wind_toward_deg: f64,
+}
+
+impl Default for Conditions {
+    fn default() -> Self {
+        Self {
+            surface: "hard".into(),
+            temperature_c: 20.0,
+            altitude_m: 0.0,
+            wind_speed_mps: 0.0,
+            wind_toward_deg: 0.0,
+        }
+    }
+}
+
+/// The relative humidity assumed for the air (the density depends on it only weakly).
+pub const HUMIDITY: f64 = 0.5;
+
+impl Conditions {
+    /// Air density from temperature and altitude at 50 % humidity (kg/m³); the model's
+    /// default if the values are out of the weather formula's range.
+    pub fn air_density_kg_m3(&self) -> f64 {
+        density_from_weather(self.temperature_c, self.altitude_m, HUMIDITY)
+            .unwrap_or(crate::physics::air::DEFAULT_DENSITY_KG_M3)
+    }
+
+    /// The wind as a world-frame vector (m/s, horizontal).
+    pub fn wind_vector_mps(&self) -> DVec3 {
+        let toward = self.wind_toward_deg.to_radians();
+        DVec3::new(toward.sin(), toward.cos(), 0.0) * self.wind_speed_mps
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_preset_round_trips_through_the_editor() {
+        let preset = presets::serve("kick").unwrap();
+        let edit = ServeEdit::from_named_serve(&preset);
+        assert!((edit.speed_mps * 3.6 - 150.0).abs() < 1e-9);
+        assert!((edit.gyro_rpm - 2200.0).abs() < 1e-9);
+        let back = edit.to_named_serve(&Conditions::default());
+        assert_eq!(back.spec.position_m, preset.spec.position_m);
+        let (v0, w0) = preset.spec.initial_velocity_and_spin();
+        let (v1, w1) = back.spec.initial_velocity_and_spin();
+        assert!((v0 - v1).length() < 1e-9 && (w0 - w1).length() < 1e-9);
+    }
+
+    #[test]
+    fn raw_vectors_become_angles_that_give_them_back() {
+        let a = LaunchAngles {
+            speed_mps: 40.0,
+            elevation_rad: 0.1,
+            azimuth_rad: -0.2,
+            topspin_rad_s: 100.0,
+            sidespin_rad_s: -50.0,
+            gyro_rad_s: 30.0,
+        };
+        let (v, w) = a.vectors();
+        let (v2, w2) = angles_of_vectors(v, w).vectors();
+        assert!((v - v2).length() < 1e-9 && (w - w2).length() < 1e-9);
+    }
+
+    #[test]
+    fn a_headwind_points_back_at_the_server() {
+        let c = Conditions {
+            wind_speed_mps: 5.0,
+            wind_toward_deg: 180.0,
+            ..Conditions::default()
+        };
+        let w = c.wind_vector_mps();
+        assert!((w.y + 5.0).abs() < 1e-9 && w.x.abs() < 1e-9);
+    }
+}

@@ -1,0 +1,88 @@
+//! Keyboard shortcuts and their help window. Keys are taken (consumed) at the start of a
+//! frame, before any widget sees them, unless a text field is being typed into.
+
+use egui::{Context, Key, Modifiers};
+
+use crate::render::ViewName;
+
+use super::SpinLabUi;
+
+/// Every shortcut and what it does, as the help window lists them.
+pub const SHORTCUTS: [(&str, &str); 12] = [
+    ("Space", "play / pause"),
+    ("R", "restart"),
+    ("Left / Right arrow", "one frame back / on"),
+    ("Shift + Left / Right", "0.1 s back / on"),
+    ("1 to 5", "broadcast, side, top, receiver, server view"),
+    ("Left drag", "orbit"),
+    ("Right drag, Shift + drag", "pan"),
+    ("Wheel", "zoom"),
+    ("Double click", "reset the view"),
+    ("Click a number", "type a value (Enter to apply)"),
+    ("F1 or ?", "this help"),
+    ("Ctrl + Q", "quit (the state is saved)"),
+];
+
+/// Applies this frame's shortcut keys to `app`.
+pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
+    if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Q)) {
+        app.quit_requested = true;
+    }
+    if ctx.egui_wants_keyboard_input() {
+        return;
+    }
+    let pressed = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
+    let shifted = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::SHIFT, key));
+    if pressed(Key::Space) {
+        app.state.playback.toggle(end_s);
+    }
+    if pressed(Key::R) {
+        app.state.playback.restart();
+    }
+    if pressed(Key::ArrowLeft) {
+        app.state.playback.step(-1.0, end_s);
+    }
+    if pressed(Key::ArrowRight) {
+        app.state.playback.step(1.0, end_s);
+    }
+    if shifted(Key::ArrowLeft) {
+        app.state.playback.step(-6.0, end_s);
+    }
+    if shifted(Key::ArrowRight) {
+        app.state.playback.step(6.0, end_s);
+    }
+    let question = ctx.input(|i| {
+        i.events
+            .iter()
+            .any(|e| matches!(e, egui::Event::Text(t) if t == "?"))
+    });
+    if pressed(Key::F1) || question {
+        app.show_help = !app.show_help;
+    }
+    let views = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
+    for (key, view) in views.into_iter().zip(ViewName::ALL) {
+        if pressed(key) {
+            let points = app.path_points_m();
+            let size = app.view_request().map_or([1280, 720], |v| v.size_px);
+            app.rig.go_to(view, &points, size);
+        }
+    }
+}
+
+/// The shortcut list, in a window the user can close.
+pub fn help_window(ctx: &Context, open: &mut bool) {
+    egui::Window::new("Keyboard shortcuts")
+        .open(open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+        .show(ctx, |ui| {
+            egui::Grid::new("shortcuts").num_columns(2).show(ui, |ui| {
+                for (keys, action) in SHORTCUTS {
+                    ui.strong(keys);
+                    ui.label(action);
+                    ui.end_row();
+                }
+            });
+        });
+}

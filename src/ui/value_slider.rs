@@ -1,0 +1,83 @@
+//! A slider that shows its value and unit, can be typed into (click the number), and clamps
+//! an out-of-range typed value to its range with a visible note under it.
+
+use std::ops::RangeInclusive;
+
+use egui::{Color32, Response, RichText, Slider, SliderClamping, Ui};
+
+/// How long a clamp note stays under its slider (s).
+pub const CLAMP_NOTE_S: f64 = 4.0;
+
+#[derive(Clone, Debug)]
+struct ClampNote {
+    text: String,
+    until_s: f64,
+}
+
+/// Draws a labelled slider for `value` in `unit` over `range`, `decimals` shown. Returns the
+/// slider's response (`changed()` when the value changed, clamping included).
+pub fn value_slider(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f64,
+    range: RangeInclusive<f64>,
+    unit: &str,
+    decimals: usize,
+) -> Response {
+    let (lo, hi) = (*range.start(), *range.end());
+    let suffix = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    // Never clamp inside the widget, so a typed value out of range reaches us and the user
+    // is told what happened to it; the rail itself always stays inside the range.
+    let mut response = ui.add(
+        Slider::new(value, range)
+            .text(label)
+            .suffix(suffix)
+            .fixed_decimals(decimals)
+            .clamping(SliderClamping::Never)
+            .update_while_editing(false),
+    );
+    let note_id = response.id.with("clamp note");
+    let now_s = ui.input(|i| i.time);
+    if !(lo..=hi).contains(value) {
+        let typed = *value;
+        *value = if typed.is_nan() {
+            lo
+        } else {
+            typed.clamp(lo, hi)
+        };
+        let bound = if *value == hi { "maximum" } else { "minimum" };
+        let text = format!(
+            "{typed:.decimals$} {unit} is out of range: set to the {bound}, {:.decimals$} {unit}",
+            *value
+        );
+        ui.data_mut(|d| {
+            d.insert_temp(
+                note_id,
+                ClampNote {
+                    text,
+                    until_s: now_s + CLAMP_NOTE_S,
+                },
+            )
+        });
+        response.mark_changed();
+    }
+    if let Some(note) = ui.data(|d| d.get_temp::<ClampNote>(note_id)) {
+        if now_s < note.until_s {
+            ui.label(
+                RichText::new(note.text.clone())
+                    .small()
+                    .color(Color32::from_rgb(0xE6, 0x9F, 0x00)),
+            );
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_secs_f64(note.until_s - now_s));
+        } else {
+            ui.data_mut(|d| d.remove::<ClampNote>(note_id));
+        }
+    }
+    response
+}
+
