@@ -206,6 +206,8 @@ struct Running {
     saved_state: Option<UiState>,
     last_save: Instant,
     next_repaint: Option<Instant>,
+    /// egui texture changes not yet applied (kept over frames the surface could not draw).
+    pending_textures: egui::TexturesDelta,
 }
 
 impl Running {
@@ -282,6 +284,7 @@ impl Running {
             saved_state: Some(state),
             last_save: Instant::now(),
             next_repaint: None,
+            pending_textures: egui::TexturesDelta::default(),
         })
     }
 
@@ -323,7 +326,9 @@ impl Running {
         let ui = &mut self.ui;
         let mut request = None;
         let context = self.egui_state.egui_ctx().clone();
-        let output = context.run_ui(raw_input, |egui_ui| request = Some(ui.ui(egui_ui, image)));
+        let mut output = context.run_ui(raw_input, |egui_ui| request = Some(ui.ui(egui_ui, image)));
+        self.pending_textures
+            .append(std::mem::take(&mut output.textures_delta));
         self.egui_state
             .handle_platform_output_with_event_loop(&self.window, event_loop, output.platform_output);
         if let Some(serves) = self.ui.take_changed_serves() {
@@ -381,7 +386,7 @@ impl Running {
                 size_px,
                 pixels_per_point: output.pixels_per_point,
                 primitives: &primitives,
-                textures: output.textures_delta,
+                textures: std::mem::take(&mut self.pending_textures),
                 load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             },
         ));

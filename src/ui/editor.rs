@@ -97,8 +97,7 @@ fn serve_list(ui: &mut Ui, state: &mut UiState) {
 
 fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.horizontal(|ui| {
-        ui.label("Preset");
-        ComboBox::from_id_salt("preset")
+        ComboBox::from_label("Preset")
             .selected_text(&serve.name)
             .show_ui(ui, |ui| {
                 for name in presets::names() {
@@ -178,64 +177,51 @@ fn slider(
 
 fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.label(RichText::new("Model").strong());
-    egui::Grid::new("model choices")
-        .num_columns(2)
-        .show(ui, |ui| {
-            ui.label("Aero");
-            ComboBox::from_id_salt("aero")
-                .selected_text(serve.aero.name())
-                .show_ui(ui, |ui| {
-                    for aero in [
-                        AeroModel::Cross2020,
-                        AeroModel::Stepanek1988,
-                        AeroModel::Seed,
-                    ] {
-                        ui.selectable_value(&mut serve.aero, aero, aero.name());
-                    }
-                });
-            ui.end_row();
-            ui.label("Bounce");
-            ComboBox::from_id_salt("bounce")
-                .selected_text(serve.bounce.name())
-                .show_ui(ui, |ui| {
-                    for bounce in [BounceModel::Cross, BounceModel::Seed] {
-                        ui.selectable_value(&mut serve.bounce, bounce, bounce.name());
-                    }
-                });
-            ui.end_row();
-            ui.label("Ball wear");
-            let current = BALL_WEAR
-                .iter()
-                .find(|(_, cd)| *cd == serve.drag_coefficient)
-                .map_or_else(
-                    || format!("C_D {:.3}", serve.drag_coefficient.unwrap_or_default()),
-                    |(label, _)| (*label).to_string(),
-                );
-            ComboBox::from_id_salt("ball wear")
-                .selected_text(current)
-                .width(170.0)
-                .show_ui(ui, |ui| {
-                    for (label, cd) in BALL_WEAR {
-                        ui.selectable_value(&mut serve.drag_coefficient, cd, label);
-                    }
-                });
-            ui.end_row();
+    ComboBox::from_label("Aero model")
+        .selected_text(serve.aero.name())
+        .show_ui(ui, |ui| {
+            for aero in [
+                AeroModel::Cross2020,
+                AeroModel::Stepanek1988,
+                AeroModel::Seed,
+            ] {
+                ui.selectable_value(&mut serve.aero, aero, aero.name());
+            }
+        });
+    ComboBox::from_label("Bounce model")
+        .selected_text(serve.bounce.name())
+        .show_ui(ui, |ui| {
+            for bounce in [BounceModel::Cross, BounceModel::Seed] {
+                ui.selectable_value(&mut serve.bounce, bounce, bounce.name());
+            }
+        });
+    let current = BALL_WEAR
+        .iter()
+        .find(|(_, cd)| *cd == serve.drag_coefficient)
+        .map_or_else(
+            || format!("C_D {:.3}", serve.drag_coefficient.unwrap_or_default()),
+            |(label, _)| (*label).to_string(),
+        );
+    ComboBox::from_label("Ball wear")
+        .selected_text(current)
+        .width(180.0)
+        .show_ui(ui, |ui| {
+            for (label, cd) in BALL_WEAR {
+                ui.selectable_value(&mut serve.drag_coefficient, cd, label);
+            }
         });
 }
 
 fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
     ui.label(RichText::new("Court and air (all serves)").strong());
     let conditions = &mut state.conditions;
-    ui.horizontal(|ui| {
-        ui.label("Surface");
-        ComboBox::from_id_salt("surface")
-            .selected_text(&conditions.surface)
-            .show_ui(ui, |ui| {
-                for name in SURFACE_PRESETS {
-                    ui.selectable_value(&mut conditions.surface, name.to_string(), name);
-                }
-            });
-    });
+    ComboBox::from_label("Surface")
+        .selected_text(&conditions.surface)
+        .show_ui(ui, |ui| {
+            for name in SURFACE_PRESETS {
+                ui.selectable_value(&mut conditions.surface, name.to_string(), name);
+            }
+        });
     slider(
         ui,
         "Temperature",

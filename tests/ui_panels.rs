@@ -1,0 +1,154 @@
+//! The window's panels driven headless with egui_kittest: sliders reached through
+//! accesskit, results from the real simulation thread, numbers checked against a direct
+//! `physics::simulate` of the same serve.
+
+use std::time::Duration;
+
+use egui::accesskit::Role;
+use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::Harness;
+
+use spinlab::physics;
+use spinlab::sim::SimThread;
+use spinlab::ui::{SpinLabUi, UiState, ViewImage};
+
+/// A harness around the whole window's UI, with playback paused so frames settle.
+fn harness() -> Harness<'static, SpinLabUi> {
+    let mut state = UiState::default();
+    state.playback.playing = false;
+    Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(
+            |ui, app: &mut SpinLabUi| {
+                app.ui(ui, ViewImage::default());
+            },
+            SpinLabUi::new(state),
+        )
+}
+
+/// What the app does between frames: send changed serves, take the result. The test waits
+/// for it (the window never does).
+fn simulate(harness: &mut Harness<'static, SpinLabUi>, sim: &mut SimThread) {
+    if let Some(serves) = harness.state_mut().take_changed_serves() {
+        let generation = sim.request(serves);
+        let result = sim
+            .wait_for(generation, Duration::from_secs(30))
+            .expect("simulation result within 30 s");
+        harness.state_mut().set_results(result);
+    }
+    harness.run_steps(2);
+}
+
+fn landing_y_m(app: &SpinLabUi) -> f64 {
+    app.trajectory(app.state.selected)
+        .and_then(|t| t.first_bounce())
+        .expect("the serve bounces")
+        .position_m
+        .y
+}
+
+/// The selected serve simulated directly, without the UI or the thread.
+fn direct_landing_y_m(app: &SpinLabUi) -> f64 {
+    let serve = &app.state.named_serves()[app.state.selected];
+    physics::simulate(&serve.spec, &serve.model).unwrap().bounces[0]
+        .position_m
+        .y
+}
+
+#[test]
+fn dragging_the_speed_slider_changes_the_simulated_landing_point() {
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    let before = landing_y_m(harness.state());
+    // `spinlab simulate --preset flat` lands at y 21.531 m with air of 1.21 kg/m³; the
+    // window's default air (20 °C, sea level, 50 % humidity) is 1.199 kg/m³, a few cm longer.
+    assert!((before - 21.55).abs() < 0.05, "flat at 190 km/h lands at {before}");
+
+    harness
+        .get_by_role_and_label(Role::Slider, "Speed")
+        .set_value_accesskit(150.0);
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    let app = harness.state();
+    assert!(
+        (app.state.serves[0].speed_mps - 150.0 / 3.6).abs() < 1e-9,
+        "speed {} m/s",
+        app.state.serves[0].speed_mps
+    );
+    let after = landing_y_m(app);
+    // Slower by 40 km/h, the same angles: the ball drops sooner and lands metres shorter.
+    assert!(before - after > 2.0, "before {before} m, after {after} m");
+    // The thread's answer is exactly the physics' (deterministic to the bit).
+    assert_eq!(after, direct_landing_y_m(app));
+}
+
+#[test]
+fn choosing_a_preset_sets_its_values() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::ComboBox, "Preset")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("kick").click();
+    harness.run_steps(2);
+    let serve = &harness.state().state.serves[0];
+    // assets/serves/kick.toml: 150 km/h, −1°, −4°, 2800 topspin, 2200 gyro, contact 2.84 m.
+    assert_eq!(serve.name, "kick");
+    assert!((serve.speed_mps * 3.6 - 150.0).abs() < 1e-9);
+    assert!((serve.elevation_deg + 1.0).abs() < 1e-9);
+    assert!((serve.azimuth_deg + 4.0).abs() < 1e-9);
+    assert!((serve.topspin_rpm - 2800.0).abs() < 1e-6);
+    assert!((serve.gyro_rpm - 2200.0).abs() < 1e-6);
+    assert!((serve.contact_height_m - 2.84).abs() < 1e-12);
+    // The sliders show the preset's values.
+    let gyro = harness.get_by_role_and_label(Role::Slider, "Gyro spin");
+    assert_eq!(gyro.accesskit_node().numeric_value(), Some(2200.0));
+}
+
+#[test]
+fn the_call_readout_shows_out_for_a_long_serve() {
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "Speed")
+        .set_value_accesskit(220.0);
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    let call = &harness.state().trajectory(0).unwrap().call;
+    assert_eq!(call.result, physics::CallResult::Out);
+    let margin = call.margin_mm.unwrap();
+    // 220 km/h at −4° flies well past the service line (18.285 m): metres long.
+    assert!(margin < -2000.0, "margin {margin} mm");
+    harness.get_by_label("OUT");
+    harness.get_by_label_contains("out (long), deuce box");
+    harness.get_by_label(&format!("{margin:+.0} mm"));
+}
+
+#[test]
+fn typing_a_speed_out_of_range_clamps_it_with_a_note() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "Speed")
+        .set_value_accesskit(400.0);
+    harness.run_steps(2);
+    // The slider's top is 75 m/s = 270 km/h.
+    assert!((harness.state().state.serves[0].speed_mps - 75.0).abs() < 1e-9);
+    harness.get_by_label_contains("400 km/h is out of range: set to the maximum, 270 km/h");
+}
+
+#[test]
+fn speeds_are_shown_in_the_unit_picked() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.get_by_label("mph").click();
+    harness.run_steps(2);
+    let speed = harness.get_by_role_and_label(Role::Slider, "Speed");
+    // 190 km/h = 118.06 mph.
+    let shown = speed.accesskit_node().numeric_value().unwrap();
+    assert!((shown - 118.06).abs() < 0.01, "{shown}");
+}
