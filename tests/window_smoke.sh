@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# End-to-end check of the desktop window under a virtual X server: start Xvfb, start
+# spinlab, wait for its first frame, take a screenshot of the root window, check that the
+# hard court's colours are on it, close the window with Ctrl+Q and check a clean exit that
+# saved the window state.
+#
+# Usage: tests/window_smoke.sh SPINLAB_BINARY [OUT_DIR]
+# Needs: Xvfb (xvfb), xauth, import and convert (imagemagick), xdotool, and a Vulkan or GL
+# CPU driver (mesa-vulkan-drivers libvulkan1, or Mesa's llvmpipe GL/EGL).
+set -euo pipefail
+
+bin=${1:?usage: window_smoke.sh SPINLAB_BINARY [OUT_DIR]}
+out=${2:-$(mktemp -d -t spinlab-smoke.XXXXXX)}
+mkdir -p "$out/config" "$out/runtime"
+chmod 700 "$out/runtime"
+# /usr/local/bin/convert can be a stand-in on some machines: use ImageMagick's own.
+convert=/usr/bin/convert
+[ -x "$convert" ] || convert=$(command -v convert)
+
+# A display number nobody uses.
+display=
+for n in $(seq 90 140); do
+    if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then display=$n; break; fi
+done
+[ -n "$display" ] || { echo "smoke: no free X display number" >&2; exit 1; }
+
+xvfb_pid=
+app_pid=
+cleanup() {
+    [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
+    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+    wait 2>/dev/null || true
+}
+trap cleanup EXIT
+
+Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$display" ] && break; sleep 0.1; done
+[ -e "/tmp/.X11-unix/X$display" ] || { echo "smoke: Xvfb did not start" >&2; cat "$out/xvfb.log" >&2; exit 1; }
+
+export DISPLAY=":$display" WINIT_X11_SCALE_FACTOR=1 SPINLAB_CONFIG_DIR="$out/config" \
+    XDG_RUNTIME_DIR="$out/runtime" SPINLAB_FRAME_STATS=1 LIBGL_ALWAYS_SOFTWARE=1
+unset WAYLAND_DISPLAY WAYLAND_SOCKET
+"$bin" >"$out/spinlab.log" 2>&1 &
+app_pid=$!
+
+# The first frame (the log says when), then a moment for the simulation's frame.
+for _ in $(seq 600); do
+    grep -q "first frame presented" "$out/spinlab.log" && break
+    kill -0 "$app_pid" 2>/dev/null || { echo "smoke: spinlab exited early" >&2; cat "$out/spinlab.log" >&2; exit 1; }
+    sleep 0.1
+done
+grep -q "first frame presented" "$out/spinlab.log" || { echo "smoke: no frame in 60 s" >&2; cat "$out/spinlab.log" >&2; exit 1; }
+sleep 2
+window=$(xdotool search --name "SpinLab" | head -n1)
+[ -n "$window" ] || { echo "smoke: no window named SpinLab" >&2; exit 1; }
+
+import -display ":$display" -window root "$out/shot.png"
+
+# Share of the screen within 6 % of a colour, white (lines, text) excluded first.
+share() {
+    "$convert" "$out/shot.png" -fuzz 6% -fill black -opaque white \
+        -fill white -opaque "$1" -fill black +opaque white -format '%[fx:mean]' info:
+}
+blue=$(share '#3A5F8A')   # hard court inside the lines (DESIGN.md)
+green=$(share '#5F8F4E')  # its surround
+echo "smoke: court blue covers $blue of the screen, surround green $green"
+awk -v b="$blue" -v g="$green" 'BEGIN { exit !(b > 0.05 && g > 0.02) }' \
+    || { echo "smoke: the court's colours are not on the screenshot ($out/shot.png)" >&2; exit 1; }
+
+# Close cleanly: Ctrl+Q saves the state and exits 0.
+xdotool windowactivate --sync "$window" 2>/dev/null || xdotool windowfocus --sync "$window" || true
+xdotool key --window "$window" ctrl+q
+status=
+for _ in $(seq 200); do
+    if ! kill -0 "$app_pid" 2>/dev/null; then
+        wait "$app_pid" && status=0 || status=$?
+        break
+    fi
+    sleep 0.1
+done
+app_pid_was=$app_pid
+app_pid=
+[ -n "$status" ] || { echo "smoke: spinlab ($app_pid_was) did not exit after Ctrl+Q" >&2; kill "$app_pid_was"; exit 1; }
+[ "$status" = 0 ] || { echo "smoke: spinlab exited with $status" >&2; cat "$out/spinlab.log" >&2; exit 1; }
+[ -s "$out/config/window.toml" ] || { echo "smoke: no state saved in $out/config" >&2; exit 1; }
+grep -h "frame stats" "$out/spinlab.log" || true
+echo "smoke: ok ($out/shot.png)"
