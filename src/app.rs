@@ -222,7 +222,10 @@ impl Running {
             Some(dir) => settings::load(dir),
             None => (
                 UiState::default(),
-                Some("no config directory (set SPINLAB_CONFIG_DIR or HOME): settings are not kept".into()),
+                Some(
+                    "no config directory (set SPINLAB_CONFIG_DIR or HOME): settings are not kept"
+                        .into(),
+                ),
             ),
         };
         if let Some(notice) = &notice {
@@ -294,7 +297,8 @@ impl Running {
         }
         self.surface_config.width = size_px[0];
         self.surface_config.height = size_px[1];
-        self.surface.configure(&self.gpu.device, &self.surface_config);
+        self.surface
+            .configure(&self.gpu.device, &self.surface_config);
     }
 
     fn save_state(&mut self) {
@@ -329,8 +333,11 @@ impl Running {
         let mut output = context.run_ui(raw_input, |egui_ui| request = Some(ui.ui(egui_ui, image)));
         self.pending_textures
             .append(std::mem::take(&mut output.textures_delta));
-        self.egui_state
-            .handle_platform_output_with_event_loop(&self.window, event_loop, output.platform_output);
+        self.egui_state.handle_platform_output_with_event_loop(
+            &self.window,
+            event_loop,
+            output.platform_output,
+        );
         if let Some(serves) = self.ui.take_changed_serves() {
             self.sim.request(serves);
         }
@@ -342,7 +349,8 @@ impl Running {
             wgpu::CurrentSurfaceTexture::Success(frame)
             | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface.configure(&self.gpu.device, &self.surface_config);
+                self.surface
+                    .configure(&self.gpu.device, &self.surface_config);
                 self.window.request_redraw();
                 return;
             }
@@ -360,7 +368,9 @@ impl Running {
         let mut encoder = self
             .gpu
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
         let mut commands = Vec::new();
         if let Some(request) = request {
             self.view
@@ -375,6 +385,7 @@ impl Running {
                 &request.camera,
                 &prepared,
             );
+            self.view.encode_publish(&mut encoder);
         }
         let size_px = [self.surface_config.width, self.surface_config.height];
         commands.extend(encode_egui_pass(
@@ -426,29 +437,28 @@ impl Running {
             event_loop.exit();
         }
     }
-
 }
 
 /// The scene of the newest result at playback time `time_s`.
 fn scene(ui: &SpinLabUi, time_s: f64) -> Scene<'_> {
-        let serves = ui
-            .trajectories()
-            .into_iter()
-            .map(|(i, trajectory)| SceneServe {
-                trajectory,
-                colour_srgb: crate::render::palette::trail_colour_srgb(i),
-                ball_radius_m: ui
-                    .results
-                    .as_ref()
-                    .and_then(|r| r.serves.get(i))
-                    .map_or(0.0335, |s| s.ball_radius_m as f32),
-            })
-            .collect();
-        Scene::new(
-            SurfaceLook::of_surface_name(&ui.state.conditions.surface),
-            serves,
-            Some(time_s),
-        )
+    let serves = ui
+        .trajectories()
+        .into_iter()
+        .map(|(i, trajectory)| SceneServe {
+            trajectory,
+            colour_srgb: crate::render::palette::trail_colour_srgb(i),
+            ball_radius_m: ui
+                .results
+                .as_ref()
+                .and_then(|r| r.serves.get(i))
+                .map_or(0.0335, |s| s.ball_radius_m as f32),
+        })
+        .collect();
+    Scene::new(
+        SurfaceLook::of_surface_name(&ui.state.conditions.surface),
+        serves,
+        Some(time_s),
+    )
 }
 
 /// Opens an adapter that can present to `window`: the primary backends (Vulkan here) first,
@@ -477,13 +487,16 @@ fn open_gpu(
                 continue;
             }
         };
-        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::from_env()
-                .unwrap_or(wgpu::PowerPreference::HighPerformance),
-            force_fallback_adapter: false,
-            compatible_surface: Some(&surface),
-            apply_limit_buckets: false,
-        }));
+        let adapter =
+            pollster::block_on(
+                instance.request_adapter(&wgpu::RequestAdapterOptions {
+                    power_preference: wgpu::PowerPreference::from_env()
+                        .unwrap_or(wgpu::PowerPreference::HighPerformance),
+                    force_fallback_adapter: false,
+                    compatible_surface: Some(&surface),
+                    apply_limit_buckets: false,
+                }),
+            );
         let adapter = match adapter {
             Ok(adapter) => adapter,
             Err(e) => {
@@ -519,11 +532,14 @@ fn surface_configuration(
     size_px: [u32; 2],
 ) -> Result<wgpu::SurfaceConfiguration, AppError> {
     let capabilities = surface.get_capabilities(&gpu.adapter);
-    let format = [wgpu::TextureFormat::Bgra8Unorm, wgpu::TextureFormat::Rgba8Unorm]
-        .into_iter()
-        .find(|f| capabilities.formats.contains(f))
-        .or_else(|| capabilities.formats.first().copied())
-        .ok_or_else(|| AppError::NoAdapter("the surface offers no format".into()))?;
+    let format = [
+        wgpu::TextureFormat::Bgra8Unorm,
+        wgpu::TextureFormat::Rgba8Unorm,
+    ]
+    .into_iter()
+    .find(|f| capabilities.formats.contains(f))
+    .or_else(|| capabilities.formats.first().copied())
+    .ok_or_else(|| AppError::NoAdapter("the surface offers no format".into()))?;
     let alpha_mode = capabilities
         .alpha_modes
         .first()

@@ -116,7 +116,8 @@ mod tests {
     use super::*;
 
     fn temp_dir(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("spinlab-settings-{name}-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("spinlab-settings-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         dir
     }
@@ -124,9 +125,13 @@ mod tests {
     #[test]
     fn a_saved_state_loads_back_equal() {
         let dir = temp_dir("roundtrip");
-        let mut state = UiState::default();
-        state.units = crate::ui::SpeedUnit::Mph;
-        state.serves.push(crate::ui::ServeEdit::from_preset("kick").unwrap());
+        let mut state = UiState {
+            units: crate::ui::SpeedUnit::Mph,
+            ..UiState::default()
+        };
+        state
+            .serves
+            .push(crate::ui::ServeEdit::from_preset("kick").unwrap());
         state.selected = 1;
         state.layout.editor_width = 333.0;
         save(&dir, &state).unwrap();
@@ -134,7 +139,10 @@ mod tests {
         assert_eq!(note, None);
         assert_eq!(loaded, state);
         // No temporary file is left behind.
-        let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
         assert_eq!(names, vec![std::ffi::OsString::from(STATE_FILE)]);
     }
 

@@ -50,7 +50,9 @@ fn landing_y_m(app: &SpinLabUi) -> f64 {
 /// The selected serve simulated directly, without the UI or the thread.
 fn direct_landing_y_m(app: &SpinLabUi) -> f64 {
     let serve = &app.state.named_serves()[app.state.selected];
-    physics::simulate(&serve.spec, &serve.model).unwrap().bounces[0]
+    physics::simulate(&serve.spec, &serve.model)
+        .unwrap()
+        .bounces[0]
         .position_m
         .y
 }
@@ -64,7 +66,10 @@ fn dragging_the_speed_slider_changes_the_simulated_landing_point() {
     let before = landing_y_m(harness.state());
     // `spinlab simulate --preset flat` lands at y 21.531 m with air of 1.21 kg/m³; the
     // window's default air (20 °C, sea level, 50 % humidity) is 1.199 kg/m³, a few cm longer.
-    assert!((before - 21.55).abs() < 0.05, "flat at 190 km/h lands at {before}");
+    assert!(
+        (before - 21.55).abs() < 0.05,
+        "flat at 190 km/h lands at {before}"
+    );
 
     harness
         .get_by_role_and_label(Role::Slider, "Speed")

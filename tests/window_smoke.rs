@@ -4,15 +4,16 @@
 use std::process::Command;
 
 fn installed(program: &str) -> bool {
-    std::env::var_os("PATH").is_some_and(|paths| {
-        std::env::split_paths(&paths).any(|dir| dir.join(program).is_file())
-    })
+    std::env::var_os("PATH")
+        .is_some_and(|paths| std::env::split_paths(&paths).any(|dir| dir.join(program).is_file()))
 }
 
 #[test]
 fn the_window_opens_draws_the_court_and_closes_cleanly() {
     if !installed("Xvfb") {
-        eprintln!("skipped: Xvfb is not installed (apt-get install xvfb xauth imagemagick xdotool)");
+        eprintln!(
+            "skipped: Xvfb is not installed (apt-get install xvfb xauth imagemagick xdotool)"
+        );
         return;
     }
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/window_smoke.sh");

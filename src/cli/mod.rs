@@ -20,7 +20,7 @@ pub struct Cli {
     pub command: Option<Command>,
     /// With no subcommand: print the time to the first frame and per-frame times to stderr
     /// (also SPINLAB_FRAME_STATS=1).
-    #[arg(long, global = true)]
+    #[arg(long)]
     pub frame_stats: bool,
     /// With no subcommand: MSAA samples for the 3D view, 1 or 4 (default 4 where supported;
     /// also SPINLAB_MSAA).
@@ -77,9 +77,8 @@ pub fn is_usage_error(error: &anyhow::Error) -> bool {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         None => {
-            let env_flag = |name: &str| {
-                std::env::var(name).is_ok_and(|v| !v.is_empty() && v != "0")
-            };
+            let env_flag =
+                |name: &str| std::env::var(name).is_ok_and(|v| !v.is_empty() && v != "0");
             let msaa = cli
                 .msaa
                 .or_else(|| std::env::var("SPINLAB_MSAA").ok())

@@ -52,8 +52,7 @@ impl SimResult {
             .iter()
             .map(|serve| ServeResult {
                 name: serve.name.clone(),
-                trajectory: physics::simulate(&serve.spec, &serve.model)
-                    .map_err(|e| e.to_string()),
+                trajectory: physics::simulate(&serve.spec, &serve.model).map_err(|e| e.to_string()),
                 ball_radius_m: serve.model.ball.radius_m,
             })
             .collect();
@@ -66,7 +65,10 @@ impl SimResult {
 }
 
 enum Command {
-    Simulate { generation: u64, serves: Vec<NamedServe> },
+    Simulate {
+        generation: u64,
+        serves: Vec<NamedServe>,
+    },
     Quit,
 }
 

@@ -164,8 +164,13 @@ pub fn encode_egui_pass(
             renderer.update_texture(&gpu.device, &gpu.queue, id, &delta);
         }
     }
-    let commands =
-        renderer.update_buffers(&gpu.device, &gpu.queue, encoder, primitives, &screen_descriptor);
+    let commands = renderer.update_buffers(
+        &gpu.device,
+        &gpu.queue,
+        encoder,
+        primitives,
+        &screen_descriptor,
+    );
     {
         let mut pass = encoder
             .begin_render_pass(&wgpu::RenderPassDescriptor {

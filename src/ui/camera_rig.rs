@@ -174,7 +174,9 @@ impl CameraRig {
             / view_height_points.max(1.0);
         let shift = (-right * delta_points[0] + up * delta_points[1]) * metres_per_point;
         let target = Vec3::from_array(self.pose.target_m) + shift;
-        self.pose.target_m = target.clamp(Vec3::new(-40.0, -30.0, -5.0), Vec3::new(40.0, 55.0, 20.0)).to_array();
+        self.pose.target_m = target
+            .clamp(Vec3::new(-40.0, -30.0, -5.0), Vec3::new(40.0, 55.0, 20.0))
+            .to_array();
     }
 
     /// Moves the camera toward (positive `steps`) or away from its target; one wheel notch
@@ -198,7 +200,12 @@ mod tests {
     fn an_orbit_pose_reproduces_the_camera_it_came_from() {
         let camera = ViewName::Side.camera(&[], [1280, 720]);
         let again = OrbitPose::of_camera(&camera).camera();
-        assert!(again.eye_m.distance(camera.eye_m) < 1e-2, "{} {}", again.eye_m, camera.eye_m);
+        assert!(
+            again.eye_m.distance(camera.eye_m) < 1e-2,
+            "{} {}",
+            again.eye_m,
+            camera.eye_m
+        );
         assert!(again.target_m.distance(camera.target_m) < 1e-4);
     }
 
@@ -222,6 +229,9 @@ mod tests {
         }
         let goal = OrbitPose::of_camera(&ViewName::Receiver.camera(&[], [1280, 720]));
         assert!(rig.pose.camera().eye_m.distance(goal.camera().eye_m) < 0.05);
-        assert!(steps > 10, "a transition should be visible, took {steps} frames");
+        assert!(
+            steps > 10,
+            "a transition should be visible, took {steps} frames"
+        );
     }
 }

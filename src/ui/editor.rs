@@ -129,8 +129,22 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
     {
         serve.speed_mps = units.to_mps(speed);
     }
-    slider(ui, "Elevation", &mut serve.elevation_deg, ranges::ELEVATION_DEG, "°", 1);
-    slider(ui, "Azimuth", &mut serve.azimuth_deg, ranges::AZIMUTH_DEG, "°", 1);
+    slider(
+        ui,
+        "Elevation",
+        &mut serve.elevation_deg,
+        ranges::ELEVATION_DEG,
+        "°",
+        1,
+    );
+    slider(
+        ui,
+        "Azimuth",
+        &mut serve.azimuth_deg,
+        ranges::AZIMUTH_DEG,
+        "°",
+        1,
+    );
     ui.label(RichText::new("Contact").strong());
     slider(
         ui,
@@ -149,9 +163,30 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         2,
     );
     ui.label(RichText::new("Spin").strong());
-    slider(ui, "Topspin", &mut serve.topspin_rpm, ranges::TOPSPIN_RPM, "rpm", 0);
-    slider(ui, "Sidespin", &mut serve.sidespin_rpm, ranges::SIDESPIN_RPM, "rpm", 0);
-    slider(ui, "Gyro spin", &mut serve.gyro_rpm, ranges::GYRO_RPM, "rpm", 0);
+    slider(
+        ui,
+        "Topspin",
+        &mut serve.topspin_rpm,
+        ranges::TOPSPIN_RPM,
+        "rpm",
+        0,
+    );
+    slider(
+        ui,
+        "Sidespin",
+        &mut serve.sidespin_rpm,
+        ranges::SIDESPIN_RPM,
+        "rpm",
+        0,
+    );
+    slider(
+        ui,
+        "Gyro spin",
+        &mut serve.gyro_rpm,
+        ranges::GYRO_RPM,
+        "rpm",
+        0,
+    );
     let spin = serve.spin_vector_rad_s();
     let total_rpm = crate::physics::units::rad_s_to_rpm(spin.length());
     let tilt_deg = if spin.length() > 1e-9 {

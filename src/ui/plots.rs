@@ -49,8 +49,9 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                         );
                         if let Some(s) = trajectory.state_at(t_s) {
                             plot.points(
+                                // No name: the ball's dot stays out of the legend.
                                 Points::new(
-                                    format!("{name} ball"),
+                                    "",
                                     PlotPoints::new(vec![[s.position_m.y, s.position_m.z]]),
                                 )
                                 .radius(4.0)
@@ -71,8 +72,9 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     for &(i, trajectory) in &trajectories {
-                        let points =
-                            decimated(trajectory, |s| [s.t_s, units.from_mps(s.velocity_mps.length())]);
+                        let points = decimated(trajectory, |s| {
+                            [s.t_s, units.from_mps(s.velocity_mps.length())]
+                        });
                         plot.line(
                             Line::new(app.state.serves[i].name.clone(), PlotPoints::new(points))
                                 .color(SpinLabUi::colour(i)),

@@ -96,7 +96,10 @@ pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static 
             ),
         ));
         rows.push(("Bounce regime", b.regime.name().to_string()));
-        rows.push(("Spin after", spin_text(b.spin_out_rad_s, b.velocity_out_mps)));
+        rows.push((
+            "Spin after",
+            spin_text(b.spin_out_rad_s, b.velocity_out_mps),
+        ));
     }
     if let Some(peak) = trajectory.peak_after_bounce_m {
         rows.push(("Peak after bounce", format!("{peak:.2} m")));
@@ -124,7 +127,11 @@ pub fn readouts_ui(ui: &mut Ui, app: &SpinLabUi) {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
         ui.painter()
             .rect_filled(rect, 3.0, SpinLabUi::colour(selected));
-        let name = app.state.serves.get(selected).map_or("", |s| s.name.as_str());
+        let name = app
+            .state
+            .serves
+            .get(selected)
+            .map_or("", |s| s.name.as_str());
         ui.heading(name);
     });
     let Some(result) = app.results.as_ref() else {

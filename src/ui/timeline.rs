@@ -73,20 +73,24 @@ impl Playback {
 pub fn timeline_ui(ui: &mut Ui, playback: &mut Playback, end_s: f64) {
     ui.horizontal(|ui| {
         let play_label = if playback.playing { "Pause" } else { "Play" };
-        if ui
-            .button(play_label)
-            .on_hover_text("Space")
-            .clicked()
-        {
+        if ui.button(play_label).on_hover_text("Space").clicked() {
             playback.toggle(end_s);
         }
         if ui.button("Restart").on_hover_text("R").clicked() {
             playback.restart();
         }
-        if ui.button("< Frame").on_hover_text("One frame back (←)").clicked() {
+        if ui
+            .button("< Frame")
+            .on_hover_text("One frame back (←)")
+            .clicked()
+        {
             playback.step(-1.0, end_s);
         }
-        if ui.button("Frame >").on_hover_text("One frame on (→)").clicked() {
+        if ui
+            .button("Frame >")
+            .on_hover_text("One frame on (→)")
+            .clicked()
+        {
             playback.step(1.0, end_s);
         }
         ui.separator();
@@ -98,9 +102,10 @@ pub fn timeline_ui(ui: &mut Ui, playback: &mut Playback, end_s: f64) {
                 playback.rate = rate;
             }
         }
-        ui.separator();
-        let width = (ui.available_width() - 150.0).max(120.0);
-        ui.spacing_mut().slider_width = width;
+    });
+    ui.horizontal(|ui| {
+        // The value box and the label take about 110 points.
+        ui.spacing_mut().slider_width = (ui.available_width() - 110.0).max(100.0);
         let mut t = playback.time_s;
         let response = ui.add(
             egui::Slider::new(&mut t, 0.0..=end_s.max(1e-3))

@@ -80,4 +80,3 @@ pub fn value_slider(
     }
     response
 }
-

@@ -163,13 +163,16 @@ fn spin_arrow(
         return;
     }
     let (Some(tail), Some(tip)) = (
-        to_screen(centre - axis * SPIN_ARROW_M * 0.5),
+        to_screen(centre + axis * 0.12),
         to_screen(centre + axis * SPIN_ARROW_M),
     ) else {
         return;
     };
     let stroke = Stroke::new(2.5, Color32::from_rgb(0xF0, 0xE4, 0x42));
-    painter.line_segment([tail, tip], Stroke::new(5.0, Color32::from_black_alpha(140)));
+    painter.line_segment(
+        [tail, tip],
+        Stroke::new(5.0, Color32::from_black_alpha(140)),
+    );
     painter.arrow(tail, tip - tail, stroke);
     let rpm = crate::physics::units::rad_s_to_rpm(f64::from(spin.length()));
     painter.text(
