@@ -38,6 +38,9 @@ pub mod ranges {
     pub const WIND_MPS: (f64, f64) = (0.0, 15.0);
 }
 
+/// The presets "Add serve" brings in, in turn.
+pub const ADD_ORDER: [&str; 5] = ["flat", "slice", "kick", "topspin", "second-serve"];
+
 /// Draws the editor for `state`'s selected serve and the shared conditions.
 pub fn editor_ui(ui: &mut Ui, state: &mut UiState) {
     egui::ScrollArea::vertical()
@@ -85,11 +88,13 @@ fn serve_list(ui: &mut Ui, state: &mut UiState) {
         let can_add = state.serves.len() < MAX_SERVES;
         if ui
             .add_enabled(can_add, egui::Button::new("+ Add serve"))
-            .on_hover_text("A copy of the selected serve")
+            .on_hover_text("The next preset, to compare with the others")
             .clicked()
         {
-            let copy = state.serves[state.selected].clone();
-            state.serves.push(copy);
+            let next = ADD_ORDER[state.serves.len() % ADD_ORDER.len()];
+            let serve = ServeEdit::from_preset(next)
+                .unwrap_or_else(|_| state.serves[state.selected].clone());
+            state.serves.push(serve);
             state.selected = state.serves.len() - 1;
         }
     });

@@ -2,7 +2,7 @@
 //! serve in its trail colour, with the playback time marked.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
+use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
 
 use crate::physics::court::{NET_CENTRE_HEIGHT_M, NET_Y_M};
 
@@ -30,7 +30,6 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .include_y(0.0)
                 .include_y(3.0)
                 .allow_scroll(false)
-                .legend(Legend::default())
                 .show(ui, |plot| {
                     plot.line(
                         Line::new(

@@ -94,7 +94,8 @@ fn camera_input(
     }
 }
 
-/// "IN +35 mm" beside each serve's first bounce, in the serve's colour outline.
+/// "IN +35 mm" above the selected serve's first bounce, outlined in its trail colour (one
+/// label only: several would cover each other where serves land close together).
 fn call_labels(
     painter: &egui::Painter,
     app: &SpinLabUi,
@@ -103,6 +104,9 @@ fn call_labels(
 ) {
     let t_s = app.state.playback.time_s;
     for (i, trajectory) in app.trajectories() {
+        if i != app.state.selected {
+            continue;
+        }
         let Some(bounce) = trajectory.first_bounce() else {
             continue;
         };
@@ -119,7 +123,7 @@ fn call_labels(
             Some(m) => format!("{} {m:+.0} mm", verdict_text(call.result)),
             None => verdict_text(call.result).to_string(),
         };
-        let anchor = pos + egui::vec2(0.0, -14.0 - 16.0 * i as f32);
+        let anchor = pos + egui::vec2(0.0, -14.0);
         let galley = painter.layout_no_wrap(text, FontId::proportional(14.0), Color32::WHITE);
         let box_rect = Align2::CENTER_BOTTOM
             .anchor_size(anchor, galley.size())
