@@ -284,7 +284,7 @@ impl SpinLabUi {
         let readouts = egui::Panel::right("readouts")
             .resizable(true)
             .default_size(self.state.layout.readouts_width)
-            .size_range(200.0..=400.0)
+            .size_range(200.0..=340.0)
             .show(ui, |ui| readouts::readouts_ui(ui, self));
         self.state.layout.readouts_width = readouts.response.rect.width();
         egui::Panel::bottom("timeline")

@@ -171,7 +171,7 @@ pub fn readouts_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .show(ui, |ui| {
                     for (label, value) in readout_rows(trajectory, app.state.units) {
                         ui.label(RichText::new(label).weak());
-                        ui.label(value);
+                        ui.add(egui::Label::new(value).wrap());
                         ui.end_row();
                     }
                 });

@@ -71,7 +71,7 @@ impl Playback {
 
 /// The timeline bar: buttons, the scrub slider and the rate picker.
 pub fn timeline_ui(ui: &mut Ui, playback: &mut Playback, end_s: f64) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let play_label = if playback.playing { "Pause" } else { "Play" };
         if ui.button(play_label).on_hover_text("Space").clicked() {
             playback.toggle(end_s);
@@ -104,8 +104,8 @@ pub fn timeline_ui(ui: &mut Ui, playback: &mut Playback, end_s: f64) {
         }
     });
     ui.horizontal(|ui| {
-        // The value box and the label take about 110 points.
-        ui.spacing_mut().slider_width = (ui.available_width() - 110.0).max(100.0);
+        // The value box and the label take about 125 points.
+        ui.spacing_mut().slider_width = (ui.available_width() - 125.0).max(100.0);
         let mut t = playback.time_s;
         let response = ui.add(
             egui::Slider::new(&mut t, 0.0..=end_s.max(1e-3))
