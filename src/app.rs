@@ -195,7 +195,14 @@ struct Running {
     surface: wgpu::Surface<'static>,
     surface_config: wgpu::SurfaceConfiguration,
     gpu: Gpu,
+    /// Draws while anything moves (playback, a drag, a camera move).
     renderer: Renderer,
+    /// Draws the still picture with 4× MSAA, where the moving one does without (CPU
+    /// adapters, where 4× MSAA costs about as much as the rest of the frame).
+    still_renderer: Option<Renderer>,
+    /// The last frame was drawn by `renderer` while `still_renderer` exists: draw once more,
+    /// still, when things stop.
+    settle_pending: bool,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
     view: view_target::ViewTarget,
@@ -247,8 +254,16 @@ impl Running {
         let surface_config = surface_configuration(&gpu, &surface, [size.width, size.height])?;
         surface.configure(&gpu.device, &surface_config);
 
-        let samples = options.msaa_samples.unwrap_or_else(|| gpu.msaa_samples());
-        let renderer = Renderer::new(&gpu, if samples >= 4 { gpu.msaa_samples() } else { 1 });
+        let supported = gpu.msaa_samples();
+        let cpu = gpu.adapter_info.device_type == wgpu::DeviceType::Cpu;
+        let (renderer, still_renderer) = match options.msaa_samples {
+            Some(1) => (Renderer::new(&gpu, 1), None),
+            Some(_) => (Renderer::new(&gpu, supported), None),
+            None if cpu && supported > 1 => {
+                (Renderer::new(&gpu, 1), Some(Renderer::new(&gpu, supported)))
+            }
+            None => (Renderer::new(&gpu, supported), None),
+        };
         let mut egui_renderer = egui_wgpu::Renderer::new(
             &gpu.device,
             surface_config.format,
@@ -277,6 +292,8 @@ impl Running {
             surface_config,
             gpu,
             renderer,
+            still_renderer,
+            settle_pending: false,
             egui_state,
             egui_renderer,
             view,
@@ -376,8 +393,23 @@ impl Running {
             self.view
                 .resize(&self.gpu, &mut self.egui_renderer, request.size_px);
             let scene = scene(&self.ui, request.time_s);
-            let prepared = self.renderer.prepare(&self.gpu, &scene);
-            self.renderer.encode(
+            let moving = self.ui.state.playback.playing
+                || self.ui.rig.goal.is_some()
+                || self.egui_state.is_any_pointer_button_down()
+                || context.egui_is_using_pointer();
+            let renderer = match self.still_renderer.as_mut() {
+                Some(still) if !moving => {
+                    self.settle_pending = false;
+                    still
+                }
+                Some(_) => {
+                    self.settle_pending = true;
+                    &mut self.renderer
+                }
+                None => &mut self.renderer,
+            };
+            let prepared = renderer.prepare(&self.gpu, &scene);
+            renderer.encode(
                 &self.gpu,
                 &mut encoder,
                 &self.view.render_view,
@@ -428,6 +460,9 @@ impl Running {
             self.window.request_redraw();
         } else if repaint_delay < Duration::from_secs(3600) {
             self.next_repaint = Some(Instant::now() + repaint_delay);
+        } else if self.settle_pending {
+            // Nothing moves any more: one more frame, antialiased, shortly.
+            self.next_repaint = Some(Instant::now() + Duration::from_millis(150));
         }
         if self.last_save.elapsed() >= SAVE_INTERVAL {
             self.save_state();

@@ -22,8 +22,8 @@ pub struct Cli {
     /// (also SPINLAB_FRAME_STATS=1).
     #[arg(long)]
     pub frame_stats: bool,
-    /// With no subcommand: MSAA samples for the 3D view, 1 or 4 (default 4 where supported;
-    /// also SPINLAB_MSAA).
+    /// With no subcommand: MSAA samples for the 3D view, 1 or 4 (also SPINLAB_MSAA). Default:
+    /// 4 where supported; on a CPU adapter 1 while anything moves and 4 once it is still.
     #[arg(long, value_parser = ["1", "4"])]
     pub msaa: Option<String>,
 }
