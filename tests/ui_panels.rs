@@ -157,3 +157,40 @@ fn speeds_are_shown_in_the_unit_picked() {
     let shown = speed.accesskit_node().numeric_value().unwrap();
     assert!((shown - 118.06).abs() < 0.01, "{shown}");
 }
+
+#[test]
+fn keys_play_restart_scrub_pick_views_and_show_the_help() {
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    assert!(!harness.state().state.playback.playing);
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(1);
+    assert!(harness.state().state.playback.playing);
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(1);
+    let paused_at = harness.state().state.playback.time_s;
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(1);
+    // One frame step is 1/60 s of serve time.
+    let stepped = harness.state().state.playback.time_s - paused_at;
+    assert!((stepped - 1.0 / 60.0).abs() < 1e-9, "{stepped}");
+    harness.key_press(egui::Key::R);
+    harness.run_steps(1);
+    assert!(harness.state().state.playback.playing);
+    assert!(harness.state().state.playback.time_s < 0.1);
+    harness.key_press(egui::Key::Num3);
+    harness.run_steps(1);
+    assert_eq!(
+        harness.state().rig.view,
+        Some(spinlab::render::ViewName::Top)
+    );
+    assert!(
+        harness.state().rig.goal.is_some(),
+        "a smooth transition starts"
+    );
+    harness.key_press(egui::Key::F1);
+    harness.run_steps(1);
+    harness.get_by_label("Keyboard shortcuts");
+}

@@ -111,10 +111,13 @@ pub fn timeline_ui(ui: &mut Ui, playback: &mut Playback, end_s: f64) {
             egui::Slider::new(&mut t, 0.0..=end_s.max(1e-3))
                 .text("Time")
                 .suffix(" s")
-                .fixed_decimals(3),
+                .fixed_decimals(3)
+                // Never: with clamping on, the slider rounds the value it is given to its
+                // decimals every frame, which would quantize slow motion to whole ms.
+                .clamping(egui::SliderClamping::Never),
         );
         if response.changed() {
-            playback.time_s = t;
+            playback.time_s = t.clamp(0.0, end_s.max(0.0));
             if response.dragged() {
                 playback.playing = false;
             }
