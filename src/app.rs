@@ -242,7 +242,10 @@ impl Running {
 
         let attributes = Window::default_attributes()
             .with_title("SpinLab — tennis serve physics")
-            .with_inner_size(winit::dpi::LogicalSize::new(1280.0, 800.0))
+            .with_inner_size(winit::dpi::LogicalSize::new(
+                state.layout.window_size[0].clamp(640.0, 7680.0),
+                state.layout.window_size[1].clamp(400.0, 4320.0),
+            ))
             .with_min_inner_size(winit::dpi::LogicalSize::new(800.0, 500.0));
         let window = Arc::new(
             event_loop
@@ -316,6 +319,9 @@ impl Running {
         self.surface_config.height = size_px[1];
         self.surface
             .configure(&self.gpu.device, &self.surface_config);
+        let logical = winit::dpi::PhysicalSize::new(size_px[0], size_px[1])
+            .to_logical::<f32>(self.window.scale_factor());
+        self.ui.state.layout.window_size = [logical.width, logical.height];
     }
 
     fn save_state(&mut self) {

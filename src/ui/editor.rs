@@ -102,8 +102,14 @@ fn serve_list(ui: &mut Ui, state: &mut UiState) {
 
 fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.horizontal(|ui| {
+        let edited = ServeEdit::from_preset(&serve.name).map_or(true, |p| p != *serve);
+        let shown = if edited {
+            format!("{} (edited)", serve.name)
+        } else {
+            serve.name.clone()
+        };
         ComboBox::from_label("Preset")
-            .selected_text(&serve.name)
+            .selected_text(shown)
             .show_ui(ui, |ui| {
                 for name in presets::names() {
                     if ui.selectable_label(serve.name == name, name).clicked() {

@@ -52,6 +52,8 @@ pub struct PanelLayout {
     pub show_plots: bool,
     /// egui's dark theme (else light).
     pub dark_theme: bool,
+    /// The window's inner size (logical points), restored at the next start.
+    pub window_size: [f32; 2],
 }
 
 impl Default for PanelLayout {
@@ -62,6 +64,7 @@ impl Default for PanelLayout {
             plots_height: 170.0,
             show_plots: true,
             dark_theme: true,
+            window_size: [1280.0, 800.0],
         }
     }
 }
