@@ -194,3 +194,22 @@ fn keys_play_restart_scrub_pick_views_and_show_the_help() {
     harness.run_steps(1);
     harness.get_by_label("Keyboard shortcuts");
 }
+
+#[test]
+fn typing_into_the_number_field_applies_on_enter_and_clamps_with_a_note() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    // The number beside the slider is a drag value; clicking it starts typing.
+    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+    field.click();
+    harness.run_steps(2);
+    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+    field.type_text("9000");
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    // The topspin slider's top is 5000 rpm.
+    assert_eq!(harness.state().state.serves[0].topspin_rpm, 5000.0);
+    harness.run_steps(2);
+    harness.get_by_label_contains("9000 rpm is out of range: set to the maximum, 5000 rpm");
+}

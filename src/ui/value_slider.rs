@@ -40,7 +40,9 @@ pub fn value_slider(
             .clamping(SliderClamping::Never)
             .update_while_editing(false),
     );
-    let note_id = response.id.with("clamp note");
+    // Not the response's id: that is the number field's while it has focus (the frame a
+    // typed value is applied) and the slider's after, and the note must outlive the switch.
+    let note_id = ui.id().with(("clamp note", label));
     let now_s = ui.input(|i| i.time);
     if !(lo..=hi).contains(value) {
         let typed = *value;
