@@ -42,7 +42,7 @@ pub fn value_slider(
     );
     // Not the response's id: that is the number field's while it has focus (the frame a
     // typed value is applied) and the slider's after, and the note must outlive the switch.
-    let note_id = ui.id().with(("clamp note", label));
+    let note_id = ui.scope_id().with(("clamp note", label));
     let now_s = ui.input(|i| i.time);
     if !(lo..=hi).contains(value) {
         let typed = *value;
