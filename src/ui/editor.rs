@@ -43,6 +43,7 @@ pub const ADD_ORDER: [&str; 5] = ["flat", "slice", "kick", "topspin", "second-se
 
 /// Draws the editor for `state`'s selected serve and the shared conditions.
 pub fn editor_ui(ui: &mut Ui, state: &mut UiState) {
+    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {

@@ -122,6 +122,9 @@ fn spin_text(spin_rad_s: DVec3, velocity_mps: DVec3) -> String {
 
 /// Draws the readouts of the selected serve.
 pub fn readouts_ui(ui: &mut Ui, app: &SpinLabUi) {
+    // Wrap rather than widen: a panel that grows with its text would shrink the view while
+    // a slider is dragged.
+    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
     let selected = app.state.selected;
     ui.horizontal(|ui| {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
@@ -170,7 +173,7 @@ pub fn readouts_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .striped(true)
                 .show(ui, |ui| {
                     for (label, value) in readout_rows(trajectory, app.state.units) {
-                        ui.label(RichText::new(label).weak());
+                        ui.add(egui::Label::new(RichText::new(label).weak()).extend());
                         ui.add(egui::Label::new(value).wrap());
                         ui.end_row();
                     }
