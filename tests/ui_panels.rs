@@ -64,10 +64,11 @@ fn dragging_the_speed_slider_changes_the_simulated_landing_point() {
     harness.run_steps(2);
     simulate(&mut harness, &mut sim);
     let before = landing_y_m(harness.state());
-    // `spinlab simulate --preset flat` lands at y 21.531 m with air of 1.21 kg/m³; the
-    // window's default air (20 °C, sea level, 50 % humidity) is 1.199 kg/m³, a few cm longer.
+    // The flat preset is aimed at y = 17.600 m with air of 1.21 kg/m³ (`spinlab simulate
+    // --preset flat`); the window's default air (20 °C, sea level, 50 % humidity) is
+    // 1.199 kg/m³, which carries it 1.5 cm longer.
     assert!(
-        (before - 21.55).abs() < 0.05,
+        (before - 17.615).abs() < 0.01,
         "flat at 190 km/h lands at {before}"
     );
 
@@ -83,8 +84,12 @@ fn dragging_the_speed_slider_changes_the_simulated_landing_point() {
         app.state.serves[0].speed_mps
     );
     let after = landing_y_m(app);
-    // Slower by 40 km/h, the same angles: the ball drops sooner and lands metres shorter.
-    assert!(before - after > 2.0, "before {before} m, after {after} m");
+    // Slower by 40 km/h, the same angles: the ball drops sooner and lands 1.7 m shorter
+    // (`spinlab simulate --preset flat --speed-kmh 150`: 15.908 m).
+    assert!(
+        (after - 15.91).abs() < 0.02 && before - after > 1.5,
+        "before {before} m, after {after} m"
+    );
     // The thread's answer is exactly the physics' (deterministic to the bit).
     assert_eq!(after, direct_landing_y_m(app));
 }
@@ -100,11 +105,12 @@ fn choosing_a_preset_sets_its_values() {
     harness.get_by_label("kick").click();
     harness.run_steps(2);
     let serve = &harness.state().state.serves[0];
-    // assets/serves/kick.toml: 150 km/h, −1°, −4°, 2800 topspin, 2200 gyro, contact 2.84 m.
+    // assets/serves/kick.toml: 150 km/h, −3.298°, −9.005°, 2800 topspin, 2200 gyro, contact
+    // 2.84 m.
     assert_eq!(serve.name, "kick");
     assert!((serve.speed_mps * 3.6 - 150.0).abs() < 1e-9);
-    assert!((serve.elevation_deg + 1.0).abs() < 1e-9);
-    assert!((serve.azimuth_deg + 4.0).abs() < 1e-9);
+    assert!((serve.elevation_deg + 3.298).abs() < 1e-9);
+    assert!((serve.azimuth_deg + 9.005).abs() < 1e-9);
     assert!((serve.topspin_rpm - 2800.0).abs() < 1e-6);
     assert!((serve.gyro_rpm - 2200.0).abs() < 1e-6);
     assert!((serve.contact_height_m - 2.84).abs() < 1e-12);
@@ -120,14 +126,15 @@ fn the_call_readout_shows_out_for_a_long_serve() {
     harness.run_steps(2);
     harness
         .get_by_role_and_label(Role::Slider, "Speed")
-        .set_value_accesskit(220.0);
+        .set_value_accesskit(260.0);
     harness.run_steps(2);
     simulate(&mut harness, &mut sim);
     let call = &harness.state().trajectory(0).unwrap().call;
     assert_eq!(call.result, physics::CallResult::Out);
     let margin = call.margin_mm.unwrap();
-    // 220 km/h at −4° flies well past the service line (18.285 m): metres long.
-    assert!(margin < -2000.0, "margin {margin} mm");
+    // The flat preset's angles at 260 km/h fly past the service line (18.285 m) by more than
+    // a metre (`spinlab simulate --preset flat --speed-kmh 260`: −1325 mm at 1.21 kg/m³).
+    assert!(margin < -1000.0, "margin {margin} mm");
     harness.get_by_label("OUT");
     harness.get_by_label_contains("out (long), deuce box");
     harness.get_by_label(&format!("{margin:+.0} mm"));
