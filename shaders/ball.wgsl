@@ -4,16 +4,6 @@
 // MIN_BALL_RADIUS_PX on screen is grown about its centre to that size, so a far ball stays a
 // visible ball and is not hidden by the end of its own trail.
 
-struct Frame {
-    clip_from_world: mat4x4<f32>,
-    world_from_clip: mat4x4<f32>,
-    camera_position_m: vec4<f32>,
-    sun_direction: vec4<f32>,
-    viewport_px: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-
 struct VertexIn {
     @location(0) position: vec3<f32>,
     @location(1) world_from_ball_0: vec4<f32>,

@@ -1,16 +1,6 @@
 // Lit pipeline: opaque geometry with vertex colours (court, surround, posts, sticks), lit
 // in linear space by a sun plus a sky ambient term.
 
-struct Frame {
-    clip_from_world: mat4x4<f32>,
-    world_from_clip: mat4x4<f32>,
-    camera_position_m: vec4<f32>,
-    sun_direction: vec4<f32>,
-    viewport_px: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-
 struct VertexIn {
     @location(0) position_m: vec3<f32>,
     @location(1) normal: vec3<f32>,

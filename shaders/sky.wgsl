@@ -3,21 +3,12 @@
 // ray: pale at the horizon, blue at the zenith; below the horizon the stadium floor's colour.
 // The unnormalised ray is linear across the screen, so the vertices carry it.
 
-struct Frame {
-    clip_from_world: mat4x4<f32>,
-    world_from_clip: mat4x4<f32>,
-    camera_position_m: vec4<f32>,
-    sun_direction: vec4<f32>,
-    viewport_px: vec4<f32>,
-};
-
 struct Sky {
     zenith: vec4<f32>,
     horizon: vec4<f32>,
     ground: vec4<f32>,
 };
 
-@group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<uniform> sky: Sky;
 
 struct VertexOut {

@@ -4,16 +4,6 @@
 // at a grazing angle stays a continuous line instead of breaking up under MSAA; near the
 // camera strips keep their true width. The widening is capped at 64 times.
 
-struct Frame {
-    clip_from_world: mat4x4<f32>,
-    world_from_clip: mat4x4<f32>,
-    camera_position_m: vec4<f32>,
-    sun_direction: vec4<f32>,
-    viewport_px: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-
 struct VertexIn {
     @location(0) centre_m: vec3<f32>,
     @location(1) side_m: vec3<f32>,

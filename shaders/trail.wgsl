@@ -1,16 +1,6 @@
 // Trail pipeline: a ribbon along the ball's path that always faces the camera, shaded
 // across its width like a tube. It is at least frame.viewport_px.w pixels wide.
 
-struct Frame {
-    clip_from_world: mat4x4<f32>,
-    world_from_clip: mat4x4<f32>,
-    camera_position_m: vec4<f32>,
-    sun_direction: vec4<f32>,
-    viewport_px: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-
 struct VertexIn {
     @location(0) centre_m: vec3<f32>,
     @location(1) half_width_m: f32,

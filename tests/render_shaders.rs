@@ -1,7 +1,10 @@
-//! Every WGSL file in `shaders/` parses and validates with naga, the compiler wgpu uses, so a
+//! Every pipeline's WGSL (its file in `shaders/` behind the shared prelude `frame.wgsl`, as
+//! the renderer compiles it) parses and validates with naga, the compiler wgpu uses, so a
 //! broken shader fails here without any GPU.
 
 use std::path::Path;
+
+use spinlab::render::SHADERS;
 
 fn validate(source: &str) -> Result<(), String> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
@@ -26,29 +29,37 @@ fn shader_files() -> Vec<std::path::PathBuf> {
 }
 
 #[test]
-fn every_shader_file_validates() {
-    let files = shader_files();
-    // One file per pipeline: sky, lit, strip, trail, ball, blend.
-    assert_eq!(files.len(), 6, "{files:?}");
-    for path in files {
-        let source = std::fs::read_to_string(&path).unwrap();
-        if let Err(error) = validate(&source) {
-            panic!("{}: {error}", path.display());
+fn every_shader_file_is_a_pipeline_or_the_prelude() {
+    let names: Vec<String> = shader_files()
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    // One file per pipeline (sky, lit, strip, trail, ball, blend) plus the prelude.
+    let mut expected: Vec<String> = SHADERS.iter().map(|(n, _)| n.to_string()).collect();
+    expected.push("frame.wgsl".to_string());
+    expected.sort();
+    assert_eq!(names, expected);
+}
+
+#[test]
+fn every_pipeline_shader_validates() {
+    for (name, source) in SHADERS {
+        if let Err(error) = validate(source) {
+            panic!("{name}: {error}");
         }
     }
 }
 
 #[test]
 fn every_shader_has_the_entry_points_the_pipelines_name() {
-    for path in shader_files() {
-        let source = std::fs::read_to_string(&path).unwrap();
-        let module = naga::front::wgsl::parse_str(&source).unwrap();
+    for (name, source) in SHADERS {
+        let module = naga::front::wgsl::parse_str(source).unwrap();
         let names: Vec<&str> = module
             .entry_points
             .iter()
             .map(|e| e.name.as_str())
             .collect();
-        assert_eq!(names, ["vs_main", "fs_main"], "{}", path.display());
+        assert_eq!(names, ["vs_main", "fs_main"], "{name}");
     }
 }
 

@@ -21,6 +21,7 @@ pub mod mesh;
 pub mod net;
 pub mod palette;
 mod pipelines;
+pub use pipelines::SHADERS;
 pub mod readback;
 pub mod renderer;
 pub mod scene;

@@ -7,14 +7,26 @@ use super::gpu_types::{
 };
 use super::{DEPTH_FORMAT, TARGET_FORMAT};
 
-/// The WGSL source of every pipeline, by file name (the shader tests validate each one).
+/// A pipeline's WGSL file with the shared prelude (`shaders/frame.wgsl`) in front of it.
+macro_rules! with_prelude {
+    ($file:literal) => {
+        concat!(
+            include_str!("../../shaders/frame.wgsl"),
+            "\n",
+            include_str!(concat!("../../shaders/", $file))
+        )
+    };
+}
+
+/// The WGSL source of every pipeline, by file name, prelude included (the shader tests
+/// validate each one).
 pub const SHADERS: [(&str, &str); 6] = [
-    ("sky.wgsl", include_str!("../../shaders/sky.wgsl")),
-    ("lit.wgsl", include_str!("../../shaders/lit.wgsl")),
-    ("strip.wgsl", include_str!("../../shaders/strip.wgsl")),
-    ("trail.wgsl", include_str!("../../shaders/trail.wgsl")),
-    ("ball.wgsl", include_str!("../../shaders/ball.wgsl")),
-    ("blend.wgsl", include_str!("../../shaders/blend.wgsl")),
+    ("sky.wgsl", with_prelude!("sky.wgsl")),
+    ("lit.wgsl", with_prelude!("lit.wgsl")),
+    ("strip.wgsl", with_prelude!("strip.wgsl")),
+    ("trail.wgsl", with_prelude!("trail.wgsl")),
+    ("ball.wgsl", with_prelude!("ball.wgsl")),
+    ("blend.wgsl", with_prelude!("blend.wgsl")),
 ];
 
 fn source(name: &str) -> &'static str {
