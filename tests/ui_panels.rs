@@ -64,11 +64,10 @@ fn dragging_the_speed_slider_changes_the_simulated_landing_point() {
     harness.run_steps(2);
     simulate(&mut harness, &mut sim);
     let before = landing_y_m(harness.state());
-    // The flat preset is aimed at y = 17.600 m with air of 1.21 kg/m³ (`spinlab simulate
-    // --preset flat`); the window's default air (20 °C, sea level, 50 % humidity) is
-    // 1.199 kg/m³, which carries it 1.5 cm longer.
+    // The flat preset is aimed at (−0.35, 17.600) m with the standard air of 1.21 kg/m³,
+    // which the window uses by default as `spinlab simulate --preset flat` does.
     assert!(
-        (before - 17.615).abs() < 0.01,
+        (before - 17.600).abs() < 0.001,
         "flat at 190 km/h lands at {before}"
     );
 
@@ -87,7 +86,7 @@ fn dragging_the_speed_slider_changes_the_simulated_landing_point() {
     // Slower by 40 km/h, the same angles: the ball drops sooner and lands 1.7 m shorter
     // (`spinlab simulate --preset flat --speed-kmh 150`: 15.908 m).
     assert!(
-        (after - 15.91).abs() < 0.02 && before - after > 1.5,
+        (after - 15.908).abs() < 0.001 && before - after > 1.5,
         "before {before} m, after {after} m"
     );
     // The thread's answer is exactly the physics' (deterministic to the bit).
@@ -133,7 +132,7 @@ fn the_call_readout_shows_out_for_a_long_serve() {
     assert_eq!(call.result, physics::CallResult::Out);
     let margin = call.margin_mm.unwrap();
     // The flat preset's angles at 260 km/h fly past the service line (18.285 m) by more than
-    // a metre (`spinlab simulate --preset flat --speed-kmh 260`: −1325 mm at 1.21 kg/m³).
+    // a metre (`spinlab simulate --preset flat --speed-kmh 260`: −1325 mm).
     assert!(margin < -1000.0, "margin {margin} mm");
     harness.get_by_label("OUT");
     harness.get_by_label_contains("out (long), deuce box");
@@ -219,4 +218,23 @@ fn typing_into_the_number_field_applies_on_enter_and_clamps_with_a_note() {
     assert_eq!(harness.state().state.serves[0].topspin_rpm, 5000.0);
     harness.run_steps(2);
     harness.get_by_label_contains("9000 rpm is out of range: set to the maximum, 5000 rpm");
+}
+
+#[test]
+fn the_air_is_standard_until_the_weather_is_moved() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    // By default the window flies the models' standard 1.21 kg/m³, as the command line does.
+    let standard = harness.state().state.conditions.air_density_kg_m3();
+    assert_eq!(standard, spinlab::physics::air::DEFAULT_DENSITY_KG_M3);
+    harness
+        .get_by_role_and_label(Role::Slider, "Temperature")
+        .set_value_accesskit(35.0);
+    harness.run_steps(2);
+    let conditions = &harness.state().state.conditions;
+    assert!(!conditions.standard_air);
+    // 35 °C, sea level, 50 % humidity: 1.2929·273/308 − 0.0139 = 1.132 kg/m³ (Nathan's formula).
+    let hot = conditions.air_density_kg_m3();
+    assert!((hot - 1.132).abs() < 0.002, "{hot}");
+    harness.get_by_label_contains("Air density 1.13");
 }

@@ -269,6 +269,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
                 ui.selectable_value(&mut conditions.surface, name.to_string(), name);
             }
         });
+    let weather_before = (conditions.temperature_c, conditions.altitude_m);
     slider(
         ui,
         "Temperature",
@@ -285,10 +286,26 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         "m",
         0,
     );
-    ui.label(format!(
-        "Air density {:.3} kg/m³ (50 % humidity)",
-        conditions.air_density_kg_m3()
-    ));
+    if (conditions.temperature_c, conditions.altitude_m) != weather_before {
+        conditions.standard_air = false;
+    }
+    if conditions.standard_air {
+        ui.label(format!(
+            "Air density {:.3} kg/m³ (the models' standard; move temperature or altitude to \
+             use the weather)",
+            conditions.air_density_kg_m3()
+        ));
+    } else {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(format!(
+                "Air density {:.3} kg/m³ (50 % humidity)",
+                conditions.air_density_kg_m3()
+            ));
+            if ui.small_button("standard").clicked() {
+                conditions.standard_air = true;
+            }
+        });
+    }
     slider(
         ui,
         "Wind speed",

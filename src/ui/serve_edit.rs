@@ -180,6 +180,9 @@ fn angles_of_vectors(velocity_mps: DVec3, spin_rad_s: DVec3) -> LaunchAngles {
 pub struct Conditions {
     /// Surface preset name (`hard`, `clay`, `grass`, `itf-lab`).
     pub surface: String,
+    /// Use the models' standard air (1.21 kg/m³, as the command line does) rather than the
+    /// density from temperature and altitude; cleared when either is moved.
+    pub standard_air: bool,
     /// Air temperature (°C).
     pub temperature_c: f64,
     /// Altitude above sea level (m).
@@ -195,6 +198,7 @@ impl Default for Conditions {
     fn default() -> Self {
         Self {
             surface: "hard".into(),
+            standard_air: true,
             temperature_c: 20.0,
             altitude_m: 0.0,
             wind_speed_mps: 0.0,
@@ -207,11 +211,15 @@ impl Default for Conditions {
 pub const HUMIDITY: f64 = 0.5;
 
 impl Conditions {
-    /// Air density from temperature and altitude at 50 % humidity (kg/m³); the model's
-    /// default if the values are out of the weather formula's range.
+    /// The models' standard air density, or the density from temperature and altitude at
+    /// 50 % humidity (kg/m³; the standard one if the values are out of the weather formula's
+    /// range).
     pub fn air_density_kg_m3(&self) -> f64 {
-        density_from_weather(self.temperature_c, self.altitude_m, HUMIDITY)
-            .unwrap_or(crate::physics::air::DEFAULT_DENSITY_KG_M3)
+        let standard = crate::physics::air::DEFAULT_DENSITY_KG_M3;
+        if self.standard_air {
+            return standard;
+        }
+        density_from_weather(self.temperature_c, self.altitude_m, HUMIDITY).unwrap_or(standard)
     }
 
     /// The wind as a world-frame vector (m/s, horizontal).
