@@ -6,7 +6,8 @@ mod common;
 use common::serves;
 use glam::Vec3;
 use spinlab::physics::court;
-use spinlab::render::{Scene, SceneServe, SurfaceLook, ViewName};
+use spinlab::render::{SurfaceLook, ViewName};
+use spinlab::snapshot::scene_of;
 use spinlab::snapshot::simulate_serves;
 
 const SIZE: [u32; 2] = [1280, 720];
@@ -25,18 +26,7 @@ fn broadcast_side_and_top_keep_every_path_point_and_court_corner_in_the_picture(
         "second-serve",
     ]))
     .unwrap();
-    let scene = Scene::new(
-        SurfaceLook::Hard,
-        simulated
-            .iter()
-            .map(|s| SceneServe {
-                trajectory: &s.trajectory,
-                colour_srgb: s.colour_srgb,
-                ball_radius_m: s.ball_radius_m as f32,
-            })
-            .collect(),
-        None,
-    );
+    let scene = scene_of(&simulated, SurfaceLook::Hard, None);
     let points = scene.path_points_m();
     assert!(points.len() > 100);
     let (half, far) = (

@@ -4,10 +4,12 @@
 use std::time::Instant;
 
 use crate::render::readback::OffscreenTarget;
-use crate::render::{Gpu, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName};
+use crate::render::{Gpu, RenderError, Renderer, SurfaceLook, ViewName};
 use crate::serve_file::presets;
 
-use super::{simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, ViewChoice};
+use super::{
+    scene_of, simulate_serves, snapshot_to_file, SnapshotError, SnapshotOptions, ViewChoice,
+};
 
 /// The presets the benchmark draws, in order (the first `trails` of them, repeating).
 const PRESETS: [&str; 5] = ["flat", "kick", "slice", "topspin", "second-serve"];
@@ -50,18 +52,7 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
     let gpu = &device;
     gpu.check_size(size_px)?;
     let mut renderer = Renderer::new(gpu, gpu.msaa_samples());
-    let scene = Scene::new(
-        SurfaceLook::Hard,
-        simulated
-            .iter()
-            .map(|s| SceneServe {
-                trajectory: &s.trajectory,
-                colour_srgb: s.colour_srgb,
-                ball_radius_m: s.ball_radius_m as f32,
-            })
-            .collect(),
-        None,
-    );
+    let scene = scene_of(&simulated, SurfaceLook::Hard, None);
     let camera = ViewName::Broadcast.camera(&scene.path_points_m(), size_px);
     let prepared = renderer.prepare(gpu, &scene);
     let target = OffscreenTarget::new(gpu, size_px);

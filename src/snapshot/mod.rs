@@ -99,6 +99,30 @@ pub struct SimulatedServe {
     pub surface_name: String,
 }
 
+impl SimulatedServe {
+    /// This serve as the renderer draws it.
+    pub fn scene_serve(&self) -> SceneServe<'_> {
+        SceneServe {
+            trajectory: &self.trajectory,
+            colour_srgb: self.colour_srgb,
+            ball_radius_m: self.ball_radius_m as f32,
+        }
+    }
+}
+
+/// The scene of `serves` on `surface`, with the balls at `time_s` (or at their ends).
+pub fn scene_of<'a>(
+    serves: &'a [SimulatedServe],
+    surface: SurfaceLook,
+    time_s: Option<f64>,
+) -> Scene<'a> {
+    Scene::new(
+        surface,
+        serves.iter().map(SimulatedServe::scene_serve).collect(),
+        time_s,
+    )
+}
+
 /// Simulates each serve under its own model, giving each the next trail colour.
 pub fn simulate_serves(serves: &[NamedServe]) -> Result<Vec<SimulatedServe>, SnapshotError> {
     serves
@@ -242,18 +266,7 @@ impl Snapshotter {
         let surface = serves.first().map_or(SurfaceLook::Hard, |s| {
             SurfaceLook::of_surface_name(&s.surface_name)
         });
-        let scene = Scene::new(
-            surface,
-            serves
-                .iter()
-                .map(|s| SceneServe {
-                    trajectory: &s.trajectory,
-                    colour_srgb: s.colour_srgb,
-                    ball_radius_m: s.ball_radius_m as f32,
-                })
-                .collect(),
-            options.time_s,
-        );
+        let scene = scene_of(serves, surface, options.time_s);
         // With the UI the scene fills the part right of the panel, when that part is usable.
         let panel_px = overlay::panel_width_px(size_px);
         let viewport_px = if options.ui && size_px[0] >= panel_px + 64 {
