@@ -8,7 +8,7 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::flight::FlightRun;
-use super::integrate::{rk4_lanes, State};
+use super::integrate::{rk4_lanes, rk4_soa, LaneStates, State};
 use super::model::{Model, Stepping};
 use super::seed::SeedRun;
 use super::spec::ServeSpec;
@@ -24,8 +24,33 @@ pub trait Run {
     fn pending(&mut self) -> Result<Option<(State, f64)>, SimError>;
     /// Takes the RK4 result of the pending step.
     fn accept(&mut self, next: State) -> Result<(), SimError>;
+    /// The current phase (1 before the first bounce, 2 after it, …).
+    fn phase(&self) -> u8;
+    /// Takes the RK4 result of the pending step and says what comes next: a run steps on from
+    /// the state it accepted unless a bounce moved it to a new phase.
+    #[inline]
+    fn advance(&mut self, next: State) -> Result<Next, SimError> {
+        let phase = self.phase();
+        self.accept(next)?;
+        Ok(match self.pending()? {
+            None => Next::Done,
+            Some((_, h)) if self.phase() == phase => Next::Step(h),
+            Some((state, h)) => Next::Jump(state, h),
+        })
+    }
     /// The finished trajectory (`None` if the run has not ended).
     fn into_trajectory(self) -> Option<Trajectory>;
+}
+
+/// What a run does after a step.
+#[derive(Clone, Copy, Debug)]
+pub enum Next {
+    /// Step again from the state just accepted, for this long (s).
+    Step(f64),
+    /// Step from this other state (after a bounce), for this long (s).
+    Jump(State, f64),
+    /// The run has ended.
+    Done,
 }
 
 enum AnyRun<'a> {
@@ -44,6 +69,18 @@ impl Run for AnyRun<'_> {
         match self {
             AnyRun::Flight(r) => r.accept(next),
             AnyRun::Seed(r) => r.accept(next),
+        }
+    }
+    fn phase(&self) -> u8 {
+        match self {
+            AnyRun::Flight(r) => r.phase(),
+            AnyRun::Seed(r) => r.phase(),
+        }
+    }
+    fn advance(&mut self, next: State) -> Result<Next, SimError> {
+        match self {
+            AnyRun::Flight(r) => r.advance(next),
+            AnyRun::Seed(r) => r.advance(next),
         }
     }
     fn into_trajectory(self) -> Option<Trajectory> {
@@ -68,7 +105,11 @@ fn start<'a>(
 
 /// One RK4 step of every lane, in 256-bit vector registers where the processor has them.
 /// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
-fn step_lanes(params: &AeroParams, states: &[State; LANES], hs: &[f64; LANES]) -> [State; LANES] {
+fn step_lanes(
+    params: &AeroParams,
+    states: &LaneStates<LANES>,
+    hs: &[f64; LANES],
+) -> LaneStates<LANES> {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor has just been checked for AVX-512F.
@@ -79,27 +120,27 @@ fn step_lanes(params: &AeroParams, states: &[State; LANES], hs: &[f64; LANES]) -
         // SAFETY: the processor has just been checked for AVX2.
         return unsafe { step_lanes_avx2(params, states, hs) };
     }
-    rk4_lanes(params, states, hs)
+    rk4_soa(params, states, hs)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 fn step_lanes_avx512(
     params: &AeroParams,
-    states: &[State; LANES],
+    states: &LaneStates<LANES>,
     hs: &[f64; LANES],
-) -> [State; LANES] {
-    rk4_lanes(params, states, hs)
+) -> LaneStates<LANES> {
+    rk4_soa(params, states, hs)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn step_lanes_avx2(
     params: &AeroParams,
-    states: &[State; LANES],
+    states: &LaneStates<LANES>,
     hs: &[f64; LANES],
-) -> [State; LANES] {
-    rk4_lanes(params, states, hs)
+) -> LaneStates<LANES> {
+    rk4_soa(params, states, hs)
 }
 
 /// Simulates one serve (inputs checked by the caller).
@@ -110,9 +151,14 @@ pub fn run_one(
 ) -> Result<Trajectory, SimError> {
     let params = model.aero_params();
     let mut run = start(spec, model, &params, options);
-    while let Some((state, h)) = run.pending()? {
+    let mut pending = run.pending()?;
+    while let Some((state, h)) = pending {
         let [next] = rk4_lanes(&params, &[state], &[h]);
-        run.accept(next)?;
+        pending = match run.advance(next)? {
+            Next::Step(h) => Some((next, h)),
+            Next::Jump(state, h) => Some((state, h)),
+            Next::Done => None,
+        };
     }
     Ok(run
         .into_trajectory()
@@ -138,11 +184,11 @@ pub fn run_batch(
         .iter()
         .map(|s| start(s, model, &params, options))
         .collect();
-    // Each lane holds the index of the run it steps (runs stay where they are) and that run's
-    // pending step.
+    // Each lane holds the index of the run it steps (runs stay where they are); the lanes'
+    // states stay in structure-of-arrays form from step to step.
     let mut lanes: [Option<usize>; LANES] = [None; LANES];
     let mut next_run = 0usize;
-    let mut states = [State::default(); LANES];
+    let mut states = LaneStates::<LANES>::ZERO;
     let mut hs = [0.0; LANES];
     loop {
         // Give every idle lane the next run that has a step to take.
@@ -155,7 +201,8 @@ pub fn run_batch(
                 }
                 match runs[i].pending() {
                     Ok(Some((state, h))) => {
-                        (states[k], hs[k]) = (state, h);
+                        states.set(k, &state);
+                        hs[k] = h;
                         lanes[k] = Some(i);
                     }
                     Ok(None) => {}
@@ -167,12 +214,16 @@ pub fn run_batch(
             break;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        let nexts = step_lanes(&params, &states, &hs);
+        states = step_lanes(&params, &states, &hs);
         for k in 0..LANES {
             let Some(i) = lanes[k] else { continue };
-            match runs[i].accept(nexts[k]).and_then(|()| runs[i].pending()) {
-                Ok(Some((state, h))) => (states[k], hs[k]) = (state, h),
-                Ok(None) => lanes[k] = None,
+            match runs[i].advance(states.get(k)) {
+                Ok(Next::Step(h)) => hs[k] = h,
+                Ok(Next::Jump(state, h)) => {
+                    states.set(k, &state);
+                    hs[k] = h;
+                }
+                Ok(Next::Done) => lanes[k] = None,
                 Err(e) => {
                     failures[i] = Some(e);
                     lanes[k] = None;

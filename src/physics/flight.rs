@@ -152,6 +152,10 @@ impl Run for FlightRun<'_> {
         Ok(())
     }
 
+    fn phase(&self) -> u8 {
+        self.phase
+    }
+
     fn into_trajectory(self) -> Option<Trajectory> {
         self.result
     }

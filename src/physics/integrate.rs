@@ -36,6 +36,44 @@ pub fn rk4(params: &AeroParams, s: &State, h: f64) -> State {
     next
 }
 
+/// `N` states, structure of arrays: how batches keep their lanes between steps.
+#[derive(Clone, Copy, Debug)]
+pub struct LaneStates<const N: usize> {
+    /// Positions (m).
+    pub p: Lanes3<N>,
+    /// Velocities (m/s).
+    pub v: Lanes3<N>,
+    /// Spins (rad/s).
+    pub w: Lanes3<N>,
+}
+
+impl<const N: usize> LaneStates<N> {
+    /// All zero.
+    pub const ZERO: Self = Self {
+        p: Lanes3::ZERO,
+        v: Lanes3::ZERO,
+        w: Lanes3::ZERO,
+    };
+
+    /// Lane `i`'s state.
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> State {
+        State {
+            p: DVec3::new(self.p.x[i], self.p.y[i], self.p.z[i]),
+            v: DVec3::new(self.v.x[i], self.v.y[i], self.v.z[i]),
+            w: DVec3::new(self.w.x[i], self.w.y[i], self.w.z[i]),
+        }
+    }
+
+    /// Sets lane `i`'s state.
+    #[inline(always)]
+    pub fn set(&mut self, i: usize, s: &State) {
+        (self.p.x[i], self.p.y[i], self.p.z[i]) = (s.p.x, s.p.y, s.p.z);
+        (self.v.x[i], self.v.y[i], self.v.z[i]) = (s.v.x, s.v.y, s.v.z);
+        (self.w.x[i], self.w.y[i], self.w.z[i]) = (s.w.x, s.w.y, s.w.z);
+    }
+}
+
 /// Classical RK4 steps of `N` independent states at once, each with its own step length.
 ///
 /// Stage by stage across the lanes, on component arrays, so the lanes' force evaluations run
@@ -43,22 +81,19 @@ pub fn rk4(params: &AeroParams, s: &State, h: f64) -> State {
 /// operation, whatever `N` is, so a serve gets the same bits alone or in a batch.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; N]) -> [State; N] {
-    let mut p = Lanes3::<N>::ZERO;
-    let mut v = Lanes3::<N>::ZERO;
-    let mut w = Lanes3::<N>::ZERO;
-    for i in 0..N {
-        (p.x[i], p.y[i], p.z[i]) = (s[i].p.x, s[i].p.y, s[i].p.z);
-        (v.x[i], v.y[i], v.z[i]) = (s[i].v.x, s[i].v.y, s[i].v.z);
-        (w.x[i], w.y[i], w.z[i]) = (s[i].w.x, s[i].w.y, s[i].w.z);
-    }
+pub fn rk4_soa<const N: usize>(
+    params: &AeroParams,
+    s: &LaneStates<N>,
+    h: &[f64; N],
+) -> LaneStates<N> {
+    let (p, v, w) = (&s.p, &s.v, &s.w);
     let mut half = [0.0; N];
     let mut sixth = [0.0; N];
     for i in 0..N {
         half[i] = 0.5 * h[i];
         sixth[i] = h[i] / 6.0;
     }
-    let (a1, dw1) = accelerations(params, &v, &w);
+    let (a1, dw1) = accelerations(params, v, w);
     let v2 = v.plus_scaled(&half, &a1);
     let (a2, dw2) = accelerations(params, &v2, &w.plus_scaled(&half, &dw1));
     let v3 = v.plus_scaled(&half, &a2);
@@ -76,16 +111,24 @@ pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; 
             }
             out
         };
-    let p_next = combine(&p, &v, &v2, &v3, &v4);
-    let v_next = combine(&v, &a1, &a2, &a3, &a4);
-    let w_next = combine(&w, &dw1, &dw2, &dw3, &dw4);
+    LaneStates {
+        p: combine(p, v, &v2, &v3, &v4),
+        v: combine(v, &a1, &a2, &a3, &a4),
+        w: combine(w, &dw1, &dw2, &dw3, &dw4),
+    }
+}
+
+/// [`rk4_soa`] on states given one by one.
+#[inline(always)]
+pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; N]) -> [State; N] {
+    let mut lanes = LaneStates::<N>::ZERO;
+    for (i, state) in s.iter().enumerate() {
+        lanes.set(i, state);
+    }
+    let next = rk4_soa(params, &lanes, h);
     let mut out = *s;
-    for i in 0..N {
-        out[i] = State {
-            p: DVec3::new(p_next.x[i], p_next.y[i], p_next.z[i]),
-            v: DVec3::new(v_next.x[i], v_next.y[i], v_next.z[i]),
-            w: DVec3::new(w_next.x[i], w_next.y[i], w_next.z[i]),
-        };
+    for (i, state) in out.iter_mut().enumerate() {
+        *state = next.get(i);
     }
     out
 }

@@ -203,6 +203,10 @@ impl Run for SeedRun<'_> {
         Ok(())
     }
 
+    fn phase(&self) -> u8 {
+        self.phase
+    }
+
     fn into_trajectory(self) -> Option<Trajectory> {
         self.result
     }
