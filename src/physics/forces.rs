@@ -50,32 +50,6 @@ fn lanes<const N: usize>(f: impl Fn(usize) -> f64) -> [f64; N] {
     out
 }
 
-/// Redoes the lanes above Cross 2020's lift cap with C_L = 0.35, i.e. a lift of
-/// 0.35·k·|u|²/|ω × u| per unit of ω × u. Out of line, so that the common uncapped case stays
-/// free of square roots and divisions.
-#[inline(never)]
-#[allow(clippy::too_many_arguments)]
-fn cross2020_cap<const N: usize>(
-    a: &mut Lanes3<N>,
-    capped_lane: &[f64; N],
-    k: f64,
-    g: f64,
-    (ux, uy, uz): (&[f64; N], &[f64; N], &[f64; N]),
-    (cx, cy, cz): (&[f64; N], &[f64; N], &[f64; N]),
-    s2: &[f64; N],
-    c2: &[f64; N],
-    drag: &[f64; N],
-) {
-    for i in 0..N {
-        if capped_lane[i] != 0.0 {
-            let capped = 0.35 * k * s2[i] / c2[i].sqrt();
-            a.x[i] = capped * cx[i] - drag[i] * ux[i];
-            a.y[i] = capped * cy[i] - drag[i] * uy[i];
-            a.z[i] = (capped * cz[i] - drag[i] * uz[i]) - g;
-        }
-    }
-}
-
 /// Cross 2020's lift cap: C_L = min(0.6·S, 0.35), so the cap applies above S = 0.35/0.6.
 const S_CAP: f64 = 0.35 / 0.6;
 
@@ -163,9 +137,19 @@ pub fn accelerations<const N: usize>(
                 }
             });
             if capped_lane.iter().any(|&c| c != 0.0) {
-                let u = (&ux, &uy, &uz);
-                let c = (&cx, &cy, &cz);
-                cross2020_cap(&mut a, &capped_lane, k, g, u, c, &s2, &c2, &drag);
+                // Every lane at once: a square root and a division per lane, selected where the
+                // cap applies (the uncapped lanes keep exactly what they had).
+                let scale = lanes::<N>(|i| {
+                    let capped = 0.35 * k * s2[i] / c2[i].sqrt();
+                    if capped_lane[i] != 0.0 {
+                        capped
+                    } else {
+                        uncapped
+                    }
+                });
+                a.x = lanes::<N>(|i| scale[i] * cx[i] - drag[i] * ux[i]);
+                a.y = lanes::<N>(|i| scale[i] * cy[i] - drag[i] * uy[i]);
+                a.z = lanes::<N>(|i| (scale[i] * cz[i] - drag[i] * uz[i]) - g);
             }
         }
         AeroModel::Seed => {
