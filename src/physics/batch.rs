@@ -16,7 +16,7 @@ use super::trajectory::Trajectory;
 use super::SimOptions;
 
 /// How many serves a batch steps side by side.
-pub const LANES: usize = 8;
+pub const LANES: usize = 16;
 
 /// A serve being simulated, one step at a time.
 pub trait Run {
