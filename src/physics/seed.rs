@@ -11,7 +11,7 @@
 use glam::DVec3;
 
 use super::aero::AeroParams;
-use super::batch::Run;
+use super::batch::{Next, Run};
 use super::bounce::bounce_with;
 use super::builder::{classify_net_crossing, Builder};
 use super::court::NET_Y_M;
@@ -97,7 +97,20 @@ pub struct SeedRun<'a> {
     result: Option<Trajectory>,
 }
 
+/// The seed's net: a flat band 11.88 ≤ y ≤ 11.90 m below z = 0.94 m, tested before a step.
+#[inline]
+fn at_seed_net(state: &State) -> bool {
+    (11.88..=11.90).contains(&state.p.y) && state.p.z <= 0.94
+}
+
 impl<'a> SeedRun<'a> {
+    /// Whether the seed takes another step: the centre is above the court and the phase has
+    /// room for another state.
+    #[inline]
+    fn flying(&self) -> bool {
+        self.state.p.z > 0.0 && self.states_in_phase < SEED_MAX_STATES_PER_PHASE
+    }
+
     /// Starts a serve. Inputs have been checked.
     pub fn new(
         spec: &ServeSpec,
@@ -140,12 +153,13 @@ impl Run for SeedRun<'_> {
         loop {
             let t = self.t();
             let radius = self.model.ball.radius_m;
+            let flying = self.flying();
             let Some(out) = self.out.as_mut() else {
                 return Ok(None);
             };
             let state = self.state;
-            if state.p.z > 0.0 && self.states_in_phase < SEED_MAX_STATES_PER_PHASE {
-                if (11.88..=11.90).contains(&state.p.y) && state.p.z <= 0.94 {
+            if flying {
+                if at_seed_net(&state) {
                     if out.net.is_none() {
                         out.net = Some(classify_net_crossing(t, state.p.x, state.p.z, radius));
                     }
@@ -205,6 +219,23 @@ impl Run for SeedRun<'_> {
 
     fn phase(&self) -> u8 {
         self.phase
+    }
+
+    /// [`Run::advance`] with the common case (still flying, not at the net) answered without
+    /// the bounce and end handling of `pending`.
+    #[inline]
+    fn advance(&mut self, next: State) -> Result<Next, SimError> {
+        self.accept(next)?;
+        if self.out.is_some() && self.flying() && !at_seed_net(&self.state) {
+            self.before_y_m = self.state.p.y;
+            return Ok(Next::Step(self.model.dt_s));
+        }
+        let phase = self.phase;
+        Ok(match self.pending()? {
+            None => Next::Done,
+            Some((_, h)) if self.phase == phase => Next::Step(h),
+            Some((state, h)) => Next::Jump(state, h),
+        })
     }
 
     fn into_trajectory(self) -> Option<Trajectory> {
