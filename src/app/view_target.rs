@@ -7,6 +7,7 @@
 //! without view formats (OpenGL) get a second, plain texture instead and a copy per frame
 //! (a copy may change only the sRGB-ness of the format).
 
+use crate::render::device::{create_texture_2d, Texture2d};
 use crate::render::{Gpu, TARGET_FORMAT};
 
 const EGUI_VIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -36,20 +37,14 @@ fn create(gpu: &Gpu, size_px: [u32; 2]) -> Created {
         .flags
         .contains(wgpu::DownlevelFlags::VIEW_FORMATS);
     let texture = |label: &str, format, usage, view_formats: &[wgpu::TextureFormat]| {
-        gpu.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some(label),
-            size: wgpu::Extent3d {
-                width: size_px[0],
-                height: size_px[1],
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
+        let t = Texture2d {
+            label,
             format,
             usage,
+            sample_count: 1,
             view_formats,
-        })
+        };
+        create_texture_2d(&gpu.device, size_px, t)
     };
     let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
     if view_formats {

@@ -133,3 +133,37 @@ impl Gpu {
         }
     }
 }
+
+/// What a plain 2D texture of `size_px` needs besides its size: every render target,
+/// readback and view texture in SpinLab is one of these.
+#[derive(Clone, Copy, Debug)]
+pub struct Texture2d<'a> {
+    /// Debug label.
+    pub label: &'a str,
+    /// Pixel format.
+    pub format: wgpu::TextureFormat,
+    /// How it will be used.
+    pub usage: wgpu::TextureUsages,
+    /// 1, or the MSAA sample count.
+    pub sample_count: u32,
+    /// Other formats its views may take.
+    pub view_formats: &'a [wgpu::TextureFormat],
+}
+
+/// Creates a one-level 2D texture of `size_px`.
+pub fn create_texture_2d(device: &wgpu::Device, size_px: [u32; 2], t: Texture2d) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(t.label),
+        size: wgpu::Extent3d {
+            width: size_px[0],
+            height: size_px[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: t.sample_count,
+        dimension: wgpu::TextureDimension::D2,
+        format: t.format,
+        usage: t.usage,
+        view_formats: t.view_formats,
+    })
+}

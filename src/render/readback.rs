@@ -17,20 +17,17 @@ pub struct OffscreenTarget {
 impl OffscreenTarget {
     /// A target of `size_px` (check it with [`Gpu::check_size`] first).
     pub fn new(gpu: &Gpu, size_px: [u32; 2]) -> Self {
-        let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("offscreen"),
-            size: wgpu::Extent3d {
-                width: size_px[0],
-                height: size_px[1],
-                depth_or_array_layers: 1,
+        let texture = super::device::create_texture_2d(
+            &gpu.device,
+            size_px,
+            super::device::Texture2d {
+                label: "offscreen",
+                format: TARGET_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                sample_count: 1,
+                view_formats: &[],
             },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: TARGET_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        );
         let view = texture.create_view(&Default::default());
         Self {
             texture,

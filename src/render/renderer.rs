@@ -11,7 +11,7 @@ use wgpu::util::DeviceExt;
 use super::ball::{ball_instances, sphere_mesh};
 use super::camera::Camera;
 use super::court::{ground_mesh, lines_mesh, stands_mesh, STAND_HALF_WIDTH_M};
-use super::device::Gpu;
+use super::device::{create_texture_2d, Gpu, Texture2d};
 use super::gpu_types::{BallInstance, FrameUniform, SkyUniform};
 use super::marks::marks_mesh;
 use super::mesh::GpuMesh;
@@ -163,23 +163,17 @@ impl Renderer {
         if self.targets.as_ref().is_some_and(|t| t.size_px == size_px) {
             return;
         }
+        let sample_count = self.sample_count;
         let texture = |label: &str, format: wgpu::TextureFormat| {
-            device
-                .create_texture(&wgpu::TextureDescriptor {
-                    label: Some(label),
-                    size: wgpu::Extent3d {
-                        width: size_px[0],
-                        height: size_px[1],
-                        depth_or_array_layers: 1,
-                    },
-                    mip_level_count: 1,
-                    sample_count: self.sample_count,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                    view_formats: &[],
-                })
-                .create_view(&Default::default())
+            let usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+            let t = Texture2d {
+                label,
+                format,
+                usage,
+                sample_count,
+                view_formats: &[],
+            };
+            create_texture_2d(device, size_px, t).create_view(&Default::default())
         };
         self.targets = Some(Targets {
             size_px,
