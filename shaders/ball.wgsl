@@ -25,10 +25,6 @@ struct VertexOut {
 
 const MIN_BALL_RADIUS_PX: f32 = 3.0;
 
-fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
-    return clip.xy / clip.w * 0.5 * frame.viewport_px.xy;
-}
-
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     let world_from_ball = mat4x4<f32>(

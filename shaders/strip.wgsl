@@ -15,10 +15,6 @@ struct VertexOut {
     @location(0) colour: vec4<f32>,
 };
 
-fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
-    return clip.xy / clip.w * 0.5 * frame.viewport_px.xy;
-}
-
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     let centre = frame.clip_from_world * vec4<f32>(in.centre_m, 1.0);

@@ -15,10 +15,6 @@ struct VertexOut {
     @location(1) colour: vec4<f32>,
 };
 
-fn to_pixels(clip: vec4<f32>) -> vec2<f32> {
-    return clip.xy / clip.w * 0.5 * frame.viewport_px.xy;
-}
-
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     let to_eye = frame.camera_position_m.xyz - in.centre_m;
