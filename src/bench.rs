@@ -120,3 +120,47 @@ pub fn machine_description() -> String {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     format!("{cpu}, {cores} logical cores, {}", std::env::consts::OS)
 }
+
+/// Wall time of whole service-window computations.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct MapTiming {
+    /// Median wall time of one computation (ms).
+    pub median_ms: f64,
+    /// Fastest one (ms).
+    pub min_ms: f64,
+    /// Computations timed.
+    pub runs: usize,
+    /// Worker threads each used.
+    pub threads: usize,
+}
+
+/// Times `service_window` of `spec` on an `n`×`n` grid, start to finish (covering range, map,
+/// margin around the aim), at least [`WINDOWS`] times and for about `budget`; the median.
+pub fn window_map_ms(
+    spec: &ServeSpec,
+    model: &Model,
+    n: usize,
+    threads: usize,
+    budget: Duration,
+) -> Result<MapTiming, SimError> {
+    // One untimed run warms the caches and starts the allocator's per-thread heaps.
+    std::hint::black_box(crate::analysis::window::service_window(
+        spec, model, n, threads,
+    )?);
+    let started = Instant::now();
+    let mut times_ms = Vec::new();
+    while times_ms.len() < WINDOWS || started.elapsed() < budget {
+        let t = Instant::now();
+        std::hint::black_box(crate::analysis::window::service_window(
+            spec, model, n, threads,
+        )?);
+        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times_ms.sort_by(f64::total_cmp);
+    Ok(MapTiming {
+        median_ms: times_ms[times_ms.len() / 2],
+        min_ms: times_ms[0],
+        runs: times_ms.len(),
+        threads,
+    })
+}

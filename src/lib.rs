@@ -3,7 +3,8 @@
 //! - [`physics`]: the ball model (flight, bounce, court, events, line call); depends on
 //!   nothing else of the program.
 //! - [`serve_file`]: serves and models as TOML files and flags, and the shipped presets.
-//! - [`analysis`]: solving for launch angles (and later the service window).
+//! - [`analysis`]: solving for launch angles and the service window (sweeps on all cores).
+//! - [`charts`]: pictures drawn on the CPU without a GPU (the service-window heatmap).
 //! - [`validation`]: the published measurements, as runnable cases.
 //! - [`render`]: the wgpu picture of a serve (court, net, trails, balls), into any texture.
 //! - [`snapshot`]: headless pictures: scene from serves, offscreen render, egui overlay, PNG.
@@ -15,6 +16,7 @@
 pub mod analysis;
 pub mod app;
 pub mod bench;
+pub mod charts;
 pub mod physics;
 pub mod render;
 pub mod serve_file;

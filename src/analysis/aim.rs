@@ -1,109 +1,281 @@
 //! Aiming: the elevation and azimuth that put a serve's first bounce on a target point.
+//!
+//! Two stages. First a one-dimensional search on elevation along the straight line to the
+//! target finds the low ("serve") branch: range grows with elevation until the lob's maximum,
+//! so a scan upward from −45° brackets the first elevation that reaches the target's range,
+//! and bisection closes it. A ball stopped by the net counts as landing at the net (short),
+//! so a bracket whose low side is a net hit and whose high side lands well past the target
+//! means every path that long hits the net. Then Newton's method on (elevation, azimuth) with
+//! a finite-difference Jacobian removes the sideways curve of the spin; each step is damped
+//! until it improves, so a step into the net is never taken.
 
 use glam::{DVec2, DVec3};
 
 use super::first_bounce;
 use crate::physics::{Launch, LaunchAngles, Model, ServeSpec, SimError, Trajectory};
 
-/// A solved aim.
+/// Elevations scanned for the low branch (degrees): from steeply down to the lob's top.
+const SCAN_FROM_DEG: f64 = -45.0;
+const SCAN_TO_DEG: f64 = 60.0;
+const SCAN_STEP_DEG: f64 = 1.5;
+/// Finite-difference step of the Jacobian (degrees): moves the landing by ~30 µm, far above
+/// the landing's rounding noise (~1e-12 m) and far below its curvature.
+const JACOBIAN_STEP_DEG: f64 = 1e-4;
+/// Newton iterations before giving up on a target.
+const MAX_NEWTON_ITERATIONS: u32 = 40;
+
+/// A launch and where it lands.
 #[derive(Clone, Debug)]
 pub struct Aim {
     /// Elevation (degrees).
     pub elevation_deg: f64,
     /// Azimuth (degrees).
     pub azimuth_deg: f64,
-    /// Where the centre lands (contact point on the court, m).
+    /// Where the first bounce touches the court (ball centre above the contact point, m).
     pub landing_m: DVec2,
     /// Distance from the landing point to the target (m).
     pub miss_m: f64,
-    /// Newton iterations used.
+    /// Newton iterations used (0 when the first stage already answered).
     pub iterations: u32,
-    /// The first-bounce trajectory of the solution.
+    /// The first-bounce trajectory of this aim.
     pub trajectory: Trajectory,
 }
 
-fn landing(
-    position_m: DVec3,
-    angles: LaunchAngles,
-    model: &Model,
-    elevation_deg: f64,
-    azimuth_deg: f64,
-) -> Result<(Option<DVec2>, Trajectory), SimError> {
-    let spec = ServeSpec {
-        position_m,
-        launch: Launch::Angles(LaunchAngles {
-            elevation_rad: elevation_deg.to_radians(),
-            azimuth_rad: azimuth_deg.to_radians(),
-            ..angles
-        }),
-    };
-    let t = first_bounce(&spec, model)?;
-    Ok((t.first_bounce().map(|b| b.position_m.truncate()), t))
+/// Why no launch lands on the target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unreachable {
+    /// No elevation carries the ball that far (at this speed and spin), or that short.
+    BeyondReach,
+    /// Every path long enough to reach the target hits the net first.
+    NetInTheWay,
 }
 
-/// Newton's method on (elevation, azimuth) with a finite-difference Jacobian, from an aim
-/// straight at the target. Returns the best aim found (check `miss_m`: it is below
-/// `tolerance_m` when the target is reachable).
+impl Unreachable {
+    /// A sentence for people.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Unreachable::BeyondReach => "the target is beyond reach at this speed and spin",
+            Unreachable::NetInTheWay => "every path to the target hits the net",
+        }
+    }
+}
+
+/// The result of [`solve_aim`]: the best aim found, and why it misses when it does.
+#[derive(Clone, Debug)]
+pub struct AimSolution {
+    /// The aim closest to the target that was found.
+    pub aim: Aim,
+    /// `None` when `aim` lands within the tolerance.
+    pub unreachable: Option<Unreachable>,
+}
+
+/// One simulated launch.
+struct Shot {
+    landing_m: Option<DVec2>,
+    /// The ball stopped in the net (or a post) before landing.
+    net: bool,
+    trajectory: Trajectory,
+}
+
+struct Shooter<'a> {
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &'a Model,
+}
+
+impl Shooter<'_> {
+    fn shoot(&self, elevation_deg: f64, azimuth_deg: f64) -> Result<Shot, SimError> {
+        let spec = ServeSpec {
+            position_m: self.position_m,
+            launch: Launch::Angles(LaunchAngles {
+                elevation_rad: elevation_deg.to_radians(),
+                azimuth_rad: azimuth_deg.to_radians(),
+                ..self.angles
+            }),
+        };
+        let t = first_bounce(&spec, self.model)?;
+        Ok(Shot {
+            landing_m: t.first_bounce().map(|b| b.position_m.truncate()),
+            net: t.end.reason == crate::physics::EndReason::Net,
+            trajectory: t,
+        })
+    }
+
+    /// Range along `d` (m): where the ball lands, or where the net stopped it; +∞ when it
+    /// never lands.
+    fn range_along(&self, shot: &Shot, d: DVec2) -> f64 {
+        let origin = self.position_m.truncate();
+        match shot.landing_m {
+            Some(l) => (l - origin).dot(d),
+            None if shot.net => (shot.trajectory.end.position_m.truncate() - origin).dot(d),
+            None => f64::INFINITY,
+        }
+    }
+}
+
+fn aim_of(shot: Shot, elevation_deg: f64, azimuth_deg: f64, target: DVec2, it: u32) -> Aim {
+    let landing = shot
+        .landing_m
+        .unwrap_or(shot.trajectory.end.position_m.truncate());
+    Aim {
+        elevation_deg,
+        azimuth_deg,
+        landing_m: landing,
+        miss_m: if shot.landing_m.is_some() {
+            (landing - target).length()
+        } else {
+            f64::INFINITY
+        },
+        iterations: it,
+        trajectory: shot.trajectory,
+    }
+}
+
+/// Finds the elevation and azimuth that land the first bounce of a serve from `position_m`
+/// (speed and spins from `angles`; its elevation and azimuth are ignored) on `target_m`,
+/// within `tolerance_m`. Takes the low branch (the serve, not the lob). Always returns the
+/// closest aim found; `unreachable` says why it misses when no launch lands on the target.
 pub fn solve_aim(
     position_m: DVec3,
     angles: LaunchAngles,
     model: &Model,
     target_m: DVec2,
     tolerance_m: f64,
-) -> Result<Aim, SimError> {
+) -> Result<AimSolution, SimError> {
+    let shooter = Shooter {
+        position_m,
+        angles,
+        model,
+    };
     let to_target = target_m - position_m.truncate();
-    let mut az = to_target.x.atan2(to_target.y).to_degrees();
-    let mut el = -(position_m.z / to_target.length().max(1.0))
-        .atan()
-        .to_degrees()
-        * 0.5;
-    let mut best: Option<Aim> = None;
-    for iteration in 1..=40 {
-        let (hit, t) = landing(position_m, angles, model, el, az)?;
-        let Some(hit) = hit else {
-            // Into the net or never landing: lift the aim and try again.
-            el += 1.0;
-            continue;
-        };
-        let miss = hit - target_m;
-        let candidate = Aim {
-            elevation_deg: el,
-            azimuth_deg: az,
-            landing_m: hit,
-            miss_m: miss.length(),
-            iterations: iteration,
-            trajectory: t,
-        };
-        if best.as_ref().is_none_or(|b| candidate.miss_m < b.miss_m) {
-            best = Some(candidate);
-        }
-        if miss.length() < tolerance_m {
+    let azimuth0 = to_target.x.atan2(to_target.y).to_degrees();
+    let d = DVec2::new(azimuth0.to_radians().sin(), azimuth0.to_radians().cos());
+    let range_target = to_target.dot(d);
+
+    // Stage 1: scan up the elevations for the first one that reaches the target's range.
+    let mut below: Option<(f64, Shot)> = None;
+    let mut closest: Option<(f64, f64)> = None;
+    let mut above: Option<(f64, Shot)> = None;
+    let mut elevation = SCAN_FROM_DEG;
+    while elevation <= SCAN_TO_DEG {
+        let shot = shooter.shoot(elevation, azimuth0)?;
+        let range = shooter.range_along(&shot, d);
+        if range >= range_target {
+            above = Some((elevation, shot));
             break;
         }
-        let h = 1e-4;
-        let (de, _) = landing(position_m, angles, model, el + h, az)?;
-        let (da, _) = landing(position_m, angles, model, el, az + h)?;
-        let (Some(de), Some(da)) = (de, da) else {
-            el += 0.5;
-            continue;
+        if let Some(l) = shot.landing_m {
+            let miss_m = (l - target_m).length();
+            if closest.is_none_or(|(_, m)| miss_m < m) {
+                closest = Some((elevation, miss_m));
+            }
+        }
+        below = Some((elevation, shot));
+        elevation += SCAN_STEP_DEG;
+    }
+    let Some((mut hi, mut hi_shot)) = above else {
+        // Even the best elevation falls short.
+        let (elevation, _) = closest.unwrap_or((0.0, f64::INFINITY));
+        let shot = shooter.shoot(elevation, azimuth0)?;
+        return Ok(AimSolution {
+            aim: aim_of(shot, elevation, azimuth0, target_m, 0),
+            unreachable: Some(Unreachable::BeyondReach),
+        });
+    };
+    let Some((mut lo, mut lo_shot)) = below else {
+        // Even −45° lands beyond the target (a target behind the server, say).
+        return Ok(AimSolution {
+            aim: aim_of(hi_shot, hi, azimuth0, target_m, 0),
+            unreachable: Some(Unreachable::BeyondReach),
+        });
+    };
+    while hi - lo > 1e-10 {
+        let mid = 0.5 * (lo + hi);
+        let shot = shooter.shoot(mid, azimuth0)?;
+        if shooter.range_along(&shot, d) >= range_target {
+            hi = mid;
+            hi_shot = shot;
+        } else {
+            lo = mid;
+            lo_shot = shot;
+        }
+    }
+    if lo_shot.net && shooter.range_along(&hi_shot, d) - range_target > tolerance_m {
+        // The range jumps across the target where the ball starts clearing the net: the
+        // shortest path over the net lands past it.
+        return Ok(AimSolution {
+            aim: aim_of(hi_shot, hi, azimuth0, target_m, 0),
+            unreachable: Some(Unreachable::NetInTheWay),
+        });
+    }
+
+    // Stage 2: Newton on both angles, damped so that every accepted step lands closer.
+    let mut el = hi;
+    let mut az = azimuth0;
+    let mut best = aim_of(hi_shot, el, az, target_m, 0);
+    let mut blocked_by_net = false;
+    let mut iterations = 0;
+    while best.miss_m > tolerance_m && iterations < MAX_NEWTON_ITERATIONS {
+        iterations += 1;
+        let hit = best.landing_m;
+        let miss = hit - target_m;
+        let h = JACOBIAN_STEP_DEG;
+        let de = shooter.shoot(el + h, az)?;
+        let mut h_az = h;
+        let mut da = shooter.shoot(el, az + h_az)?;
+        if da.landing_m.is_none() {
+            h_az = -h;
+            da = shooter.shoot(el, az + h_az)?;
+        }
+        let (Some(de), Some(da)) = (de.landing_m, da.landing_m) else {
+            blocked_by_net = true;
+            break;
         };
         let j_el = (de - hit) / h;
-        let j_az = (da - hit) / h;
+        let j_az = (da - hit) / h_az;
         let det = j_el.x * j_az.y - j_az.x * j_el.y;
         if det.abs() < 1e-12 {
             break;
         }
-        // Solve J · (d_el, d_az) = −miss.
-        let d_el = (-miss.x * j_az.y + miss.y * j_az.x) / det;
-        let d_az = (-j_el.x * miss.y + j_el.y * miss.x) / det;
-        el += d_el.clamp(-5.0, 5.0);
-        az += d_az.clamp(-10.0, 10.0);
-        el = el.clamp(-89.0, 89.0);
-        az = az.clamp(-89.0, 89.0);
+        // Solve J · (d_el, d_az) = −miss, then halve the step until it lands closer.
+        let mut d_el = (-miss.x * j_az.y + miss.y * j_az.x) / det;
+        let mut d_az = (-j_el.x * miss.y + j_el.y * miss.x) / det;
+        let scale = (d_el.abs() / 5.0).max(d_az.abs() / 10.0).max(1.0);
+        d_el /= scale;
+        d_az /= scale;
+        let mut improved = false;
+        for _ in 0..30 {
+            let (el_try, az_try) = (
+                (el + d_el).clamp(-89.0, 89.0),
+                (az + d_az).clamp(-89.0, 89.0),
+            );
+            let shot = shooter.shoot(el_try, az_try)?;
+            if shot.landing_m.is_none() {
+                blocked_by_net |= shot.net;
+            }
+            let candidate = aim_of(shot, el_try, az_try, target_m, iterations);
+            if candidate.miss_m < best.miss_m {
+                el = el_try;
+                az = az_try;
+                best = candidate;
+                improved = true;
+                break;
+            }
+            d_el *= 0.5;
+            d_az *= 0.5;
+        }
+        if !improved {
+            break;
+        }
     }
-    best.ok_or(SimError::Input(crate::physics::InputError::new(
-        "target",
-        format!("({}, {})", target_m.x, target_m.y),
-        "a point the serve can reach",
-    )))
+    best.iterations = iterations;
+    let unreachable = (best.miss_m > tolerance_m).then_some(if blocked_by_net {
+        Unreachable::NetInTheWay
+    } else {
+        Unreachable::BeyondReach
+    });
+    Ok(AimSolution {
+        aim: best,
+        unreachable,
+    })
 }

@@ -3,6 +3,7 @@
 //! Depends on `physics` only.
 
 pub mod aim;
+pub mod window;
 
 use glam::DVec3;
 

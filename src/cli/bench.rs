@@ -4,7 +4,10 @@ use std::time::Duration;
 
 use clap::Args;
 
-use spinlab::bench::{batch_serves_per_second, machine_description, serves_per_second, variations};
+use spinlab::analysis::window::{default_threads, DEFAULT_GRID};
+use spinlab::bench::{
+    batch_serves_per_second, machine_description, serves_per_second, variations, window_map_ms,
+};
 use spinlab::physics::{Model, LANES};
 use spinlab::serve_file::presets;
 
@@ -32,6 +35,8 @@ fn seconds(text: &str) -> Result<f64, String> {
 
 const SERVE: &str = "64 variations of the flat preset (speed ±5 %, topspin ±20 %) to the second bounce, dt = 1 ms, one thread";
 
+const MAP: &str = "spinlab service-window --preset flat: 201x201 launches to the first bounce and their calls, with the covering range and the aim's margin, RK4 10 ms with events located in the step";
+
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let flat = presets::serve("flat")?;
     let budget = Duration::from_secs_f64(args.seconds);
@@ -40,6 +45,13 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let seed = batch_serves_per_second(&set, &Model::seed(), budget)?;
     let validated_alone = serves_per_second(&flat.spec, &Model::validated(), budget)?;
     let seed_alone = serves_per_second(&flat.spec, &Model::seed(), budget)?;
+    let map = window_map_ms(
+        &flat.spec,
+        &Model::validated(),
+        DEFAULT_GRID,
+        default_threads(),
+        budget,
+    )?;
     let machine = machine_description();
     let render = args
         .render
@@ -57,6 +69,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "serves_per_s_seed_one_at_a_time": seed_alone.serves_per_s,
             "samples_per_serve_validated": validated.samples_per_serve,
             "samples_per_serve_seed": seed.samples_per_serve,
+            "window_map_201_ms": map.median_ms,
+            "window_map_201_min_ms": map.min_ms,
+            "window_map_threads": map.threads,
+            "window_map": MAP,
         });
         if let Some(r) = &render {
             object["render_frame_ms_median"] = r.render_frame_ms_median.into();
@@ -76,6 +92,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 batched.serves_per_s, alone.serves_per_s, batched.samples_per_serve
             );
         }
+        println!(
+            "service window: {:.1} ms median ({:.1} ms fastest, {} runs) on {} threads: {MAP}",
+            map.median_ms, map.min_ms, map.runs, map.threads
+        );
         if let Some(r) = &render {
             println!(
                 "render: {:.1} ms median frame (1280x720, 5 trails, {}x MSAA), snapshot {:.0} ms, on {}",

@@ -3,8 +3,10 @@
 mod bench;
 mod cpr;
 mod serve_args;
+mod service_window;
 mod simulate;
 mod snapshot;
+mod solve;
 mod trajectory;
 mod validate;
 
@@ -41,6 +43,10 @@ pub enum Command {
     Cpr(cpr::CprArgs),
     /// Draw serves offscreen to a PNG (no window needed).
     Snapshot(snapshot::SnapshotArgs),
+    /// Find the elevation and azimuth that land the serve on a target point.
+    Solve(solve::SolveArgs),
+    /// Map the launch angles that clear the net and land in the box (and the aim's margin).
+    ServiceWindow(service_window::ServiceWindowArgs),
     /// Measure simulation throughput on this machine.
     Bench(bench::BenchArgs),
     /// List the shipped serve presets.
@@ -99,6 +105,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Validate(args)) => validate::run(&args),
         Some(Command::Cpr(args)) => cpr::run(&args),
         Some(Command::Snapshot(args)) => snapshot::run(&args),
+        Some(Command::Solve(args)) => solve::run(&args),
+        Some(Command::ServiceWindow(args)) => service_window::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Presets) => {
             for name in spinlab::serve_file::presets::names() {

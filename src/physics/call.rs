@@ -156,11 +156,73 @@ impl Footprint {
     }
 
     /// A point on the ellipse's boundary at parameter angle `theta`.
+    #[cfg(test)]
     fn boundary_point(&self, theta: f64) -> DVec2 {
         let across = DVec2::new(-self.heading.y, self.heading.x);
         self.centre_m
             + self.heading * self.half_length_m * theta.cos()
             + across * self.half_width_m * theta.sin()
+    }
+
+    /// The point of the ellipse farthest along unit direction `n`, relative to its centre.
+    fn support_point(&self, n: DVec2) -> DVec2 {
+        let across = DVec2::new(-self.heading.y, self.heading.x);
+        let (a, b) = (self.half_length_m, self.half_width_m);
+        let (nh, nu) = (n.dot(self.heading), n.dot(across));
+        let norm = (a * a * nh * nh + b * b * nu * nu).sqrt().max(1e-300);
+        (self.heading * (a * a * nh) + across * (b * b * nu)) / norm
+    }
+
+    /// Distance from a point outside the ellipse to the ellipse (Eberly's method: the
+    /// nearest point's parameter is the root of a monotone function, found by bisection).
+    fn distance_to_point(&self, p: DVec2) -> f64 {
+        let across = DVec2::new(-self.heading.y, self.heading.x);
+        let d = p - self.centre_m;
+        // Major axis first; by symmetry, work in the first quadrant.
+        let (mut e0, mut e1) = (self.half_length_m, self.half_width_m);
+        let (mut y0, mut y1) = (d.dot(self.heading).abs(), d.dot(across).abs());
+        if e0 < e1 {
+            std::mem::swap(&mut e0, &mut e1);
+            std::mem::swap(&mut y0, &mut y1);
+        }
+        if e1 <= 0.0 {
+            // A segment along the major axis.
+            let dx = (y0 - e0).max(0.0);
+            return (dx * dx + y1 * y1).sqrt();
+        }
+        if y1 > 0.0 {
+            if y0 > 0.0 {
+                let f = |t: f64| {
+                    let r0 = e0 * y0 / (t + e0 * e0);
+                    let r1 = e1 * y1 / (t + e1 * e1);
+                    r0 * r0 + r1 * r1 - 1.0
+                };
+                let mut lo = -e1 * e1 + e1 * y1;
+                let mut hi = -e1 * e1 + (e0 * e0 * y0 * y0 + e1 * e1 * y1 * y1).sqrt();
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    if f(mid) > 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                let t = 0.5 * (lo + hi);
+                let x0 = e0 * e0 * y0 / (t + e0 * e0);
+                let x1 = e1 * e1 * y1 / (t + e1 * e1);
+                return ((x0 - y0).powi(2) + (x1 - y1).powi(2)).sqrt();
+            }
+            return (y1 - e1).abs();
+        }
+        if y0 < (e0 * e0 - e1 * e1) / e0 {
+            let x0 = e0 * e0 * y0 / (e0 * e0 - e1 * e1);
+            let x1 = e1 * (1.0 - (x0 / e0).powi(2)).max(0.0).sqrt();
+            return ((x0 - y0).powi(2) + x1 * x1).sqrt();
+        }
+        (y0 - e0).abs()
     }
 
     /// How far the ellipse reaches from its centre along unit direction `n` (support).
@@ -270,27 +332,75 @@ pub fn call_bounce(box_side: BoxSide, bounce: &Bounce, ball: &Ball) -> Call {
     }
 }
 
-/// Gap between the footprint and the rectangle (m), 0 when they touch or overlap. Sampled
-/// on 720 boundary points: the error is below a(1 − cos(π/720)) ≈ 0.001 mm.
+/// Gap between the footprint and the rectangle (m), 0 when they touch or overlap.
+///
+/// Exact. Touching: the affine map that takes the ellipse to the unit disc takes the
+/// rectangle to a parallelogram, and they touch when the parallelogram comes within 1 of the
+/// disc's centre. Apart, the nearest points are a rectangle corner and its nearest ellipse
+/// point, or a point inside an edge facing the ellipse point whose normal is the edge's: the
+/// gap is the smallest of those candidates.
 fn gap_to_rect(footprint: &Footprint, rect: &CourtRect) -> f64 {
     let inside = |p: DVec2| {
         p.x >= rect.x_min_m && p.x <= rect.x_max_m && p.y >= rect.y_min_m && p.y <= rect.y_max_m
     };
-    if inside(footprint.centre_m) {
+    if inside(footprint.centre_m) || touches(footprint, rect) {
         return 0.0;
     }
     let mut gap = f64::INFINITY;
-    const N: usize = 720;
-    for i in 0..N {
-        let p = footprint.boundary_point(i as f64 * std::f64::consts::TAU / N as f64);
-        let dx = (rect.x_min_m - p.x).max(0.0).max(p.x - rect.x_max_m);
-        let dy = (rect.y_min_m - p.y).max(0.0).max(p.y - rect.y_max_m);
-        gap = gap.min((dx * dx + dy * dy).sqrt());
-        if gap == 0.0 {
-            break;
+    // Edges: outward normal, the line's offset along it, and the span along the edge.
+    let edges = [
+        (DVec2::X, rect.x_max_m, (rect.y_min_m, rect.y_max_m)),
+        (DVec2::NEG_X, -rect.x_min_m, (rect.y_min_m, rect.y_max_m)),
+        (DVec2::Y, rect.y_max_m, (rect.x_min_m, rect.x_max_m)),
+        (DVec2::NEG_Y, -rect.y_min_m, (rect.x_min_m, rect.x_max_m)),
+    ];
+    for (m, offset, (lo, hi)) in edges {
+        let nearest = footprint.centre_m - footprint.support_point(m);
+        let along = if m.x != 0.0 { nearest.y } else { nearest.x };
+        let distance = m.dot(nearest) - offset;
+        if distance > 0.0 && (lo..=hi).contains(&along) {
+            gap = gap.min(distance);
+        }
+    }
+    // Corners, skipping those that cannot come nearer than the gap found: no point of the
+    // ellipse is nearer to a corner than its distance to the centre less the half length.
+    for corner in [
+        DVec2::new(rect.x_min_m, rect.y_min_m),
+        DVec2::new(rect.x_max_m, rect.y_min_m),
+        DVec2::new(rect.x_max_m, rect.y_max_m),
+        DVec2::new(rect.x_min_m, rect.y_max_m),
+    ] {
+        let reach = footprint.half_length_m.max(footprint.half_width_m);
+        if (corner - footprint.centre_m).length() - reach < gap {
+            gap = gap.min(footprint.distance_to_point(corner));
         }
     }
     gap
+}
+
+/// Whether the footprint ellipse touches or overlaps the rectangle (exact, see
+/// [`gap_to_rect`]).
+fn touches(footprint: &Footprint, rect: &CourtRect) -> bool {
+    let across = DVec2::new(-footprint.heading.y, footprint.heading.x);
+    let to_disc = |p: DVec2| {
+        let d = p - footprint.centre_m;
+        DVec2::new(
+            d.dot(footprint.heading) / footprint.half_length_m.max(1e-12),
+            d.dot(across) / footprint.half_width_m.max(1e-12),
+        )
+    };
+    let corners = [
+        to_disc(DVec2::new(rect.x_min_m, rect.y_min_m)),
+        to_disc(DVec2::new(rect.x_max_m, rect.y_min_m)),
+        to_disc(DVec2::new(rect.x_max_m, rect.y_max_m)),
+        to_disc(DVec2::new(rect.x_min_m, rect.y_max_m)),
+    ];
+    (0..4).any(|i| {
+        let (p, q) = (corners[i], corners[(i + 1) % 4]);
+        let edge = q - p;
+        let t = (-p.dot(edge) / edge.length_squared().max(1e-300)).clamp(0.0, 1.0);
+        (p + edge * t).length_squared() <= 1.0
+    })
 }
 
 #[cfg(test)]
@@ -352,5 +462,48 @@ mod tests {
             (wide.result, wide.miss),
             (CallResult::Out, Some(Miss::Wide))
         );
+    }
+
+    /// The gap against a brute-force minimum over 100,000 boundary points, for footprints
+    /// around every side and corner of the box (headings turned every 7°).
+    #[test]
+    fn the_gap_matches_a_dense_search() {
+        let rect = DEUCE_BOX;
+        let dense = |f: &Footprint| {
+            (0..100_000)
+                .map(|i| {
+                    let p = f.boundary_point(i as f64 * std::f64::consts::TAU / 100_000.0);
+                    let dx = (rect.x_min_m - p.x).max(0.0).max(p.x - rect.x_max_m);
+                    let dy = (rect.y_min_m - p.y).max(0.0).max(p.y - rect.y_max_m);
+                    (dx * dx + dy * dy).sqrt()
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let mut checked = 0;
+        for (x, y) in [
+            (-4.2, 16.0),
+            (0.12, 15.0),
+            (-2.0, 18.36),
+            (-4.19, 18.35),
+            (0.09, 18.33),
+        ] {
+            for k in 0..52 {
+                let angle = k as f64 * 7f64.to_radians();
+                let f = Footprint {
+                    centre_m: DVec2::new(x, y),
+                    heading: DVec2::new(angle.sin(), angle.cos()),
+                    half_length_m: 0.07,
+                    half_width_m: 0.025,
+                };
+                let (gap, reference) = (gap_to_rect(&f, &rect), dense(&f));
+                // The dense search itself is within a(1 − cos(π/100,000)) ≈ 4e-11 m.
+                assert!(
+                    (gap - reference).abs() < 1e-9,
+                    "{f:?}: {gap} vs {reference}"
+                );
+                checked += usize::from(reference > 0.0);
+            }
+        }
+        assert!(checked > 100, "only {checked} footprints were out");
     }
 }

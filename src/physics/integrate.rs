@@ -172,7 +172,7 @@ impl Crossing {
 /// that `value(s0) ≥ 0 > value(s1)` or `value(s0) < 0 ≤ value(s1)`; returns the time into the
 /// step and the state there.
 ///
-/// The time comes from bisection on the step's Hermite interpolant (to 1e−10 of the step),
+/// The time comes from safeguarded Newton on the step's Hermite interpolant (to 1e−13 of the step),
 /// then the state from a fresh RK4 sub-step of that length from `s0`, then one Newton
 /// correction on that state's own position and velocity: the event lies on the level to
 /// about 1e−12 m, i.e. well under 1 ns in time at tennis speeds.
@@ -184,23 +184,45 @@ pub fn locate(
     crossing: Crossing,
 ) -> (f64, State) {
     let f0 = crossing.value(s0.p);
+    let f1 = crossing.value(s1.p);
     let rising = f0 < 0.0;
+    // Safeguarded Newton on the Hermite cubic: start from the chord's root, keep a bracket,
+    // and bisect whenever a Newton step would leave it.
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-    for _ in 0..34 {
-        let mid = 0.5 * (lo + hi);
-        let (p, _) = hermite(s0.p, s0.v, s1.p, s1.v, h, mid);
-        let before = if rising {
-            crossing.value(p) < 0.0
-        } else {
-            crossing.value(p) >= 0.0
-        };
+    let mut s = if f0 != f1 {
+        (f0 / (f0 - f1)).clamp(0.0, 1.0)
+    } else {
+        0.5
+    };
+    for _ in 0..40 {
+        let (p, v) = hermite(s0.p, s0.v, s1.p, s1.v, h, s);
+        let g = crossing.value(p);
+        let before = if rising { g < 0.0 } else { g >= 0.0 };
         if before {
-            lo = mid;
+            lo = s;
         } else {
-            hi = mid;
+            hi = s;
         }
+        if hi - lo <= 1e-10 {
+            break;
+        }
+        let slope = v[crossing.axis] * h;
+        let newton = if slope != 0.0 {
+            s - g / slope
+        } else {
+            f64::NAN
+        };
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - s).abs() <= 1e-13 {
+            break;
+        }
+        s = next;
     }
-    let mut tau = 0.5 * (lo + hi) * h;
+    let mut tau = s.clamp(lo, hi) * h;
     let mut state = rk4(params, s0, tau);
     let rate = state.v[crossing.axis];
     if rate != 0.0 {

@@ -75,6 +75,38 @@ impl LaunchAngles {
     }
 }
 
+impl Launch {
+    /// The launch as speed, angles and launch-frame spins. Raw vectors are decomposed in the
+    /// frame of their own horizontal direction (azimuth 0 when the ball goes straight up), so
+    /// `Launch::Angles(launch.angles())` gives back the same velocity and spin.
+    pub fn angles(&self) -> LaunchAngles {
+        match *self {
+            Launch::Angles(a) => a,
+            Launch::Vectors {
+                velocity_mps,
+                spin_rad_s,
+            } => {
+                let horizontal = velocity_mps.truncate();
+                let azimuth_rad = if horizontal.length_squared() > 0.0 {
+                    horizontal.x.atan2(horizontal.y)
+                } else {
+                    0.0
+                };
+                let elevation_rad = velocity_mps.z.atan2(horizontal.length());
+                let d = DVec3::new(azimuth_rad.sin(), azimuth_rad.cos(), 0.0);
+                LaunchAngles {
+                    speed_mps: velocity_mps.length(),
+                    elevation_rad,
+                    azimuth_rad,
+                    topspin_rad_s: spin_rad_s.dot(DVec3::Z.cross(d)),
+                    sidespin_rad_s: spin_rad_s.z,
+                    gyro_rad_s: spin_rad_s.dot(d),
+                }
+            }
+        }
+    }
+}
+
 impl ServeSpec {
     /// Velocity (m/s) and physical spin (rad/s) at contact.
     pub fn initial_velocity_and_spin(&self) -> (DVec3, DVec3) {

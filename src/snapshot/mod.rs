@@ -8,7 +8,7 @@
 
 pub mod bench;
 mod overlay;
-mod png;
+pub mod png;
 
 use glam::Vec3;
 

@@ -13,6 +13,15 @@ use super::{Picture, SnapshotError};
 
 /// Writes `picture` to `path` as an 8-bit RGBA PNG (the sRGB bytes as drawn).
 pub fn write_png_atomic(path: &Path, picture: &Picture) -> Result<(), SnapshotError> {
+    write_rgba_png_atomic(path, picture.size_px, &picture.rgba)
+}
+
+/// Writes sRGB RGBA bytes (rows top first) of a `size_px` picture to `path` as a PNG.
+pub fn write_rgba_png_atomic(
+    path: &Path,
+    size_px: [u32; 2],
+    rgba: &[u8],
+) -> Result<(), SnapshotError> {
     let error = |detail: String| SnapshotError::Write {
         path: path.display().to_string(),
         detail,
@@ -37,9 +46,9 @@ pub fn write_png_atomic(path: &Path, picture: &Picture) -> Result<(), SnapshotEr
         );
         image::ImageEncoder::write_image(
             encoder,
-            &picture.rgba,
-            picture.size_px[0],
-            picture.size_px[1],
+            rgba,
+            size_px[0],
+            size_px[1],
             image::ExtendedColorType::Rgba8,
         )
         .map_err(|e| error(e.to_string()))?;

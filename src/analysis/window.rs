@@ -1,0 +1,549 @@
+//! The service window: the launch angles (elevation × azimuth) that clear the net and land
+//! in the box, for one speed, spin and contact point — Brody's "margin for error" of the
+//! serve, on the full 3D model.
+//!
+//! A map is an N×N grid of launches, each flown to its first bounce and called. The sweep
+//! runs on the validated stepping with a 10 ms step ([`SWEEP_DT_S`]): the net plane and the
+//! contact are located inside the step by Hermite bracketing, an RK4 sub-step from the step's
+//! start and Newton (as every validated run), so a landing point depends on the step only
+//! through RK4's own error, well under a millimetre here (tests/service_window.rs measures
+//! it against dt = 1 ms on every cell). The seed model keeps its own step: its stepping is
+//! part of what it is. Rows are split across the machine's cores, and each core steps
+//! [`crate::physics::LANES`] serves side by side.
+
+use glam::{DVec2, DVec3};
+use serde::Serialize;
+
+use super::aim::solve_aim;
+use super::bisect;
+use crate::physics::{
+    simulate_batch, BoxSide, Call, CallResult, Launch, LaunchAngles, Miss, Model, ServeSpec,
+    SimError, SimOptions, Stepping, Trajectory,
+};
+
+/// The step of the sweep on the validated stepping (s).
+pub const SWEEP_DT_S: f64 = 0.01;
+
+/// Grid size of `spinlab service-window` by default.
+pub const DEFAULT_GRID: usize = 201;
+
+/// Smallest and largest accepted grid sizes.
+pub const GRID_RANGE: (usize, usize) = (3, 1001);
+
+/// Serves simulated per batch call: a few lanes' worth.
+const BATCH: usize = 16 * crate::physics::LANES;
+
+const SWEEP_OPTIONS: SimOptions = SimOptions {
+    stop_at_bounce: 1,
+    record_steps: false,
+    time_cap_s: 10.0,
+};
+
+/// What a launch does, as the heatmap colours it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome {
+    /// Clears the net and its footprint touches the box.
+    In,
+    /// Beyond the service line (also long and wide, and a ball that never lands).
+    Long,
+    /// Beyond the sideline or the centre service line.
+    Wide,
+    /// Into the net or a post, or down before the net.
+    Net,
+}
+
+impl Outcome {
+    /// The outcome of a call.
+    pub fn of(call: &Call) -> Self {
+        match (call.result, call.miss) {
+            (CallResult::In, _) => Outcome::In,
+            (CallResult::Net, _) | (_, Some(Miss::Short)) => Outcome::Net,
+            (_, Some(Miss::Wide)) => Outcome::Wide,
+            _ => Outcome::Long,
+        }
+    }
+
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::In => "in",
+            Outcome::Long => "long",
+            Outcome::Wide => "wide",
+            Outcome::Net => "net",
+        }
+    }
+
+    /// Every outcome, in legend order.
+    pub const ALL: [Outcome; 4] = [Outcome::In, Outcome::Long, Outcome::Wide, Outcome::Net];
+}
+
+/// One launch of the map.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Cell {
+    /// What it does.
+    pub outcome: Outcome,
+    /// Where the first bounce touches the court (m); `None` if it never lands.
+    pub landing_m: Option<DVec2>,
+    /// The call's signed margin (mm; positive = in).
+    pub margin_mm: Option<f64>,
+    /// Bottom of the ball above the cord at the net plane (m).
+    pub net_clearance_m: Option<f64>,
+}
+
+impl Cell {
+    fn of(trajectory: &Trajectory) -> Self {
+        Self {
+            outcome: Outcome::of(&trajectory.call),
+            landing_m: trajectory.first_bounce().map(|b| b.position_m.truncate()),
+            margin_mm: trajectory.call.margin_mm,
+            net_clearance_m: trajectory.net.and_then(|n| n.clearance_m),
+        }
+    }
+}
+
+/// A closed range of angles (degrees).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct AngleRange {
+    /// Smallest (degrees).
+    pub min_deg: f64,
+    /// Largest (degrees).
+    pub max_deg: f64,
+}
+
+impl AngleRange {
+    /// Width (degrees).
+    pub fn span_deg(&self) -> f64 {
+        self.max_deg - self.min_deg
+    }
+
+    /// The `i`th of `n` evenly spaced angles, ends included.
+    pub fn at(&self, i: usize, n: usize) -> f64 {
+        self.min_deg + self.span_deg() * i as f64 / (n - 1) as f64
+    }
+
+    fn padded(&self, fraction: f64, at_least_deg: f64) -> Self {
+        let pad = (self.span_deg() * fraction).max(at_least_deg);
+        Self {
+            min_deg: self.min_deg - pad,
+            max_deg: self.max_deg + pad,
+        }
+    }
+}
+
+/// The angles a map covers.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WindowGrid {
+    /// Elevations, one per row (row 0 = lowest).
+    pub elevation: AngleRange,
+    /// Azimuths, one per column (column 0 = leftmost, most negative).
+    pub azimuth: AngleRange,
+    /// Rows and columns.
+    pub n: usize,
+}
+
+impl WindowGrid {
+    /// Elevation of row `row` (degrees).
+    pub fn elevation_deg(&self, row: usize) -> f64 {
+        self.elevation.at(row, self.n)
+    }
+
+    /// Azimuth of column `column` (degrees).
+    pub fn azimuth_deg(&self, column: usize) -> f64 {
+        self.azimuth.at(column, self.n)
+    }
+
+    /// The angular area one cell stands for (square degrees).
+    pub fn cell_area_deg2(&self) -> f64 {
+        let cells = (self.n - 1) as f64;
+        self.elevation.span_deg() / cells * self.azimuth.span_deg() / cells
+    }
+}
+
+/// A computed map.
+#[derive(Clone, Debug)]
+pub struct WindowMap {
+    /// The angles it covers.
+    pub grid: WindowGrid,
+    /// Row-major cells: index `row * n + column`.
+    pub cells: Vec<Cell>,
+    /// The box the serve must land in.
+    pub box_side: BoxSide,
+}
+
+impl WindowMap {
+    /// The cell at a row and column.
+    pub fn cell(&self, row: usize, column: usize) -> &Cell {
+        &self.cells[row * self.grid.n + column]
+    }
+
+    /// How many cells have each outcome, in [`Outcome::ALL`] order.
+    pub fn counts(&self) -> [usize; 4] {
+        let mut counts = [0; 4];
+        for c in &self.cells {
+            counts[Outcome::ALL
+                .iter()
+                .position(|o| *o == c.outcome)
+                .unwrap_or(0)] += 1;
+        }
+        counts
+    }
+
+    /// The window's area: in-cells times the area of a cell (square degrees).
+    pub fn area_deg2(&self) -> f64 {
+        self.counts()[0] as f64 * self.grid.cell_area_deg2()
+    }
+
+    /// The elevations and azimuths spanned by the in-cells; `None` for an empty window.
+    pub fn extents(&self) -> Option<(AngleRange, AngleRange)> {
+        let n = self.grid.n;
+        let mut rows = (usize::MAX, 0);
+        let mut columns = (usize::MAX, 0);
+        for (i, c) in self.cells.iter().enumerate() {
+            if c.outcome == Outcome::In {
+                let (r, k) = (i / n, i % n);
+                rows = (rows.0.min(r), rows.1.max(r));
+                columns = (columns.0.min(k), columns.1.max(k));
+            }
+        }
+        (rows.0 != usize::MAX).then(|| {
+            (
+                AngleRange {
+                    min_deg: self.grid.elevation_deg(rows.0),
+                    max_deg: self.grid.elevation_deg(rows.1),
+                },
+                AngleRange {
+                    min_deg: self.grid.azimuth_deg(columns.0),
+                    max_deg: self.grid.azimuth_deg(columns.1),
+                },
+            )
+        })
+    }
+
+    /// Whether an in-cell lies on the grid's edge (the window may extend past the grid).
+    fn touches_edge(&self) -> [bool; 4] {
+        let n = self.grid.n;
+        let is_in = |r: usize, k: usize| self.cell(r, k).outcome == Outcome::In;
+        [
+            (0..n).any(|k| is_in(0, k)),
+            (0..n).any(|k| is_in(n - 1, k)),
+            (0..n).any(|r| is_in(r, 0)),
+            (0..n).any(|r| is_in(r, n - 1)),
+        ]
+    }
+}
+
+/// How far the aim can drift before the serve is a fault (degrees, each ≥ 0).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct AimMargin {
+    /// Lower elevation still in.
+    pub elevation_down_deg: f64,
+    /// Higher elevation still in.
+    pub elevation_up_deg: f64,
+    /// Smaller (more negative) azimuth still in.
+    pub azimuth_left_deg: f64,
+    /// Larger azimuth still in.
+    pub azimuth_right_deg: f64,
+    /// What the serve becomes past each edge: down, up, left, right.
+    pub faults: [Outcome; 4],
+}
+
+/// The window for one serve: the map, the current aim and its margin.
+#[derive(Clone, Debug)]
+pub struct ServiceWindow {
+    /// The map.
+    pub map: WindowMap,
+    /// The serve's own elevation and azimuth (degrees).
+    pub aim_deg: (f64, f64),
+    /// What the serve's own aim does.
+    pub aim_outcome: Outcome,
+    /// The margin around the aim; `None` when the aim itself is a fault.
+    pub margin: Option<AimMargin>,
+    /// The step the sweep used (s).
+    pub sweep_dt_s: f64,
+}
+
+/// The model the sweep flies: the validated stepping with the sweep's step, or the seed's own.
+pub fn sweep_model(model: &Model) -> Model {
+    match model.stepping {
+        Stepping::EventLocated => Model {
+            dt_s: SWEEP_DT_S,
+            ..model.clone()
+        },
+        Stepping::Seed => model.clone(),
+    }
+}
+
+fn spec_at(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    elevation_deg: f64,
+    azimuth_deg: f64,
+) -> ServeSpec {
+    ServeSpec {
+        position_m,
+        launch: Launch::Angles(LaunchAngles {
+            elevation_rad: elevation_deg.to_radians(),
+            azimuth_rad: azimuth_deg.to_radians(),
+            ..angles
+        }),
+    }
+}
+
+/// The worker threads a sweep uses: the machine's cores.
+pub fn default_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// Flies every launch of `grid` under `model` exactly as given (no change of step), split
+/// across `threads` threads.
+pub fn compute_map(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    grid: WindowGrid,
+    threads: usize,
+) -> Result<WindowMap, SimError> {
+    let n = grid.n;
+    let spec_of = |i: usize| {
+        spec_at(
+            position_m,
+            angles,
+            grid.elevation_deg(i / n),
+            grid.azimuth_deg(i % n),
+        )
+    };
+    let empty = Cell {
+        outcome: Outcome::Net,
+        landing_m: None,
+        margin_mm: None,
+        net_clearance_m: None,
+    };
+    let mut cells = vec![empty; n * n];
+    let chunk = cells.len().div_ceil(threads.max(1));
+    let failures: Vec<Option<SimError>> = std::thread::scope(|scope| {
+        let workers: Vec<_> = cells
+            .chunks_mut(chunk)
+            .enumerate()
+            .map(|(k, part)| {
+                scope.spawn(move || {
+                    // Small batches whose serves are made as they are needed, so the memory
+                    // of one batch's runs is reused by the next instead of faulting in fresh
+                    // pages for all 40,000.
+                    let first = k * chunk;
+                    let mut specs = Vec::with_capacity(BATCH);
+                    for (b, out) in part.chunks_mut(BATCH).enumerate() {
+                        specs.clear();
+                        let start = first + b * BATCH;
+                        specs.extend((start..start + out.len()).map(spec_of));
+                        for (cell, r) in
+                            out.iter_mut()
+                                .zip(simulate_batch(&specs, model, &SWEEP_OPTIONS))
+                        {
+                            match r {
+                                Ok(t) => *cell = Cell::of(&t),
+                                Err(e) => return Some(e),
+                            }
+                        }
+                    }
+                    None
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .map(|w| {
+                w.join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            })
+            .collect()
+    });
+    if let Some(e) = failures.into_iter().flatten().next() {
+        return Err(e);
+    }
+    Ok(WindowMap {
+        grid,
+        cells,
+        box_side: BoxSide::for_server_x(position_m.x),
+    })
+}
+
+/// Angles that cover the box for this serve: from just under the net-skimming elevation to
+/// just over the deepest corner, and across both far corners and the near corners the
+/// net-skimming path reaches. `None` when the box's far corners are out of reach.
+fn covering_grid(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    n: usize,
+) -> Result<Option<WindowGrid>, SimError> {
+    let rect = BoxSide::for_server_x(position_m.x).rect();
+    let inset = 0.05;
+    let far = [
+        DVec2::new(rect.x_min_m + inset, rect.y_max_m - inset),
+        DVec2::new(rect.x_max_m - inset, rect.y_max_m - inset),
+    ];
+    let mut elevations = Vec::new();
+    let mut azimuths = Vec::new();
+    for target in far {
+        let solution = solve_aim(position_m, angles, model, target, 1e-3)?;
+        if solution.unreachable.is_some() {
+            return Ok(None);
+        }
+        let a = solution.aim;
+        elevations.push(a.elevation_deg);
+        azimuths.push(a.azimuth_deg);
+        // The lowest elevation that clears the net at this azimuth, and where it lands.
+        let clearance = |elevation: f64| -> Result<f64, SimError> {
+            let t = super::first_bounce(
+                &spec_at(position_m, angles, elevation, a.azimuth_deg),
+                model,
+            )?;
+            Ok(match t.net {
+                Some(net) => net.clearance_m.unwrap_or(0.0),
+                None => -1.0,
+            })
+        };
+        let net_elevation = bisect(clearance, a.elevation_deg - 30.0, a.elevation_deg, 1e-6)?
+            .unwrap_or(a.elevation_deg - 2.0);
+        elevations.push(net_elevation);
+        let skim = super::first_bounce(
+            &spec_at(position_m, angles, net_elevation + 1e-3, a.azimuth_deg),
+            model,
+        )?;
+        if let Some(b) = skim.first_bounce() {
+            let near = DVec2::new(target.x, b.position_m.y.max(rect.y_min_m) + inset);
+            let s = solve_aim(position_m, angles, model, near, 1e-3)?;
+            azimuths.push(s.aim.azimuth_deg);
+        }
+    }
+    let range = |v: &[f64]| AngleRange {
+        min_deg: v.iter().copied().fold(f64::INFINITY, f64::min),
+        max_deg: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    };
+    Ok(Some(WindowGrid {
+        elevation: range(&elevations).padded(0.12, 0.05),
+        azimuth: range(&azimuths).padded(0.12, 0.1),
+        n,
+    }))
+}
+
+/// The grid around the serve's own aim, for a serve whose box is out of reach.
+fn grid_around_aim(aim_deg: (f64, f64), n: usize) -> WindowGrid {
+    WindowGrid {
+        elevation: AngleRange {
+            min_deg: aim_deg.0 - 5.0,
+            max_deg: aim_deg.0 + 5.0,
+        },
+        azimuth: AngleRange {
+            min_deg: aim_deg.1 - 10.0,
+            max_deg: aim_deg.1 + 10.0,
+        },
+        n,
+    }
+}
+
+/// The service window of a serve on an `n`×`n` grid that covers its box, flown on the sweep
+/// model ([`sweep_model`]) with `threads` threads.
+pub fn service_window(
+    spec: &ServeSpec,
+    model: &Model,
+    n: usize,
+    threads: usize,
+) -> Result<ServiceWindow, SimError> {
+    spec.check()?;
+    model.check()?;
+    let fast = sweep_model(model);
+    let angles = spec.launch.angles();
+    let aim_deg = (
+        angles.elevation_rad.to_degrees(),
+        angles.azimuth_rad.to_degrees(),
+    );
+    let mut grid = covering_grid(spec.position_m, angles, &fast, n)?
+        .unwrap_or_else(|| grid_around_aim(aim_deg, n));
+    let mut map = compute_map(spec.position_m, angles, &fast, grid, threads)?;
+    // The corners bound the window for every serve tried; should spin bend it past the
+    // grid anyway, widen that side and fly again.
+    for _ in 0..3 {
+        let [low, high, left, right] = map.touches_edge();
+        if !(low || high || left || right) {
+            break;
+        }
+        let (el, az) = (
+            grid.elevation.span_deg() * 0.5,
+            grid.azimuth.span_deg() * 0.5,
+        );
+        grid.elevation.min_deg -= if low { el } else { 0.0 };
+        grid.elevation.max_deg += if high { el } else { 0.0 };
+        grid.azimuth.min_deg -= if left { az } else { 0.0 };
+        grid.azimuth.max_deg += if right { az } else { 0.0 };
+        map = compute_map(spec.position_m, angles, &fast, grid, threads)?;
+    }
+    let outcome_at = |elevation: f64, azimuth: f64| -> Result<Outcome, SimError> {
+        let t = super::first_bounce(&spec_at(spec.position_m, angles, elevation, azimuth), &fast)?;
+        Ok(Outcome::of(&t.call))
+    };
+    let aim_outcome = outcome_at(aim_deg.0, aim_deg.1)?;
+    let margin = if aim_outcome == Outcome::In {
+        let steps = (
+            grid.elevation.span_deg() / (n - 1) as f64,
+            grid.azimuth.span_deg() / (n - 1) as f64,
+        );
+        let edge = |d_el: f64, d_az: f64| -> Result<(f64, Outcome), SimError> {
+            edge_distance(|s| outcome_at(aim_deg.0 + s * d_el, aim_deg.1 + s * d_az))
+        };
+        let (down, down_fault) = edge(-steps.0, 0.0)?;
+        let (up, up_fault) = edge(steps.0, 0.0)?;
+        let (left, left_fault) = edge(0.0, -steps.1)?;
+        let (right, right_fault) = edge(0.0, steps.1)?;
+        Some(AimMargin {
+            elevation_down_deg: down * steps.0,
+            elevation_up_deg: up * steps.0,
+            azimuth_left_deg: left * steps.1,
+            azimuth_right_deg: right * steps.1,
+            faults: [down_fault, up_fault, left_fault, right_fault],
+        })
+    } else {
+        None
+    };
+    Ok(ServiceWindow {
+        map,
+        aim_deg,
+        aim_outcome,
+        margin,
+        sweep_dt_s: fast.dt_s,
+    })
+}
+
+/// How many unit steps (grid cells) from 0 the outcome stays `In`, bisected to 1e-4 of a
+/// step, and the outcome beyond. Walks one cell at a time so that a thin fault band is not
+/// stepped over; gives up at 10,000 cells.
+fn edge_distance(
+    mut outcome: impl FnMut(f64) -> Result<Outcome, SimError>,
+) -> Result<(f64, Outcome), SimError> {
+    let mut inside = 0.0;
+    let step = 1.0;
+    let mut outside = None;
+    while inside < 10_000.0 {
+        let o = outcome(inside + step)?;
+        if o != Outcome::In {
+            outside = Some((inside + step, o));
+            break;
+        }
+        inside += step;
+    }
+    let Some((mut out, mut fault)) = outside else {
+        return Ok((inside, Outcome::In));
+    };
+    while out - inside > 1e-4 {
+        let mid = 0.5 * (inside + out);
+        let o = outcome(mid)?;
+        if o == Outcome::In {
+            inside = mid;
+        } else {
+            out = mid;
+            fault = o;
+        }
+    }
+    Ok((inside, fault))
+}

@@ -1,0 +1,176 @@
+//! `spinlab solve`: the elevation and azimuth that land a serve's first bounce on a target.
+
+use clap::Args;
+use glam::DVec2;
+use serde::Serialize;
+
+use super::{usage, ServeArgs};
+use spinlab::analysis::aim::{solve_aim, AimSolution};
+use spinlab::physics::{Call, Launch};
+
+/// How close to the target a solution must land (m).
+pub const TOLERANCE_M: f64 = 1e-4;
+
+/// Accepted target coordinates (m): the court and its surround.
+const TARGET_X_RANGE_M: (f64, f64) = (-10.0, 10.0);
+const TARGET_Y_RANGE_M: (f64, f64) = (0.0, 40.0);
+
+/// Parses "X,Y" into two numbers.
+fn vec2(text: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [x, y] = parts.as_slice() else {
+        return Err(format!("'{text}' is not two comma-separated numbers (X,Y)"));
+    };
+    let number = |p: &str| {
+        p.parse::<f64>()
+            .map_err(|_| format!("'{p}' is not a number"))
+    };
+    Ok([number(x)?, number(y)?])
+}
+
+/// Flags of `spinlab solve`.
+#[derive(Args, Debug)]
+pub struct SolveArgs {
+    /// Where the first bounce should land, m (court frame: x right, y down the court; the
+    /// deuce box of a server right of the centre mark is at x in [-4.115, 0.025], y in
+    /// [11.885, 18.285]).
+    #[arg(long, value_name = "X,Y", value_parser = vec2, allow_hyphen_values = true)]
+    pub target: [f64; 2],
+    #[command(flatten)]
+    pub serve: ServeArgs,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct Report<'a> {
+    serve: &'a str,
+    target_m: [f64; 2],
+    reachable: bool,
+    reason: Option<&'static str>,
+    elevation_deg: f64,
+    azimuth_deg: f64,
+    landing_m: [f64; 2],
+    miss_mm: f64,
+    net_clearance_m: Option<f64>,
+    call: &'a Call,
+    iterations: u32,
+}
+
+/// A target no launch reaches: the report is printed, then the command exits with 1.
+#[derive(Debug, thiserror::Error)]
+#[error("no launch lands on ({x:.3}, {y:.3}) m: {reason}; the closest lands {miss_m:.3} m away")]
+pub struct Unsolved {
+    x: f64,
+    y: f64,
+    reason: &'static str,
+    miss_m: f64,
+}
+
+pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
+    for (name, value, (lo, hi)) in [
+        ("--target x", args.target[0], TARGET_X_RANGE_M),
+        ("--target y", args.target[1], TARGET_Y_RANGE_M),
+    ] {
+        if !(lo..=hi).contains(&value) {
+            return Err(usage(format!(
+                "{name}: {value} m is outside the accepted range {lo} to {hi} m"
+            )));
+        }
+    }
+    for (flag, given) in [
+        ("--elevation-deg", args.serve.elevation_deg.is_some()),
+        ("--azimuth-deg", args.serve.azimuth_deg.is_some()),
+    ] {
+        if given {
+            return Err(usage(format!(
+                "{flag}: solve finds the elevation and azimuth itself; leave it out"
+            )));
+        }
+    }
+    let serve = args.serve.single()?;
+    serve.spec.check()?;
+    serve.model.check()?;
+    let angles = serve.spec.launch.angles();
+    let target = DVec2::from(args.target);
+    let solution = solve_aim(
+        serve.spec.position_m,
+        angles,
+        &serve.model,
+        target,
+        TOLERANCE_M,
+    )?;
+    let AimSolution { aim, unreachable } = &solution;
+    let net_clearance_m = aim.trajectory.net.and_then(|n| n.clearance_m);
+    if args.json {
+        let report = Report {
+            serve: &serve.name,
+            target_m: args.target,
+            reachable: unreachable.is_none(),
+            reason: unreachable.map(|u| u.describe()),
+            elevation_deg: aim.elevation_deg,
+            azimuth_deg: aim.azimuth_deg,
+            landing_m: aim.landing_m.into(),
+            miss_mm: aim.miss_m * 1e3,
+            net_clearance_m,
+            call: &aim.trajectory.call,
+            iterations: aim.iterations,
+        };
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        let speed_kmh = match serve.spec.launch {
+            Launch::Angles(a) => a.speed_mps * 3.6,
+            Launch::Vectors { velocity_mps, .. } => velocity_mps.length() * 3.6,
+        };
+        println!(
+            "{} at {speed_kmh:.1} km/h from ({:.2}, {:.2}, {:.2}) m, aimed at ({:.3}, {:.3}) m",
+            serve.name,
+            serve.spec.position_m.x,
+            serve.spec.position_m.y,
+            serve.spec.position_m.z,
+            target.x,
+            target.y
+        );
+        if let Some(u) = unreachable {
+            println!("  no solution: {}; the closest launch found:", u.describe());
+        }
+        println!(
+            "  elevation {:+.4}°   azimuth {:+.4}°",
+            aim.elevation_deg, aim.azimuth_deg
+        );
+        println!(
+            "  lands      ({:.4}, {:.4}) m, {:.3} mm from the target",
+            aim.landing_m.x,
+            aim.landing_m.y,
+            aim.miss_m * 1e3
+        );
+        match aim.trajectory.net {
+            Some(net) => match net.clearance_m {
+                Some(c) => println!("  net        clearance {c:+.3} m over the cord"),
+                None => println!("  net        passes outside the posts"),
+            },
+            None => println!("  net        never reaches the net"),
+        }
+        let call = &aim.trajectory.call;
+        println!(
+            "  call       {} box: {}{}",
+            call.box_side.name(),
+            call.result.name(),
+            call.margin_mm
+                .map(|m| format!(", margin {m:+.0} mm"))
+                .unwrap_or_default()
+        );
+        println!("  iterations {}", aim.iterations);
+    }
+    if let Some(u) = unreachable {
+        return Err(Unsolved {
+            x: target.x,
+            y: target.y,
+            reason: u.describe(),
+            miss_m: aim.miss_m,
+        }
+        .into());
+    }
+    Ok(())
+}

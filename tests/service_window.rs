@@ -1,0 +1,189 @@
+//! The aim solver and the service window (issue: serve analysis).
+//!
+//! Tolerances: a solved aim must land within 1 mm of its target (the issue's requirement;
+//! the solver works to 0.1 mm); the sweep's 10 ms step must put every landing within 1 mm of
+//! the dt = 1 ms result and give every cell the same call.
+
+use glam::{DVec2, DVec3};
+use spinlab::analysis::aim::{solve_aim, Unreachable};
+use spinlab::analysis::window::{compute_map, service_window, sweep_model, Outcome, SWEEP_DT_S};
+use spinlab::physics::units::{kmh_to_mps, rpm_to_rad_s};
+use spinlab::physics::{simulate, CallResult, Launch, LaunchAngles, Model, ServeSpec};
+use spinlab::serve_file::presets;
+
+const VALIDATED_PRESETS: [&str; 5] = ["flat", "slice", "kick", "topspin", "second-serve"];
+
+/// Targets in the deuce box, 15 cm inside its lines: on the T, out wide, at the body.
+const TARGETS: [(&str, [f64; 2]); 3] = [
+    ("T", [-0.15, 18.1]),
+    ("wide", [-3.95, 18.0]),
+    ("body", [-2.0, 17.4]),
+];
+
+#[test]
+fn solve_then_simulate_lands_within_a_millimetre() {
+    for preset in VALIDATED_PRESETS {
+        let serve = presets::serve(preset).unwrap();
+        let angles = serve.spec.launch.angles();
+        for (name, target) in TARGETS {
+            let target = DVec2::from(target);
+            let solution =
+                solve_aim(serve.spec.position_m, angles, &serve.model, target, 1e-4).unwrap();
+            assert_eq!(solution.unreachable, None, "{preset} at the {name}");
+            // Fly the solved launch the ordinary way, to the second bounce with every step.
+            let spec = ServeSpec {
+                position_m: serve.spec.position_m,
+                launch: Launch::Angles(LaunchAngles {
+                    elevation_rad: solution.aim.elevation_deg.to_radians(),
+                    azimuth_rad: solution.aim.azimuth_deg.to_radians(),
+                    ..angles
+                }),
+            };
+            let t = simulate(&spec, &serve.model).unwrap();
+            let landing = t.first_bounce().unwrap().position_m.truncate();
+            let miss_m = (landing - target).length();
+            assert!(miss_m < 1e-3, "{preset} at the {name}: {miss_m} m off");
+            assert_eq!(t.call.result, CallResult::In, "{preset} at the {name}");
+        }
+    }
+}
+
+#[test]
+fn unreachable_targets_are_reported_with_the_reason() {
+    let flat = presets::serve("flat").unwrap();
+    let angles = flat.spec.launch.angles();
+    let position = flat.spec.position_m;
+    // 190 km/h flat: the lowest path over the net lands near 16.2 m, so a ball cannot land
+    // 40 cm behind the net.
+    let s = solve_aim(position, angles, &flat.model, DVec2::new(-1.0, 12.3), 1e-4).unwrap();
+    assert_eq!(s.unreachable, Some(Unreachable::NetInTheWay));
+    assert!(
+        s.aim.miss_m > 1.0 && s.aim.miss_m.is_finite(),
+        "{:?}",
+        s.aim.miss_m
+    );
+    // 30 km/h from 2.84 m carries about 8 m at most: the box is beyond reach.
+    let slow = LaunchAngles {
+        speed_mps: kmh_to_mps(30.0),
+        ..angles
+    };
+    let s = solve_aim(position, slow, &flat.model, DVec2::new(-2.0, 16.0), 1e-4).unwrap();
+    assert_eq!(s.unreachable, Some(Unreachable::BeyondReach));
+    assert!(
+        s.aim.landing_m.y < 12.0,
+        "closest landing {:?}",
+        s.aim.landing_m
+    );
+}
+
+fn window_area(speed_kmh: f64, topspin_rpm: f64) -> f64 {
+    let spec = ServeSpec {
+        position_m: DVec3::new(0.5, 0.3, 2.84),
+        launch: Launch::Angles(LaunchAngles {
+            speed_mps: kmh_to_mps(speed_kmh),
+            elevation_rad: (-5.0f64).to_radians(),
+            azimuth_rad: (-7.0f64).to_radians(),
+            topspin_rad_s: rpm_to_rad_s(topspin_rpm),
+            sidespin_rad_s: 0.0,
+            gyro_rad_s: 0.0,
+        }),
+    };
+    service_window(&spec, &Model::validated(), 101, 2)
+        .unwrap()
+        .map
+        .area_deg2()
+}
+
+/// Brody (2003) and Cross & Lindsey: the faster the serve, the smaller the window; topspin
+/// opens it. Each step here changes the area by more than 10 % (measured: 150 → 230 km/h
+/// flat shrinks it from about 30 to 16 deg²; 0 → 3000 rpm at 160 km/h grows it from 24 to 41).
+#[test]
+fn the_window_shrinks_with_speed_and_grows_with_topspin() {
+    let by_speed: Vec<f64> = [150.0, 190.0, 230.0]
+        .iter()
+        .map(|s| window_area(*s, 0.0))
+        .collect();
+    assert!(
+        by_speed.windows(2).all(|w| w[1] < 0.9 * w[0]),
+        "{by_speed:?}"
+    );
+    let by_topspin: Vec<f64> = [0.0, 1500.0, 3000.0]
+        .iter()
+        .map(|t| window_area(160.0, *t))
+        .collect();
+    assert!(
+        by_topspin.windows(2).all(|w| w[1] > 1.1 * w[0]),
+        "{by_topspin:?}"
+    );
+}
+
+/// The fast sweep (10 ms RK4 with events located inside the step) against the reference
+/// step (1 ms) on every cell of each preset's map: the same call, landings within 1 mm.
+#[test]
+fn the_fast_sweep_agrees_with_the_reference_step_on_every_cell() {
+    assert_eq!(SWEEP_DT_S, 0.01);
+    for (preset, n) in [
+        ("flat", 201),
+        ("slice", 101),
+        ("kick", 101),
+        ("topspin", 101),
+        ("second-serve", 101),
+    ] {
+        let serve = presets::serve(preset).unwrap();
+        let window = service_window(&serve.spec, &serve.model, n, 2).unwrap();
+        let fast = &window.map;
+        assert_eq!(window.sweep_dt_s, SWEEP_DT_S);
+        assert_eq!(sweep_model(&serve.model).dt_s, SWEEP_DT_S);
+        let reference = compute_map(
+            serve.spec.position_m,
+            serve.spec.launch.angles(),
+            &serve.model,
+            fast.grid,
+            2,
+        )
+        .unwrap();
+        let mut worst_m: f64 = 0.0;
+        for (i, (a, b)) in fast.cells.iter().zip(&reference.cells).enumerate() {
+            assert_eq!(a.outcome, b.outcome, "{preset} cell {i}: {a:?} vs {b:?}");
+            match (a.landing_m, b.landing_m) {
+                (Some(p), Some(q)) => worst_m = worst_m.max((p - q).length()),
+                (None, None) => {}
+                _ => panic!("{preset} cell {i}: {a:?} vs {b:?}"),
+            }
+        }
+        assert!(
+            worst_m < 1e-3,
+            "{preset}: worst landing difference {worst_m} m"
+        );
+        eprintln!(
+            "{preset}: worst landing difference {:.3e} m over {} cells",
+            worst_m,
+            n * n
+        );
+        // The map covers the window with a border of faults on every side.
+        let counts = fast.counts();
+        assert!(counts.iter().all(|c| *c > 0), "{preset}: {counts:?}");
+    }
+}
+
+#[test]
+fn the_flat_serve_window_has_the_expected_shape() {
+    let flat = presets::serve("flat").unwrap();
+    let w = service_window(&flat.spec, &flat.model, 201, 2).unwrap();
+    assert_eq!(w.aim_outcome, Outcome::In);
+    let margin = w.margin.unwrap();
+    // Below the aim the ball goes into the net, above it long; either side, wide.
+    assert_eq!(
+        margin.faults,
+        [Outcome::Net, Outcome::Long, Outcome::Wide, Outcome::Wide]
+    );
+    // Brody's point: a fast flat serve has about a degree of vertical room (here 1.1° down
+    // to the net and 0.5° up to the service line, from an aim 0.5 m inside the line).
+    let vertical = margin.elevation_down_deg + margin.elevation_up_deg;
+    assert!((1.0..2.5).contains(&vertical), "{margin:?}");
+    // The in-cells' elevations span the window's height; the area is their count times a cell.
+    let (el, _) = w.map.extents().unwrap();
+    assert!(el.span_deg() >= vertical, "{el:?} vs {vertical}");
+    let cell = w.map.grid.cell_area_deg2();
+    assert!((w.map.area_deg2() / cell - w.map.counts()[0] as f64).abs() < 1e-9);
+}
