@@ -11,8 +11,34 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 use clap::Parser;
 
+/// Help and version go to stdout as usual; a bad flag is one line on stderr and exit 2
+/// (clap's own message, without its usage block and tip).
+fn exit_on_parse_error(error: clap::Error) -> ! {
+    use clap::error::ErrorKind;
+    if matches!(
+        error.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        error.exit();
+    }
+    let text = error.render().to_string();
+    // The message is the first paragraph (a missing argument's name is on its second line).
+    let message: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    eprintln!("spinlab: {}", message.join(" ").trim_start_matches("error: "));
+    std::process::exit(2);
+}
+
 fn main() {
-    let cli = cli::Cli::parse();
+    let cli = match cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(error) => exit_on_parse_error(error),
+    };
     if let Err(error) = cli::run(cli) {
         eprintln!("spinlab: {error:#}");
         std::process::exit(if cli::is_usage_error(&error) { 2 } else { 1 });
