@@ -30,7 +30,10 @@ fn exit_on_parse_error(error: clap::Error) -> ! {
         .take_while(|l| !l.trim().is_empty())
         .map(str::trim)
         .collect();
-    eprintln!("spinlab: {}", message.join(" ").trim_start_matches("error: "));
+    eprintln!(
+        "spinlab: {}",
+        message.join(" ").trim_start_matches("error: ")
+    );
     std::process::exit(2);
 }
 

@@ -31,14 +31,30 @@ fn refused(args: &[&str], field: &str) {
 
 #[test]
 fn solve_json_lands_on_the_target() {
-    let d = json(&["solve", "--preset", "slice", "--target", "-3.9,17.9", "--json"]);
-    for key in ["elevation_deg", "azimuth_deg", "net_clearance_m", "landing_m", "iterations"] {
+    let d = json(&[
+        "solve",
+        "--preset",
+        "slice",
+        "--target",
+        "-3.9,17.9",
+        "--json",
+    ]);
+    for key in [
+        "elevation_deg",
+        "azimuth_deg",
+        "net_clearance_m",
+        "landing_m",
+        "iterations",
+    ] {
         assert!(d.get(key).is_some(), "{key}");
     }
     assert_eq!(d["reachable"], true);
     let landing = d["landing_m"].as_array().unwrap();
     let (x, y) = (landing[0].as_f64().unwrap(), landing[1].as_f64().unwrap());
-    assert!((x + 3.9).abs() < 1e-3 && (y - 17.9).abs() < 1e-3, "{landing:?}");
+    assert!(
+        (x + 3.9).abs() < 1e-3 && (y - 17.9).abs() < 1e-3,
+        "{landing:?}"
+    );
     // The slice curves left, so Newton has to turn the aim: at least one iteration.
     assert!(d["iterations"].as_u64().unwrap() >= 1, "{d}");
     assert_eq!(d["call"]["result"], "in");
@@ -47,7 +63,14 @@ fn solve_json_lands_on_the_target() {
     let el = format!("{}", d["elevation_deg"].as_f64().unwrap());
     let az = format!("{}", d["azimuth_deg"].as_f64().unwrap());
     let s = json(&[
-        "simulate", "--preset", "slice", "--elevation-deg", &el, "--azimuth-deg", &az, "--json",
+        "simulate",
+        "--preset",
+        "slice",
+        "--elevation-deg",
+        &el,
+        "--azimuth-deg",
+        &az,
+        "--json",
     ]);
     let p = s["bounces"][0]["position_m"].as_array().unwrap();
     assert!((p[0].as_f64().unwrap() + 3.9).abs() < 1e-3, "{p:?}");
@@ -67,11 +90,25 @@ fn an_unreachable_target_is_said_plainly_with_exit_1() {
 
 #[test]
 fn bad_solve_input_is_refused() {
-    refused(&["solve", "--preset", "flat", "--target", "nan,17"], "--target x");
-    refused(&["solve", "--preset", "flat", "--target", "-1,99"], "--target y");
+    refused(
+        &["solve", "--preset", "flat", "--target", "nan,17"],
+        "--target x",
+    );
+    refused(
+        &["solve", "--preset", "flat", "--target", "-1,99"],
+        "--target y",
+    );
     refused(&["solve", "--preset", "flat", "--target", "-1"], "--target");
     refused(
-        &["solve", "--preset", "flat", "--target", "-1,17", "--elevation-deg", "-5"],
+        &[
+            "solve",
+            "--preset",
+            "flat",
+            "--target",
+            "-1,17",
+            "--elevation-deg",
+            "-5",
+        ],
         "--elevation-deg",
     );
 }
@@ -82,7 +119,13 @@ fn service_window_summary_heatmap_and_csv() {
     std::fs::create_dir_all(&dir).unwrap();
     let png = dir.join("map.png");
     let d = json(&[
-        "service-window", "--preset", "kick", "--grid", "41", "--json", "--out",
+        "service-window",
+        "--preset",
+        "kick",
+        "--grid",
+        "41",
+        "--json",
+        "--out",
         png.to_str().unwrap(),
     ]);
     assert_eq!(d["grid"], 41);
@@ -95,14 +138,24 @@ fn service_window_summary_heatmap_and_csv() {
         .sum();
     assert_eq!(total, 41 * 41);
     assert!(d["area_deg2"].as_f64().unwrap() > 1.0, "{d}");
-    assert!(d["margin"]["elevation_up_deg"].as_f64().unwrap() > 0.0, "{d}");
+    assert!(
+        d["margin"]["elevation_up_deg"].as_f64().unwrap() > 0.0,
+        "{d}"
+    );
 
     // The heatmap: the plot is 41 cells of 15 px; the legend's first swatch is the in colour.
     let image = image::open(&png).unwrap().to_rgb8();
     assert_eq!(image.dimensions(), (90 + 615 + 230, 64 + 615 + 72));
     assert_eq!(image.get_pixel(90 + 615 + 20 + 9, 64 + 9).0, [0, 158, 115]);
 
-    let out = spinlab(&["service-window", "--preset", "kick", "--grid", "21", "--csv"]);
+    let out = spinlab(&[
+        "service-window",
+        "--preset",
+        "kick",
+        "--grid",
+        "21",
+        "--csv",
+    ]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = text.lines();
@@ -117,8 +170,23 @@ fn service_window_summary_heatmap_and_csv() {
 
 #[test]
 fn bad_service_window_input_is_refused() {
-    refused(&["service-window", "--preset", "flat", "--grid", "2"], "--grid");
-    refused(&["service-window", "--preset", "flat", "--grid", "5000"], "--grid");
-    refused(&["service-window", "--preset", "flat", "--out", "/tmp/map.txt"], "--out");
+    refused(
+        &["service-window", "--preset", "flat", "--grid", "2"],
+        "--grid",
+    );
+    refused(
+        &["service-window", "--preset", "flat", "--grid", "5000"],
+        "--grid",
+    );
+    refused(
+        &[
+            "service-window",
+            "--preset",
+            "flat",
+            "--out",
+            "/tmp/map.txt",
+        ],
+        "--out",
+    );
     refused(&["service-window", "--preset", "nope"], "preset");
 }

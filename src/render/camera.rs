@@ -62,6 +62,25 @@ impl Camera {
         ))
     }
 
+    /// The point of the court plane (z = 0) under pixel `pixel` of an image of `size_px`
+    /// (the inverse of [`Camera::pixel_of`] for court points), or `None` when that pixel's ray
+    /// does not come down to the court in front of the eye (the sky).
+    pub fn court_point_of(&self, pixel: Vec2, size_px: [u32; 2]) -> Option<Vec3> {
+        let ndc = Vec2::new(
+            pixel.x / size_px[0] as f32 * 2.0 - 1.0,
+            1.0 - pixel.y / size_px[1] as f32 * 2.0,
+        );
+        let world_from_clip = self.clip_from_world(size_px).inverse();
+        let near = world_from_clip.project_point3(ndc.extend(0.0));
+        let far = world_from_clip.project_point3(ndc.extend(1.0));
+        let direction = far - near;
+        if direction.z >= 0.0 {
+            return None;
+        }
+        let t = -near.z / direction.z;
+        (t >= 0.0).then(|| near + direction * t)
+    }
+
     /// The unit direction the camera looks along.
     pub fn forward(&self) -> Vec3 {
         (self.target_m - self.eye_m).normalize_or_zero()
@@ -362,5 +381,24 @@ mod tests {
         let camera = OrbitCamera::default().camera();
         assert!(camera.eye_m.y < camera.target_m.y);
         assert!((camera.eye_m.distance(camera.target_m) - 30.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn a_court_point_comes_back_from_its_pixel() {
+        let camera = ViewName::Broadcast.camera(&[], [1280, 720]);
+        for world in [Vec3::new(-2.0, 16.0, 0.0), Vec3::new(3.9, 5.5, 0.0)] {
+            let pixel = camera.pixel_of(world, [1280, 720]).unwrap();
+            let back = camera.court_point_of(pixel, [1280, 720]).unwrap();
+            // f32 through two matrix products: within a millimetre at 30 m.
+            assert!(
+                (back - world).length() < 1e-3,
+                "{world} -> {pixel} -> {back}"
+            );
+        }
+        // A ray toward a point high above the far end rises: sky, no court point.
+        let sky = camera
+            .pixel_of(Vec3::new(0.0, 60.0, 80.0), [1280, 720])
+            .unwrap();
+        assert_eq!(camera.court_point_of(sky, [1280, 720]), None);
     }
 }

@@ -1,7 +1,8 @@
 //! Marks on the court, alpha-blended: each ball's shadow (the sun straight overhead, so it
 //! sits under the ball at its drawn size) and, Hawk-Eye style, a footprint ellipse at its
 //! true size at each bounce: the first from the line call's [`crate::physics::Footprint`],
-//! later ones from the same model ([`Footprint::of_bounce`]), fainter.
+//! later ones from the same model ([`Footprint::of_bounce`]), fainter; and the service
+//! window's landing cloud, a small dot per launch coloured by its outcome.
 
 use glam::{Vec2, Vec3};
 
@@ -19,6 +20,13 @@ pub const SHADOW_LIFT_M: f32 = 0.005;
 pub const MARK_LIFT_M: f32 = 0.007;
 /// Opacity of the first bounce's mark (the one the line call is about).
 pub const MARK_ALPHA: f32 = 0.92;
+/// Radius of a landing-cloud dot (m): a little under a ball's, so neighbours stay apart.
+pub const CLOUD_DOT_RADIUS_M: f32 = 0.03;
+/// Height of the landing cloud above the court (m): over the shadows, under the marks.
+pub const CLOUD_LIFT_M: f32 = 0.006;
+/// Opacity of a landing-cloud dot.
+pub const CLOUD_ALPHA: f32 = 0.7;
+
 /// Opacity of the marks of later bounces.
 pub const LATER_MARK_ALPHA: f32 = 0.55;
 
@@ -55,6 +63,16 @@ pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
             Vec3::X * radius,
             Vec3::Y * radius,
             [0.0, 0.0, 0.0, alpha],
+        );
+    }
+    for dot in &scene.landing_cloud {
+        let [x, y] = dot.position_m;
+        push_ellipse(
+            &mut mesh,
+            Vec3::new(x, y, CLOUD_LIFT_M),
+            Vec3::X * CLOUD_DOT_RADIUS_M,
+            Vec3::Y * CLOUD_DOT_RADIUS_M,
+            linear_rgba(dot.colour_srgb, CLOUD_ALPHA),
         );
     }
     for serve in &scene.serves {

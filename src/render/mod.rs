@@ -31,7 +31,7 @@ pub use camera::{Camera, OrbitCamera, ViewName};
 pub use device::Gpu;
 pub use error::RenderError;
 pub use renderer::Renderer;
-pub use scene::{Scene, SceneServe, SurfaceLook};
+pub use scene::{CloudDot, Scene, SceneServe, SurfaceLook};
 
 /// The colour format every SpinLab picture is drawn in: 8-bit sRGB, so lighting is computed
 /// in linear space and the stored bytes are what a PNG viewer expects.

@@ -47,6 +47,16 @@ pub struct SceneServe<'a> {
     pub ball_radius_m: f32,
 }
 
+/// A landing point of the service window's cloud: where one launch of the map touches the
+/// court, coloured by what it does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CloudDot {
+    /// Landing point on the court (m).
+    pub position_m: [f32; 2],
+    /// Colour (sRGB 0xRRGGBB).
+    pub colour_srgb: u32,
+}
+
 /// Everything one picture shows.
 #[derive(Clone, Debug)]
 pub struct Scene<'a> {
@@ -59,6 +69,8 @@ pub struct Scene<'a> {
     pub time_s: Option<f64>,
     /// Ball enlargement (see [`BALL_VISUAL_SCALE`]).
     pub ball_visual_scale: f32,
+    /// The landing points of the service window, drawn as small dots under the marks.
+    pub landing_cloud: Vec<CloudDot>,
 }
 
 impl<'a> Scene<'a> {
@@ -69,6 +81,7 @@ impl<'a> Scene<'a> {
             serves,
             time_s,
             ball_visual_scale: BALL_VISUAL_SCALE,
+            landing_cloud: Vec::new(),
         }
     }
 

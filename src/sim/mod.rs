@@ -7,7 +7,7 @@
 //! blocks) and picks up whatever has finished with [`SimThread::latest`] (never blocks). After
 //! publishing, the thread calls the `notify` hook so the window can ask for a repaint.
 //!
-//! Depends on [`crate::physics`] and [`crate::serve_file`] only: no UI, no GPU.
+//! Depends on [`crate::physics`], [`crate::analysis`] and [`crate::serve_file`] only: no UI, no GPU.
 
 use std::sync::Arc;
 use std::thread::JoinHandle;
@@ -17,6 +17,8 @@ use crossbeam_channel::{Receiver, RecvTimeoutError, Sender};
 
 use crate::physics::{self, Trajectory};
 use crate::serve_file::NamedServe;
+
+pub mod analysis;
 
 /// The thread's name, as debuggers and `top -H` show it.
 pub const THREAD_NAME: &str = "spinlab-sim";

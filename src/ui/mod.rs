@@ -16,6 +16,7 @@ pub mod timeline;
 pub mod units;
 pub mod value_slider;
 pub mod view;
+pub mod window_panel;
 
 use std::sync::Arc;
 

@@ -1,0 +1,249 @@
+//! The analysis thread: the window's service-window maps and click-to-aim solves.
+//!
+//! Same rules as the simulation thread: requests are latest-wins per kind (a burst of slider
+//! moves leaves only the newest map to compute; a newer click replaces an older one), the UI
+//! thread never waits (sends never block, [`AnalysisThread::poll`] never blocks), and after
+//! publishing the thread calls `notify` so the window repaints. An aim is answered before a
+//! map, since a click wants its answer now. The map is computed with
+//! [`crate::analysis::window::service_window`] on all but one core (one at least), leaving a
+//! core to the window's frames.
+//!
+//! Depends on `analysis`, `physics` and `serve_file` only: no UI, no GPU.
+
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crossbeam_channel::{Receiver, RecvTimeoutError, Sender};
+use glam::DVec2;
+
+use crate::analysis::aim::{solve_aim, AimSolution};
+use crate::analysis::window::{default_threads, service_window, ServiceWindow};
+use crate::serve_file::NamedServe;
+
+/// The thread's name.
+pub const THREAD_NAME: &str = "spinlab-analysis";
+
+/// How close a click-to-aim solve must land (m).
+pub const AIM_TOLERANCE_M: f64 = 1e-4;
+
+/// A finished service-window map.
+#[derive(Clone, Debug)]
+pub struct WindowResult {
+    /// The request's generation.
+    pub generation: u64,
+    /// The serve it is for, as sent.
+    pub serve: NamedServe,
+    /// The window, or why it could not be computed.
+    pub window: Result<ServiceWindow, String>,
+    /// Wall time of the computation (ms).
+    pub compute_ms: f64,
+}
+
+/// A finished aim.
+#[derive(Clone, Debug)]
+pub struct AimResult {
+    /// The request's generation.
+    pub generation: u64,
+    /// The serve it is for, as sent.
+    pub serve: NamedServe,
+    /// The point clicked on the court (m).
+    pub target_m: DVec2,
+    /// The solution, or why there is none.
+    pub solution: Result<AimSolution, String>,
+}
+
+/// What the thread publishes.
+#[derive(Clone, Debug)]
+pub enum AnalysisResult {
+    /// A map.
+    Window(Arc<WindowResult>),
+    /// An aim.
+    Aim(Arc<AimResult>),
+}
+
+enum Command {
+    Window {
+        generation: u64,
+        serve: NamedServe,
+        grid: usize,
+    },
+    Aim {
+        generation: u64,
+        serve: NamedServe,
+        target_m: DVec2,
+    },
+    Quit,
+}
+
+/// The analysis thread and its channels.
+pub struct AnalysisThread {
+    commands: Sender<Command>,
+    results: Receiver<AnalysisResult>,
+    next_generation: u64,
+    handle: Option<JoinHandle<()>>,
+}
+
+impl AnalysisThread {
+    /// Starts the thread; `notify` runs on it after each result is published.
+    pub fn spawn(notify: impl Fn() + Send + 'static) -> Result<Self, super::SpawnError> {
+        let (commands, command_rx) = crossbeam_channel::unbounded::<Command>();
+        let (result_tx, results) = crossbeam_channel::unbounded::<AnalysisResult>();
+        let handle = std::thread::Builder::new()
+            .name(THREAD_NAME.into())
+            .spawn(move || run(&command_rx, &result_tx, &notify))?;
+        Ok(Self {
+            commands,
+            results,
+            next_generation: 1,
+            handle: Some(handle),
+        })
+    }
+
+    fn send(&mut self, make: impl FnOnce(u64) -> Command) -> u64 {
+        let generation = self.next_generation;
+        self.next_generation += 1;
+        if self.commands.send(make(generation)).is_err() {
+            log::error!("the analysis thread has stopped; maps and aims will not update");
+        }
+        generation
+    }
+
+    /// Asks for the service window of `serve` on a `grid`×`grid` map. Never blocks.
+    pub fn request_window(&mut self, serve: NamedServe, grid: usize) -> u64 {
+        self.send(|generation| Command::Window {
+            generation,
+            serve,
+            grid,
+        })
+    }
+
+    /// Asks for the launch that lands `serve` on `target_m`. Never blocks.
+    pub fn request_aim(&mut self, serve: NamedServe, target_m: DVec2) -> u64 {
+        self.send(|generation| Command::Aim {
+            generation,
+            serve,
+            target_m,
+        })
+    }
+
+    /// Everything published since the last call, oldest first. Never blocks.
+    pub fn poll(&self) -> Vec<AnalysisResult> {
+        self.results.try_iter().collect()
+    }
+
+    /// Waits up to `timeout` for a result of `generation` or later. Tests only.
+    pub fn wait_for(&self, generation: u64, timeout: Duration) -> Option<AnalysisResult> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.results.recv_timeout(left) {
+                Ok(r) if result_generation(&r) >= generation => return Some(r),
+                Ok(_) => continue,
+                Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => return None,
+            }
+        }
+    }
+}
+
+fn result_generation(result: &AnalysisResult) -> u64 {
+    match result {
+        AnalysisResult::Window(w) => w.generation,
+        AnalysisResult::Aim(a) => a.generation,
+    }
+}
+
+impl Drop for AnalysisThread {
+    fn drop(&mut self) {
+        let _ = self.commands.send(Command::Quit);
+        if let Some(handle) = self.handle.take() {
+            let _ = handle.join();
+        }
+    }
+}
+
+fn run(commands: &Receiver<Command>, results: &Sender<AnalysisResult>, notify: &dyn Fn()) {
+    let threads = default_threads().saturating_sub(1).max(1);
+    while let Ok(first) = commands.recv() {
+        // Latest wins, per kind.
+        let mut window = None;
+        let mut aim = None;
+        for command in std::iter::once(first).chain(commands.try_iter()) {
+            match command {
+                Command::Quit => return,
+                c @ Command::Window { .. } => window = Some(c),
+                c @ Command::Aim { .. } => aim = Some(c),
+            }
+        }
+        for command in [aim, window].into_iter().flatten() {
+            let result = match command {
+                Command::Aim {
+                    generation,
+                    serve,
+                    target_m,
+                } => {
+                    let angles = serve.spec.launch.angles();
+                    let solution = solve_aim(
+                        serve.spec.position_m,
+                        angles,
+                        &serve.model,
+                        target_m,
+                        AIM_TOLERANCE_M,
+                    )
+                    .map_err(|e| e.to_string());
+                    AnalysisResult::Aim(Arc::new(AimResult {
+                        generation,
+                        serve,
+                        target_m,
+                        solution,
+                    }))
+                }
+                Command::Window {
+                    generation,
+                    serve,
+                    grid,
+                } => {
+                    let started = Instant::now();
+                    let window = service_window(&serve.spec, &serve.model, grid, threads)
+                        .map_err(|e| e.to_string());
+                    AnalysisResult::Window(Arc::new(WindowResult {
+                        generation,
+                        serve,
+                        window,
+                        compute_ms: started.elapsed().as_secs_f64() * 1e3,
+                    }))
+                }
+                Command::Quit => return,
+            };
+            if results.send(result).is_err() {
+                return;
+            }
+            notify();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::serve_file::presets;
+
+    #[test]
+    fn answers_a_map_and_an_aim_and_quits_on_drop() {
+        let mut thread = AnalysisThread::spawn(|| {}).unwrap();
+        let flat = presets::serve("flat").unwrap();
+        let g = thread.request_window(flat.clone(), 21);
+        let Some(AnalysisResult::Window(w)) = thread.wait_for(g, Duration::from_secs(30)) else {
+            panic!("no map");
+        };
+        let map = &w.window.as_ref().unwrap().map;
+        assert_eq!(map.cells.len(), 21 * 21);
+        let g = thread.request_aim(flat, DVec2::new(-1.0, 17.0));
+        let Some(AnalysisResult::Aim(a)) = thread.wait_for(g, Duration::from_secs(30)) else {
+            panic!("no aim");
+        };
+        let s = a.solution.as_ref().unwrap();
+        assert!(s.aim.miss_m < AIM_TOLERANCE_M, "{:?}", s.aim.miss_m);
+        drop(thread);
+    }
+}

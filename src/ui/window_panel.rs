@@ -1,0 +1,231 @@
+//! The service-window panel: the map of launch angles that land in the box for the selected
+//! serve (the same map as `spinlab service-window`), its area and the margin around the aim.
+//! Clicking the map aims the serve at that elevation and azimuth; hovering reads a cell.
+//!
+//! The map comes from the analysis thread ([`crate::sim::analysis`]); this panel only shows
+//! the latest finished one and says when it is for an older version of the serve.
+
+use egui::{Color32, ColorImage, Pos2, Rect, Sense, Stroke, TextureHandle, TextureOptions, Vec2};
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::window::{Outcome, ServiceWindow};
+use crate::charts::window_map::outcome_colour;
+
+/// Grid sizes offered (launches per side).
+pub const GRID_CHOICES: [usize; 3] = [51, 101, 201];
+
+/// What the panel remembers.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct WindowPanelState {
+    /// Show the panel (and compute maps).
+    pub open: bool,
+    /// Launches per side.
+    pub grid: usize,
+    /// Draw the landing points on the court as a cloud.
+    pub show_cloud: bool,
+}
+
+impl Default for WindowPanelState {
+    fn default() -> Self {
+        Self {
+            open: false,
+            grid: 101,
+            show_cloud: true,
+        }
+    }
+}
+
+/// The panel's texture of the current map.
+#[derive(Default)]
+pub struct WindowPanel {
+    texture: Option<(u64, TextureHandle)>,
+}
+
+/// What the user did in the panel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WindowPanelAction {
+    /// Aim the selected serve at this elevation and azimuth (degrees).
+    AimAt {
+        /// Elevation (degrees).
+        elevation_deg: f64,
+        /// Azimuth (degrees).
+        azimuth_deg: f64,
+    },
+}
+
+fn colour32(outcome: Outcome) -> Color32 {
+    let [r, g, b] = outcome_colour(outcome);
+    Color32::from_rgb(r, g, b)
+}
+
+/// The map as an image, one pixel per launch, highest elevation on top.
+pub fn map_image(window: &ServiceWindow) -> ColorImage {
+    let n = window.map.grid.n;
+    let mut pixels = Vec::with_capacity(n * n);
+    for y in 0..n {
+        let row = n - 1 - y;
+        for column in 0..n {
+            pixels.push(colour32(window.map.cell(row, column).outcome));
+        }
+    }
+    ColorImage::new([n, n], pixels)
+}
+
+impl WindowPanel {
+    /// Draws the panel for `window` (the newest finished map; `generation` identifies it and
+    /// `stale` says it is for an older version of the serve). Returns what the user asked for.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        state: &mut WindowPanelState,
+        window: Option<(&ServiceWindow, u64)>,
+        stale: bool,
+    ) -> Option<WindowPanelAction> {
+        ui.horizontal(|ui| {
+            ui.label("grid");
+            egui::ComboBox::from_id_salt("window-grid")
+                .selected_text(format!("{0}×{0}", state.grid))
+                .show_ui(ui, |ui| {
+                    for n in GRID_CHOICES {
+                        ui.selectable_value(&mut state.grid, n, format!("{n}×{n}"));
+                    }
+                });
+            ui.checkbox(&mut state.show_cloud, "landing cloud");
+        });
+        let Some((window, generation)) = window else {
+            ui.label("computing the service window…");
+            return None;
+        };
+        if self.texture.as_ref().is_none_or(|(g, _)| *g != generation) {
+            let texture =
+                ui.ctx()
+                    .load_texture("service-window", map_image(window), TextureOptions::NEAREST);
+            self.texture = Some((generation, texture));
+        }
+        let map = &window.map;
+        let grid = map.grid;
+        let side = ui.available_width().clamp(120.0, 320.0);
+        let (rect, response) = ui.allocate_exact_size(Vec2::splat(side), Sense::click());
+        let painter = ui.painter_at(rect);
+        if let Some((_, texture)) = &self.texture {
+            let uv = Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0));
+            painter.image(texture.id(), rect, uv, Color32::WHITE);
+        }
+        // Angles ↔ points: cell centres sit at the grid angles.
+        let cells = grid.n as f32;
+        let to_point = |el: f64, az: f64| {
+            let fx = ((az - grid.azimuth.min_deg) / grid.azimuth.span_deg()) as f32;
+            let fy = ((el - grid.elevation.min_deg) / grid.elevation.span_deg()) as f32;
+            let half = 0.5 / cells;
+            Pos2::new(
+                rect.left() + rect.width() * (half + fx * (1.0 - 2.0 * half)),
+                rect.bottom() - rect.height() * (half + fy * (1.0 - 2.0 * half)),
+            )
+        };
+        let to_angles = |p: Pos2| {
+            let half = 0.5 / cells;
+            let fx = ((p.x - rect.left()) / rect.width() - half) / (1.0 - 2.0 * half);
+            let fy = ((rect.bottom() - p.y) / rect.height() - half) / (1.0 - 2.0 * half);
+            (
+                grid.elevation.min_deg + f64::from(fy) * grid.elevation.span_deg(),
+                grid.azimuth.min_deg + f64::from(fx) * grid.azimuth.span_deg(),
+            )
+        };
+        let aim = to_point(window.aim_deg.0, window.aim_deg.1);
+        if rect.contains(aim) {
+            let stroke = Stroke::new(2.0, Color32::BLACK);
+            painter.line_segment([aim - Vec2::X * 7.0, aim + Vec2::X * 7.0], stroke);
+            painter.line_segment([aim - Vec2::Y * 7.0, aim + Vec2::Y * 7.0], stroke);
+        }
+        let mut action = None;
+        if let Some(p) = response.hover_pos() {
+            let (el, az) = to_angles(p);
+            let column = (((az - grid.azimuth.min_deg) / grid.azimuth.span_deg()
+                * (cells - 1.0) as f64)
+                .round() as usize)
+                .min(grid.n - 1);
+            let row = (((el - grid.elevation.min_deg) / grid.elevation.span_deg()
+                * (cells - 1.0) as f64)
+                .round() as usize)
+                .min(grid.n - 1);
+            let cell = map.cell(row, column);
+            let text = match (cell.landing_m, cell.margin_mm) {
+                (Some(l), Some(m)) => format!(
+                    "elevation {el:+.2}°, azimuth {az:+.2}°: {} at ({:.2}, {:.2}) m, margin {m:+.0} mm",
+                    cell.outcome.name(),
+                    l.x,
+                    l.y
+                ),
+                _ => format!("elevation {el:+.2}°, azimuth {az:+.2}°: {}", cell.outcome.name()),
+            };
+            response.clone().on_hover_text(text);
+            if response.clicked() {
+                action = Some(WindowPanelAction::AimAt {
+                    elevation_deg: el,
+                    azimuth_deg: az,
+                });
+            }
+        }
+        ui.horizontal_wrapped(|ui| {
+            let counts = map.counts();
+            for (k, outcome) in Outcome::ALL.iter().enumerate() {
+                ui.colored_label(colour32(*outcome), "■");
+                ui.label(format!("{} {}", outcome.name(), counts[k]));
+            }
+        });
+        ui.label(format!(
+            "window {:.2} deg² ({}×{} launches{})",
+            map.area_deg2(),
+            grid.n,
+            grid.n,
+            if stale { ", updating…" } else { "" }
+        ));
+        match window.margin {
+            Some(m) => {
+                ui.label(format!(
+                    "margin: elevation −{:.2}° ({}) / +{:.2}° ({})",
+                    m.elevation_down_deg,
+                    m.faults[0].name(),
+                    m.elevation_up_deg,
+                    m.faults[1].name()
+                ));
+                ui.label(format!(
+                    "azimuth −{:.2}° ({}) / +{:.2}° ({})",
+                    m.azimuth_left_deg,
+                    m.faults[2].name(),
+                    m.azimuth_right_deg,
+                    m.faults[3].name()
+                ));
+            }
+            None => {
+                ui.label(format!("the aim is a fault: {}", window.aim_outcome.name()));
+            }
+        }
+        action
+    }
+}
+
+/// The map's landing points as a cloud of dots for the 3D view, coloured by outcome; every
+/// k-th row and column so that at most about `max_dots` are drawn.
+pub fn landing_cloud(window: &ServiceWindow, max_dots: usize) -> Vec<crate::render::CloudDot> {
+    let n = window.map.grid.n;
+    let stride = ((n * n) as f64 / max_dots.max(1) as f64)
+        .sqrt()
+        .ceil()
+        .max(1.0) as usize;
+    let mut dots = Vec::new();
+    for row in (0..n).step_by(stride) {
+        for column in (0..n).step_by(stride) {
+            let cell = window.map.cell(row, column);
+            if let Some(l) = cell.landing_m {
+                let [r, g, b] = outcome_colour(cell.outcome);
+                dots.push(crate::render::CloudDot {
+                    position_m: [l.x as f32, l.y as f32],
+                    colour_srgb: u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b),
+                });
+            }
+        }
+    }
+    dots
+}
