@@ -3,6 +3,10 @@
 //! - [`physics`]: the ball model (flight, bounce, court, events, line call); depends on
 //!   nothing else of the program.
 //! - [`serve_file`]: serves and models as TOML files and flags, and the shipped presets.
+//! - [`serve_set`]: several serves to compare, each with its own model, colour and
+//!   visibility, as TOML files.
+//! - [`export`]: CSV and JSON of trajectories and the comparison table.
+//! - [`atomic_file`]: every file written for the user goes through a temporary and a rename.
 //! - [`analysis`]: solving for launch angles (and later the service window).
 //! - [`validation`]: the published measurements, as runnable cases.
 //! - [`render`]: the wgpu picture of a serve (court, net, trails, balls), into any texture.
@@ -14,10 +18,13 @@
 //! - [`app`]: the desktop window (winit + egui-winit + egui-wgpu + sim + render).
 pub mod analysis;
 pub mod app;
+pub mod atomic_file;
 pub mod bench;
+pub mod export;
 pub mod physics;
 pub mod render;
 pub mod serve_file;
+pub mod serve_set;
 pub mod settings;
 pub mod sim;
 pub mod snapshot;

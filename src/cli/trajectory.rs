@@ -5,6 +5,7 @@ use std::io::Write;
 use clap::Args;
 
 use super::ServeArgs;
+use spinlab::export::{write_trajectory_csv, TRAJECTORY_COLUMNS};
 use spinlab::physics::{simulate, Trajectory};
 
 /// Flags of `spinlab trajectory`.
@@ -33,21 +34,6 @@ pub fn write_csv(
     trajectory: &Trajectory,
     every_ms: u32,
 ) -> std::io::Result<()> {
-    writeln!(out, "t,x,y,z,vx,vy,vz,wx,wy,wz,phase")?;
-    let every_us = i64::from(every_ms) * 1000;
-    for s in &trajectory.samples {
-        let t_us = (s.t_s * 1e6).round() as i64;
-        if !s.event && t_us % every_us != 0 {
-            continue;
-        }
-        // Times are on a µs-exact grid or located to < 1 µs: 9 decimals lose nothing.
-        let t = (s.t_s * 1e9).round() / 1e9;
-        let (p, v, w) = (s.position_m, s.velocity_mps, s.spin_rad_s);
-        writeln!(
-            out,
-            "{t},{},{},{},{},{},{},{},{},{},{}",
-            p.x, p.y, p.z, v.x, v.y, v.z, w.x, w.y, w.z, s.phase
-        )?;
-    }
-    Ok(())
+    writeln!(out, "{TRAJECTORY_COLUMNS}")?;
+    write_trajectory_csv(out, trajectory, every_ms, None)
 }
