@@ -98,6 +98,7 @@ fn options(size_px: [u32; 2], ui: bool) -> SnapshotOptions {
         view: ViewChoice::Named(ViewName::Broadcast),
         time_s: None,
         ui,
+        ..Default::default()
     }
 }
 

@@ -18,6 +18,7 @@ fn broadcast(size_px: [u32; 2]) -> SnapshotOptions {
         view: ViewChoice::Named(ViewName::Broadcast),
         time_s: None,
         ui: false,
+        ..Default::default()
     }
 }
 
@@ -122,6 +123,7 @@ fn a_long_serve_leaves_its_mark_beyond_the_service_line() {
         view: ViewChoice::Camera(camera),
         time_s: None,
         ui: false,
+        ..Default::default()
     };
     let picture = snapshotter.render(&simulated, &options).unwrap();
     // The mark: the serve's orange at 92 % over the blue court.

@@ -34,6 +34,7 @@ fn close_up(preset: &str) -> Picture {
         view: ViewChoice::Camera(camera),
         time_s: Some(T_S),
         ui: false,
+        ..Default::default()
     };
     let picture = snapshotter.render(&simulated, &options).unwrap();
     if let Some(dir) = std::env::var_os("SPINLAB_KEEP_PICTURES") {

@@ -144,7 +144,7 @@ impl ModelArgs {
 
 impl ServeArgs {
     /// The flags as a serve layer, checked in their units.
-    fn flag_layer(&self) -> Result<ServeLayer, ServeFileError> {
+    pub fn flag_layer(&self) -> Result<ServeLayer, ServeFileError> {
         let layer = ServeLayer {
             position_m: self.position,
             speed_kmh: self.speed_kmh,

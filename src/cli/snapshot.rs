@@ -1,12 +1,16 @@
-//! `spinlab snapshot`: draws serves offscreen to a PNG (CLI glue; the work is in
-//! `spinlab::snapshot`).
+//! `spinlab snapshot`: draws serves (presets, a serve file or a serve set) offscreen to a
+//! PNG, or a replay to an image sequence (CLI glue; the work is in `spinlab::snapshot`).
 
 use std::path::PathBuf;
 
 use clap::Args;
 
 use spinlab::render::ViewName;
-use spinlab::snapshot::{snapshot_to_file, SnapshotError, SnapshotOptions, ViewChoice};
+use spinlab::serve_file::{resolve, NamedServe};
+use spinlab::snapshot::{
+    simulate_coloured, snapshot_frames, write_png_atomic, Layout, SnapshotError,
+    SnapshotOptions, Snapshotter, ViewChoice, MAX_SPLIT_PANES,
+};
 
 use super::{usage, ServeArgs};
 
@@ -14,8 +18,28 @@ use super::{usage, ServeArgs};
 #[derive(Args, Debug)]
 pub struct SnapshotArgs {
     /// The PNG to write (written atomically: a temporary file, then a rename).
-    #[arg(long, value_name = "FILE.png")]
-    pub out: PathBuf,
+    #[arg(long, value_name = "FILE.png", required_unless_present = "frames", conflicts_with = "frames")]
+    pub out: Option<PathBuf>,
+    /// Write an image sequence of the replay instead: DIR/frame_00000.png, … from contact to
+    /// the end of the longest path, every serve launched together.
+    #[arg(long, value_name = "DIR")]
+    pub frames: Option<PathBuf>,
+    /// Frames per second of serve time for --frames.
+    #[arg(long, value_name = "N", default_value_t = 30, requires = "frames",
+          value_parser = clap::value_parser!(u32).range(1..=240))]
+    pub fps: u32,
+    /// A serve-set file (TOML, one [[serve]] table per serve): draws its visible serves in
+    /// their colours; serve and model flags apply on top of each.
+    #[arg(long, value_name = "FILE.toml", conflicts_with_all = ["preset", "serve"])]
+    pub set: Option<PathBuf>,
+    /// One pane per serve (1 to 4), side by side on the same clock and camera, instead of all
+    /// serves in one view.
+    #[arg(long)]
+    pub split: bool,
+    /// No legend over the view (by default one is drawn when there are several serves or
+    /// panes).
+    #[arg(long)]
+    pub no_legend: bool,
     /// Image size in pixels.
     #[arg(long, value_name = "WxH", default_value = "1280x720")]
     pub size: String,
@@ -66,17 +90,83 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
             )));
         }
     }
-    let serves = args.serve.serves()?;
+    let serves = coloured_serves(args)?;
+    if args.split && serves.len() > MAX_SPLIT_PANES {
+        return Err(usage(format!(
+            "--split: {} serves to show; a split view has 1 to {MAX_SPLIT_PANES} panes",
+            serves.len()
+        )));
+    }
     let options = SnapshotOptions {
         size_px,
         view: ViewChoice::Named(view),
         time_s: args.time_s,
         ui: args.ui,
+        layout: if args.split {
+            Layout::Split
+        } else {
+            Layout::Overlay
+        },
+        legend: !args.no_legend && (serves.len() > 1 || args.split),
     };
-    match snapshot_to_file(&serves, &options, &args.out) {
-        Ok(_) => Ok(()),
+    let result = match (&args.frames, &args.out) {
+        (Some(directory), _) => snapshot_frames(&serves, &options, directory, args.fps).map(|n| {
+            eprintln!("spinlab: {n} frames at {} fps in {}", args.fps, directory.display());
+        }),
+        (None, Some(out)) => picture_to_file(&serves, &options, out),
+        (None, None) => Err(SnapshotError::Serve("--out or --frames is required".into())),
+    };
+    match result {
+        Ok(()) => Ok(()),
         Err(error @ SnapshotError::Size { .. }) => Err(usage(error.to_string())),
         // The library's messages name the file or the adapter already.
         Err(error) => Err(error.into()),
     }
+}
+
+fn picture_to_file(
+    serves: &[(NamedServe, u32)],
+    options: &SnapshotOptions,
+    out: &std::path::Path,
+) -> Result<(), SnapshotError> {
+    spinlab::snapshot::check_size_nonzero(options.size_px)?;
+    let simulated = simulate_coloured(serves)?;
+    let mut snapshotter = Snapshotter::new()?;
+    let picture = snapshotter.render(&simulated, options)?;
+    write_png_atomic(out, &picture)
+}
+
+/// The serves to draw with their colours: the set's visible serves (flags on top of each),
+/// or the presets / serve file in the palette's order.
+fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>> {
+    let Some(path) = &args.set else {
+        let serves = args.serve.serves()?;
+        return Ok(serves
+            .into_iter()
+            .enumerate()
+            .map(|(i, s)| (s, spinlab::render::palette::trail_colour_srgb(i)))
+            .collect());
+    };
+    let set = spinlab::serve_set::load(path).map_err(|e| match e {
+        spinlab::serve_set::SetFileError::Io { ref source, .. }
+            if source.kind() != std::io::ErrorKind::NotFound =>
+        {
+            anyhow::anyhow!("--set {e}")
+        }
+        other => usage(format!("--set {other}")),
+    })?;
+    let flags = args.serve.flag_layer()?;
+    let serves: Vec<(NamedServe, u32)> = set
+        .serves
+        .iter()
+        .filter(|s| s.visible)
+        .map(|s| Ok((resolve(&[s.layer.clone(), flags.clone()])?, s.colour_srgb)))
+        .collect::<Result<_, spinlab::serve_file::ServeFileError>>()?;
+    if serves.is_empty() {
+        return Err(usage(format!(
+            "--set {}: no visible serve (set visible = true on one)",
+            path.display()
+        )));
+    }
+    Ok(serves)
 }

@@ -16,6 +16,7 @@ pub mod court;
 pub mod device;
 pub mod error;
 pub mod gpu_types;
+pub mod layout;
 pub mod marks;
 pub mod mesh;
 pub mod net;
@@ -30,7 +31,7 @@ pub mod trail;
 pub use camera::{Camera, OrbitCamera, ViewName};
 pub use device::Gpu;
 pub use error::RenderError;
-pub use renderer::Renderer;
+pub use renderer::{Pane, PreparedScene, Renderer};
 pub use scene::{Scene, SceneServe, SurfaceLook};
 
 /// The colour format every SpinLab picture is drawn in: 8-bit sRGB, so lighting is computed

@@ -57,13 +57,28 @@ struct Targets {
     depth: wgpu::TextureView,
 }
 
+/// One picture inside the target: a rectangle, its camera and its scene (split views draw
+/// several side by side in one pass).
+#[derive(Clone, Copy)]
+pub struct Pane<'a> {
+    /// x, y, width, height from the target's top left (px); inside the target, not empty.
+    pub viewport_px: [u32; 4],
+    /// The camera framing the rectangle.
+    pub camera: &'a Camera,
+    /// What the rectangle shows.
+    pub prepared: &'a PreparedScene,
+}
+
 /// Draws SpinLab scenes.
 pub struct Renderer {
     pipelines: Pipelines,
     sample_count: u32,
-    frame_buffer: wgpu::Buffer,
-    frame_bind_group: wgpu::BindGroup,
-    ground: Option<(SurfaceLook, GpuMesh)>,
+    sky_buffer: wgpu::Buffer,
+    /// One frame uniform and bind group per pane drawn in a pass (grown on demand): each
+    /// pane's camera must be in its own buffer, as writes land only at the submit.
+    frame_slots: Vec<(wgpu::Buffer, wgpu::BindGroup)>,
+    /// The ground of each surface drawn so far (split panes may show different courts).
+    ground: Vec<(SurfaceLook, GpuMesh)>,
     lines: Option<GpuMesh>,
     posts: Option<GpuMesh>,
     tape: Option<GpuMesh>,
@@ -78,12 +93,6 @@ impl Renderer {
     pub fn new(gpu: &Gpu, sample_count: u32) -> Self {
         let device = &gpu.device;
         let pipelines = Pipelines::new(device, sample_count);
-        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("frame"),
-            size: std::mem::size_of::<FrameUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
         let sky = SkyUniform {
             zenith: linear_rgba(palette::SKY_ZENITH_SRGB, 1.0),
             horizon: linear_rgba(palette::SKY_HORIZON_SRGB, 1.0),
@@ -94,26 +103,12 @@ impl Renderer {
             contents: bytemuck::bytes_of(&sky),
             usage: wgpu::BufferUsages::UNIFORM,
         });
-        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("frame"),
-            layout: &pipelines.frame_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: frame_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: sky_buffer.as_entire_binding(),
-                },
-            ],
-        });
         Self {
             pipelines,
             sample_count,
-            frame_buffer,
-            frame_bind_group,
-            ground: None,
+            sky_buffer,
+            frame_slots: Vec::new(),
+            ground: Vec::new(),
             lines: GpuMesh::upload(device, "lines", &lines_mesh()),
             posts: GpuMesh::upload(device, "posts", &posts_mesh()),
             tape: GpuMesh::upload(device, "tape", &tape_mesh()),
@@ -131,9 +126,10 @@ impl Renderer {
     /// Builds a scene's draw data.
     pub fn prepare(&mut self, gpu: &Gpu, scene: &Scene<'_>) -> PreparedScene {
         let device = &gpu.device;
-        if self.ground.as_ref().map(|(look, _)| *look) != Some(scene.surface) {
-            self.ground = GpuMesh::upload(device, "ground", &ground_mesh(scene.surface))
-                .map(|mesh| (scene.surface, mesh));
+        if !self.ground.iter().any(|(look, _)| *look == scene.surface) {
+            if let Some(mesh) = GpuMesh::upload(device, "ground", &ground_mesh(scene.surface)) {
+                self.ground.push((scene.surface, mesh));
+            }
         }
         let instances: Vec<BallInstance> = ball_instances(scene);
         let balls = (!instances.is_empty()).then(|| {
@@ -214,23 +210,76 @@ impl Renderer {
         camera: &Camera,
         prepared: &PreparedScene,
     ) {
-        self.ensure_targets(&gpu.device, size_px);
-        let view_size_px = [viewport_px[2].max(1), viewport_px[3].max(1)];
-        let clip_from_world = camera.clip_from_world(view_size_px);
-        let frame = FrameUniform {
-            clip_from_world: clip_from_world.to_cols_array_2d(),
-            world_from_clip: clip_from_world.inverse().to_cols_array_2d(),
-            camera_position_m: camera.eye_m.extend(1.0).to_array(),
-            sun_direction: sun_direction().extend(0.0).to_array(),
-            viewport_px: [
-                view_size_px[0] as f32,
-                view_size_px[1] as f32,
-                MIN_STRIP_WIDTH_PX,
-                MIN_TRAIL_WIDTH_PX,
-            ],
+        let pane = Pane {
+            viewport_px,
+            camera,
+            prepared,
         };
-        gpu.queue
-            .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&frame));
+        self.encode_panes(gpu, encoder, target, size_px, &[pane]);
+    }
+
+    fn frame_slot(&mut self, device: &wgpu::Device, index: usize) -> &wgpu::BindGroup {
+        while self.frame_slots.len() <= index {
+            let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("frame"),
+                size: std::mem::size_of::<FrameUniform>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("frame"),
+                layout: &self.pipelines.frame_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: buffer.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: self.sky_buffer.as_entire_binding(),
+                    },
+                ],
+            });
+            self.frame_slots.push((buffer, bind_group));
+        }
+        &self.frame_slots[index].1
+    }
+
+    /// Encodes one 3D pass over `target` (cleared first) drawing every pane in its own
+    /// rectangle with its own camera and scene. Encode one such pass per submit (the cameras
+    /// go to the GPU through `queue.write_buffer`).
+    pub fn encode_panes(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size_px: [u32; 2],
+        panes: &[Pane<'_>],
+    ) {
+        self.ensure_targets(&gpu.device, size_px);
+        for (index, pane) in panes.iter().enumerate() {
+            let [_, _, w, h] = pane.viewport_px;
+            let view_size_px = [w.max(1), h.max(1)];
+            let clip_from_world = pane.camera.clip_from_world(view_size_px);
+            let frame = FrameUniform {
+                clip_from_world: clip_from_world.to_cols_array_2d(),
+                world_from_clip: clip_from_world.inverse().to_cols_array_2d(),
+                camera_position_m: pane.camera.eye_m.extend(1.0).to_array(),
+                sun_direction: sun_direction().extend(0.0).to_array(),
+                viewport_px: [
+                    view_size_px[0] as f32,
+                    view_size_px[1] as f32,
+                    MIN_STRIP_WIDTH_PX,
+                    MIN_TRAIL_WIDTH_PX,
+                ],
+            };
+            self.frame_slot(&gpu.device, index);
+            gpu.queue.write_buffer(
+                &self.frame_slots[index].0,
+                0,
+                bytemuck::bytes_of(&frame),
+            );
+        }
 
         // ensure_targets has just set them.
         let Some(targets) = self.targets.as_ref() else {
@@ -269,51 +318,54 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_viewport(
-            viewport_px[0] as f32,
-            viewport_px[1] as f32,
-            view_size_px[0] as f32,
-            view_size_px[1] as f32,
-            0.0,
-            1.0,
-        );
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
+        for (index, pane) in panes.iter().enumerate() {
+            let [x, y, w, h] = pane.viewport_px;
+            pass.set_viewport(
+                x as f32,
+                y as f32,
+                w.max(1) as f32,
+                h.max(1) as f32,
+                0.0,
+                1.0,
+            );
+            pass.set_bind_group(0, &self.frame_slots[index].1, &[]);
+            let prepared = pane.prepared;
 
-        pass.set_pipeline(&self.pipelines.lit);
-        if let Some((look, ground)) = &self.ground {
-            if *look == prepared.surface {
+            pass.set_pipeline(&self.pipelines.lit);
+            if let Some((_, ground)) = self.ground.iter().find(|(l, _)| *l == prepared.surface) {
                 ground.draw(&mut pass);
             }
+            draw(&mut pass, &self.posts);
+            if pane.camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
+                draw(&mut pass, &prepared.stands);
+            }
+
+            pass.set_pipeline(&self.pipelines.strip);
+            draw(&mut pass, &self.lines);
+            draw(&mut pass, &self.tape);
+
+            // The sky after the opaque court, at the far plane: only pixels nothing covered
+            // run its fragment shader (a full-screen pass costs ~15 ms at 1280×720 on
+            // llvmpipe).
+            pass.set_pipeline(&self.pipelines.sky);
+            pass.draw(0..3, 0..1);
+
+            pass.set_pipeline(&self.pipelines.trail);
+            draw(&mut pass, &prepared.trails);
+
+            if let (Some(sphere), Some((instances, count))) = (&self.sphere, &prepared.balls) {
+                pass.set_pipeline(&self.pipelines.ball);
+                pass.set_vertex_buffer(0, sphere.vertex_buffer.slice(..));
+                pass.set_vertex_buffer(1, instances.slice(..));
+                pass.set_index_buffer(sphere.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..sphere.index_count, 0, 0..*count);
+            }
+
+            // Transparent last: marks on the court, then the net in front of or behind them.
+            pass.set_pipeline(&self.pipelines.blend);
+            draw(&mut pass, &prepared.marks);
+            draw(&mut pass, &self.net_panel);
         }
-        draw(&mut pass, &self.posts);
-        if camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
-            draw(&mut pass, &prepared.stands);
-        }
-
-        pass.set_pipeline(&self.pipelines.strip);
-        draw(&mut pass, &self.lines);
-        draw(&mut pass, &self.tape);
-
-        // The sky after the opaque court, at the far plane: only pixels nothing covered run
-        // its fragment shader (a full-screen pass costs ~15 ms at 1280×720 on llvmpipe).
-        pass.set_pipeline(&self.pipelines.sky);
-        pass.draw(0..3, 0..1);
-
-        pass.set_pipeline(&self.pipelines.trail);
-        draw(&mut pass, &prepared.trails);
-
-        if let (Some(sphere), Some((instances, count))) = (&self.sphere, &prepared.balls) {
-            pass.set_pipeline(&self.pipelines.ball);
-            pass.set_vertex_buffer(0, sphere.vertex_buffer.slice(..));
-            pass.set_vertex_buffer(1, instances.slice(..));
-            pass.set_index_buffer(sphere.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..sphere.index_count, 0, 0..*count);
-        }
-
-        // Transparent last: marks on the court, then the net in front of or behind them.
-        pass.set_pipeline(&self.pipelines.blend);
-        draw(&mut pass, &prepared.marks);
-        draw(&mut pass, &self.net_panel);
     }
 }
 

@@ -92,6 +92,7 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
             view: ViewChoice::Named(ViewName::Broadcast),
             time_s: None,
             ui: false,
+            ..Default::default()
         },
         &path,
     )?;

@@ -7,6 +7,7 @@
 //! nothing of egui.
 
 pub mod bench;
+pub mod layout;
 mod overlay;
 mod png;
 
@@ -14,11 +15,13 @@ use glam::Vec3;
 
 use crate::physics::{self, Trajectory};
 use crate::render::readback::{read_rgba, OffscreenTarget};
+use crate::physics::Stepping;
 use crate::render::{
-    palette, Camera, Gpu, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName,
+    palette, Camera, Gpu, Pane, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName,
 };
 use crate::serve_file::NamedServe;
 
+pub use layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
 pub use overlay::{encode_egui_pass, EguiFrame, ServeRow};
 pub use png::write_png_atomic;
 
@@ -97,6 +100,8 @@ pub struct SimulatedServe {
     pub ball_radius_m: f64,
     /// The court surface's preset name.
     pub surface_name: String,
+    /// The model in a few words for legends ("validated model", "seed model").
+    pub model_name: String,
 }
 
 impl SimulatedServe {
@@ -125,10 +130,19 @@ pub fn scene_of<'a>(
 
 /// Simulates each serve under its own model, giving each the next trail colour.
 pub fn simulate_serves(serves: &[NamedServe]) -> Result<Vec<SimulatedServe>, SnapshotError> {
-    serves
+    let coloured: Vec<(NamedServe, u32)> = serves
         .iter()
         .enumerate()
-        .map(|(i, serve)| {
+        .map(|(i, s)| (s.clone(), palette::trail_colour_srgb(i)))
+        .collect();
+    simulate_coloured(&coloured)
+}
+
+/// Simulates each serve under its own model, in the colour given with it (a serve set's).
+pub fn simulate_coloured(serves: &[(NamedServe, u32)]) -> Result<Vec<SimulatedServe>, SnapshotError> {
+    serves
+        .iter()
+        .map(|(serve, colour_srgb)| {
             let trajectory = physics::simulate(&serve.spec, &serve.model).map_err(|source| {
                 SnapshotError::Simulation {
                     name: serve.name.clone(),
@@ -138,12 +152,21 @@ pub fn simulate_serves(serves: &[NamedServe]) -> Result<Vec<SimulatedServe>, Sna
             Ok(SimulatedServe {
                 name: serve.name.clone(),
                 trajectory,
-                colour_srgb: palette::trail_colour_srgb(i),
+                colour_srgb: *colour_srgb,
                 ball_radius_m: serve.model.ball.radius_m,
                 surface_name: serve.model.surface.name.clone(),
+                model_name: model_name(&serve.model),
             })
         })
         .collect()
+}
+
+/// The model in a few words: "seed model" for the seed program's, else "validated model".
+pub fn model_name(model: &crate::physics::Model) -> String {
+    match model.stepping {
+        Stepping::Seed => "seed model".into(),
+        _ => "validated model".into(),
+    }
 }
 
 /// Where the picture is seen from.
@@ -166,6 +189,10 @@ pub struct SnapshotOptions {
     pub time_s: Option<f64>,
     /// Draw the egui panels on top.
     pub ui: bool,
+    /// All serves in one view, or one pane per serve.
+    pub layout: Layout,
+    /// A legend over the 3D view: each serve's colour, name and call (in split, one per pane).
+    pub legend: bool,
 }
 
 impl Default for SnapshotOptions {
@@ -175,6 +202,8 @@ impl Default for SnapshotOptions {
             view: ViewChoice::Named(ViewName::Broadcast),
             time_s: None,
             ui: false,
+            layout: Layout::Overlay,
+            legend: false,
         }
     }
 }
@@ -189,8 +218,10 @@ pub struct Picture {
     /// The camera it was drawn with (to project world points in tests).
     pub camera: Camera,
     /// The rectangle the 3D scene fills (x, y, width, height, px): the whole picture, or
-    /// the part right of the UI panel.
+    /// the part right of the UI panel (in split, the first pane's).
     pub viewport_px: [u32; 4],
+    /// Every pane's rectangle and camera (one in the overlay layout).
+    pub panes: Vec<([u32; 4], Camera)>,
 }
 
 impl Picture {
@@ -261,27 +292,68 @@ impl Snapshotter {
         serves: &[SimulatedServe],
         options: &SnapshotOptions,
     ) -> Result<Picture, SnapshotError> {
+        self.render_with_cameras(serves, options, &[])
+    }
+
+    /// [`Self::render`], with pane `i` seen by `cameras[i]` where given (the window's own
+    /// cameras); panes without one take `options.view`.
+    pub fn render_with_cameras(
+        &mut self,
+        serves: &[SimulatedServe],
+        options: &SnapshotOptions,
+        cameras: &[Camera],
+    ) -> Result<Picture, SnapshotError> {
         let size_px = options.size_px;
         self.gpu.check_size(size_px)?;
-        let surface = serves.first().map_or(SurfaceLook::Hard, |s| {
-            SurfaceLook::of_surface_name(&s.surface_name)
-        });
-        let scene = scene_of(serves, surface, options.time_s);
         // With the UI the scene fills the part right of the panel, when that part is usable.
         let panel_px = overlay::panel_width_px(size_px);
-        let viewport_px = if options.ui && size_px[0] >= panel_px + 64 {
+        let area_px = if options.ui && size_px[0] >= panel_px + 64 {
             [panel_px, 0, size_px[0] - panel_px, size_px[1]]
         } else {
             [0, 0, size_px[0], size_px[1]]
         };
-        let view_size_px = [viewport_px[2], viewport_px[3]];
-        let camera = match options.view {
-            ViewChoice::Named(view) => {
-                let points: Vec<Vec3> = scene.path_points_m();
-                view.camera(&points, view_size_px)
+        // Which serves each pane shows.
+        let groups: Vec<Vec<usize>> = match options.layout {
+            Layout::Overlay => vec![(0..serves.len()).collect()],
+            Layout::Split => {
+                if serves.len() > MAX_SPLIT_PANES {
+                    return Err(SnapshotError::Serve(format!(
+                        "--split: {} serves; a split view shows 1 to {MAX_SPLIT_PANES} (hide some \
+                         with visible = false)",
+                        serves.len()
+                    )));
+                }
+                (0..serves.len().max(1)).map(|i| vec![i]).collect()
             }
-            ViewChoice::Camera(camera) => camera,
         };
+        let rects = pane_rects_px(area_px, groups.len());
+        let scenes: Vec<Scene<'_>> = groups
+            .iter()
+            .map(|group| {
+                let chosen: Vec<SceneServe<'_>> = group
+                    .iter()
+                    .filter_map(|&i| serves.get(i))
+                    .map(SimulatedServe::scene_serve)
+                    .collect();
+                let surface = group
+                    .first()
+                    .and_then(|&i| serves.get(i))
+                    .map_or(SurfaceLook::Hard, |s| SurfaceLook::of_surface_name(&s.surface_name));
+                Scene::new(surface, chosen, options.time_s)
+            })
+            .collect();
+        // Named views frame every serve shown, the same in every pane, so split panes compare
+        // like for like.
+        let all_points: Vec<Vec3> = scene_of(serves, SurfaceLook::Hard, options.time_s).path_points_m();
+        let pane_cameras: Vec<Camera> = rects
+            .iter()
+            .enumerate()
+            .map(|(i, rect)| match (cameras.get(i), options.view) {
+                (Some(camera), _) => *camera,
+                (None, ViewChoice::Camera(camera)) => camera,
+                (None, ViewChoice::Named(view)) => view.camera(&all_points, [rect[2], rect[3]]),
+            })
+            .collect();
         // Device errors (validation, out of memory) come back as errors, not panics.
         let validation = self
             .gpu
@@ -291,7 +363,20 @@ impl Snapshotter {
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let prepared = self.renderer.prepare(&self.gpu, &scene);
+        let prepared: Vec<_> = scenes
+            .iter()
+            .map(|scene| self.renderer.prepare(&self.gpu, scene))
+            .collect();
+        let panes: Vec<Pane<'_>> = rects
+            .iter()
+            .zip(&pane_cameras)
+            .zip(&prepared)
+            .map(|((rect, camera), prepared)| Pane {
+                viewport_px: *rect,
+                camera,
+                prepared,
+            })
+            .collect();
         let target = OffscreenTarget::new(&self.gpu, size_px);
         let mut encoder = self
             .gpu
@@ -299,22 +384,31 @@ impl Snapshotter {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("snapshot"),
             });
-        self.renderer.encode_in_viewport(
-            &self.gpu,
-            &mut encoder,
-            &target.view,
-            size_px,
-            viewport_px,
-            &camera,
-            &prepared,
-        );
+        self.renderer
+            .encode_panes(&self.gpu, &mut encoder, &target.view, size_px, &panes);
         let mut extra = Vec::new();
-        if options.ui {
+        if options.ui || options.legend {
             let rows: Vec<ServeRow> = serves.iter().map(ServeRow::of_serve).collect();
+            let legends: Vec<overlay::Legend> = if options.legend {
+                groups
+                    .iter()
+                    .zip(&rects)
+                    .map(|(group, rect)| overlay::Legend {
+                        rect_px: *rect,
+                        rows: group.iter().filter_map(|&i| rows.get(i).cloned()).collect(),
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let content = overlay::OverlayContent {
+                panel: options.ui.then_some(rows.as_slice()),
+                legends: &legends,
+            };
             let overlay = self
                 .overlay
                 .get_or_insert_with(|| overlay::Overlay::new(&self.gpu));
-            extra = overlay.encode(&self.gpu, &mut encoder, &target.view, size_px, &rows);
+            extra = overlay.encode(&self.gpu, &mut encoder, &target.view, size_px, &content);
         }
         let (buffer, padded) = target.encode_copy(&self.gpu, &mut encoder);
         extra.push(encoder.finish());
@@ -328,8 +422,9 @@ impl Snapshotter {
         Ok(Picture {
             size_px,
             rgba,
-            camera,
-            viewport_px,
+            camera: pane_cameras.first().copied().unwrap_or(ViewName::Broadcast.camera(&[], size_px)),
+            viewport_px: rects.first().copied().unwrap_or(area_px),
+            panes: rects.into_iter().zip(pane_cameras).collect(),
         })
     }
 }
@@ -346,4 +441,52 @@ pub fn snapshot_to_file(
     let picture = snapshotter.render(&simulated, options)?;
     write_png_atomic(path, &picture)?;
     Ok(picture)
+}
+
+/// The latest end of `serves`' paths (s): how long a replay of them lasts.
+pub fn replay_end_s(serves: &[SimulatedServe]) -> f64 {
+    serves
+        .iter()
+        .map(|s| s.trajectory.end.t_s)
+        .fold(0.0, f64::max)
+}
+
+/// Frames per second an image sequence may have.
+pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=240;
+
+/// An image sequence of the replay: `DIR/frame_00000.png`, … at `fps` frames per second of
+/// serve time from contact to the end of the longest path (the last frame at that end),
+/// every serve launched together. Each PNG is written atomically; returns the frame count.
+pub fn snapshot_frames(
+    serves: &[(NamedServe, u32)],
+    options: &SnapshotOptions,
+    directory: &std::path::Path,
+    fps: u32,
+) -> Result<usize, SnapshotError> {
+    check_size_nonzero(options.size_px)?;
+    if !FPS_RANGE.contains(&fps) {
+        return Err(SnapshotError::Serve(format!(
+            "--fps {fps}: out of range; accepted {} to {} frames per second",
+            FPS_RANGE.start(),
+            FPS_RANGE.end()
+        )));
+    }
+    let simulated = simulate_coloured(serves)?;
+    std::fs::create_dir_all(directory).map_err(|e| SnapshotError::Write {
+        path: directory.display().to_string(),
+        detail: e.to_string(),
+    })?;
+    let mut snapshotter = Snapshotter::new()?;
+    let end_s = replay_end_s(&simulated);
+    let count = (end_s * f64::from(fps)).ceil() as usize + 1;
+    for k in 0..count {
+        let time_s = (k as f64 / f64::from(fps)).min(end_s);
+        let frame = SnapshotOptions {
+            time_s: Some(time_s),
+            ..*options
+        };
+        let picture = snapshotter.render(&simulated, &frame)?;
+        write_png_atomic(&directory.join(format!("frame_{k:05}.png")), &picture)?;
+    }
+    Ok(count)
 }

@@ -1,6 +1,8 @@
 //! The egui panels of a snapshot (`--ui`): a left panel listing each serve with its colour,
-//! speed, call and margin, drawn by egui-wgpu in a second pass over the finished 3D picture
-//! (egui's pipeline has no depth attachment, so it cannot share the 3D pass).
+//! speed, call and margin, and the legends over the 3D view (each serve's colour, name,
+//! surface, model and call; one per split pane), drawn by egui-wgpu in a second pass over the
+//! finished 3D picture (egui's pipeline has no depth attachment, so it cannot share the 3D
+//! pass).
 
 use egui::{Color32, RichText};
 
@@ -22,6 +24,8 @@ pub struct ServeRow {
     pub call: String,
     /// Margin to the nearest line (mm; positive = in), if it landed.
     pub margin_mm: Option<f64>,
+    /// Surface and model ("clay, validated model").
+    pub detail: String,
 }
 
 impl ServeRow {
@@ -44,8 +48,26 @@ impl ServeRow {
             speed_kmh: speed_mps * 3.6,
             call: format!("{verdict} ({} box)", call.box_side.name()),
             margin_mm: call.margin_mm,
+            detail: format!("{}, {}", serve.surface_name, serve.model_name),
         }
     }
+}
+
+/// A legend drawn over one pane of the 3D view.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Legend {
+    /// The pane (x, y, width, height, px).
+    pub rect_px: [u32; 4],
+    /// Its serves.
+    pub rows: Vec<ServeRow>,
+}
+
+/// What the egui pass draws.
+pub struct OverlayContent<'a> {
+    /// The left serve panel (`--ui`), if any.
+    pub panel: Option<&'a [ServeRow]>,
+    /// Legends over the panes.
+    pub legends: &'a [Legend],
 }
 
 /// Width of the serve panel (points).
@@ -88,7 +110,7 @@ impl Overlay {
         encoder: &mut wgpu::CommandEncoder,
         target: &wgpu::TextureView,
         size_px: [u32; 2],
-        rows: &[ServeRow],
+        content: &OverlayContent<'_>,
     ) -> Vec<wgpu::CommandBuffer> {
         let pixels_per_point = pixels_per_point(size_px);
         let screen = egui::Rect::from_min_size(
@@ -110,7 +132,14 @@ impl Overlay {
                 .entry(egui::ViewportId::ROOT)
                 .or_default()
                 .native_pixels_per_point = Some(pixels_per_point);
-            let mut full = self.context.run_ui(input, |ui| serve_panel(ui, rows));
+            let mut full = self.context.run_ui(input, |ui| {
+                if let Some(rows) = content.panel {
+                    serve_panel(ui, rows);
+                }
+                for (i, legend) in content.legends.iter().enumerate() {
+                    legend_box(ui, i, legend, pixels_per_point);
+                }
+            });
             textures.append(std::mem::take(&mut full.textures_delta));
             output = Some(full);
         }
@@ -235,5 +264,51 @@ fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
                 ui.label(format!("{}  {margin}", row.call));
                 ui.add_space(4.0);
             }
+        });
+}
+
+/// A legend in the top left corner of its pane: a swatch of each serve's colour, its name,
+/// surface and model, and its call with the margin.
+fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point: f32) {
+    let [x, y, _, _] = legend.rect_px;
+    let at = egui::pos2(x as f32, y as f32) / pixels_per_point + egui::vec2(8.0, 8.0);
+    egui::Area::new(egui::Id::unique(("legend", index)))
+        .fixed_pos(at)
+        .interactable(false)
+        // A snapshot is one still frame: no fade-in animation.
+        .fade_in(false)
+        .show(ui.ctx(), |ui| {
+            egui::Frame::new()
+                .fill(Color32::from_black_alpha(170))
+                .corner_radius(4.0)
+                .inner_margin(egui::Margin::symmetric(8, 6))
+                .show(ui, |ui| {
+                    for row in &legend.rows {
+                        let [r, g, b] = palette::srgb_bytes(row.colour_srgb);
+                        ui.horizontal(|ui| {
+                            let (rect, _) = ui
+                                .allocate_exact_size(egui::vec2(18.0, 6.0), egui::Sense::hover());
+                            ui.painter()
+                                .rect_filled(rect, 2.0, Color32::from_rgb(r, g, b));
+                            ui.label(RichText::new(&row.name).strong().color(Color32::WHITE));
+                            let margin = row
+                                .margin_mm
+                                .map_or_else(String::new, |m| format!(" {m:+.0} mm"));
+                            ui.label(
+                                RichText::new(format!(
+                                    "{:.0} km/h · {}{margin}",
+                                    row.speed_kmh,
+                                    row.call.split(' ').next().unwrap_or_default()
+                                ))
+                                .color(Color32::from_gray(220)),
+                            );
+                        });
+                        ui.label(
+                            RichText::new(&row.detail)
+                                .small()
+                                .color(Color32::from_gray(190)),
+                        );
+                    }
+                });
         });
 }
