@@ -7,7 +7,6 @@
 //! nothing of egui.
 
 pub mod bench;
-pub mod layout;
 mod overlay;
 mod png;
 
