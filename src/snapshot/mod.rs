@@ -20,7 +20,7 @@ use crate::render::{
 };
 use crate::serve_file::NamedServe;
 
-pub use layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
+pub use crate::render::layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
 pub use overlay::{encode_egui_pass, EguiFrame, ServeRow};
 pub use png::write_png_atomic;
 
