@@ -20,10 +20,10 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
 use winit::window::{Window, WindowId};
 
-use crate::render::{Gpu, Renderer, Scene, SceneServe, SurfaceLook};
+use crate::render::{Gpu, Pane, Renderer, Scene, SceneServe, SurfaceLook};
 use crate::settings;
 use crate::sim::SimThread;
-use crate::snapshot::{encode_egui_pass, EguiFrame};
+use crate::snapshot::{encode_egui_pass, window_screenshot, EguiFrame, Snapshotter};
 use crate::ui::{SpinLabUi, UiState, ViewImage};
 
 pub use frame_stats::{FrameTimes, FRAME_STATS_ENV};
@@ -215,6 +215,8 @@ struct Running {
     next_repaint: Option<Instant>,
     /// egui texture changes not yet applied (kept over frames the surface could not draw).
     pending_textures: egui::TexturesDelta,
+    /// Renders screenshots off-screen at the size the user picked (opened at the first).
+    shooter: Option<Snapshotter>,
 }
 
 impl Running {
@@ -308,6 +310,7 @@ impl Running {
             last_save: Instant::now(),
             next_repaint: None,
             pending_textures: egui::TexturesDelta::default(),
+            shooter: None,
         })
     }
 
@@ -364,6 +367,9 @@ impl Running {
         if let Some(serves) = self.ui.take_changed_serves() {
             self.sim.request(serves);
         }
+        if let Some(shot) = self.ui.screenshot_request.take() {
+            self.take_screenshot(&shot);
+        }
 
         let primitives = context.tessellate(output.shapes, output.pixels_per_point);
         let ui_done = Instant::now();
@@ -398,7 +404,11 @@ impl Running {
         if let Some(request) = request {
             self.view
                 .resize(&self.gpu, &mut self.egui_renderer, request.size_px);
-            let scene = scene(&self.ui, request.time_s);
+            let scenes: Vec<Scene<'_>> = request
+                .panes
+                .iter()
+                .map(|pane| scene(&self.ui, &pane.serves, request.time_s))
+                .collect();
             let moving = self.ui.state.playback.playing
                 || self.ui.rig.goal.is_some()
                 || self.egui_state.is_any_pointer_button_down()
@@ -414,14 +424,32 @@ impl Running {
                 }
                 None => &mut self.renderer,
             };
-            let prepared = renderer.prepare(&self.gpu, &scene);
-            renderer.encode(
+            let prepared: Vec<_> = scenes
+                .iter()
+                .map(|scene| renderer.prepare(&self.gpu, scene))
+                .collect();
+            // The panes were laid out for the requested size; the texture may be clamped.
+            let [w, h] = self.view.size_px;
+            let panes: Vec<Pane<'_>> = request
+                .panes
+                .iter()
+                .zip(&prepared)
+                .filter(|(pane, _)| pane.viewport_px[0] < w && pane.viewport_px[1] < h)
+                .map(|(pane, prepared)| {
+                    let [x, y, pw, ph] = pane.viewport_px;
+                    Pane {
+                        viewport_px: [x, y, pw.min(w - x), ph.min(h - y)],
+                        camera: &pane.camera,
+                        prepared,
+                    }
+                })
+                .collect();
+            renderer.encode_panes(
                 &self.gpu,
                 &mut encoder,
                 &self.view.render_view,
                 self.view.size_px,
-                &request.camera,
-                &prepared,
+                &panes,
             );
             self.view.encode_publish(&mut encoder);
         }
@@ -480,14 +508,38 @@ impl Running {
     }
 }
 
-/// The scene of the newest result at playback time `time_s`.
-fn scene(ui: &SpinLabUi, time_s: f64) -> Scene<'_> {
+impl Running {
+    /// Renders the requested screenshot off-screen and says where it went (or why not).
+    fn take_screenshot(&mut self, shot: &crate::ui::ScreenshotRequest) {
+        let started = Instant::now();
+        let shooter = match self.shooter.as_mut() {
+            Some(shooter) => Ok(shooter),
+            None => Snapshotter::new().map(|s| self.shooter.insert(s)),
+        };
+        let result = shooter.and_then(|shooter| window_screenshot(shooter, &self.ui, shot));
+        self.ui.notice = Some(match result {
+            Ok(picture) => format!(
+                "screenshot {}×{} saved to {} ({:.0} ms)",
+                picture.size_px[0],
+                picture.size_px[1],
+                shot.path.display(),
+                started.elapsed().as_secs_f64() * 1e3
+            ),
+            Err(e) => format!("screenshot not saved: {e}"),
+        });
+    }
+}
+
+/// The scene of the newest result for serves `shown` at playback time `time_s`: on the
+/// selected serve's court when it is shown, else the first shown serve's.
+fn scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scene<'a> {
     let serves = ui
         .trajectories()
         .into_iter()
+        .filter(|(i, _)| shown.contains(i))
         .map(|(i, trajectory)| SceneServe {
             trajectory,
-            colour_srgb: crate::render::palette::trail_colour_srgb(i),
+            colour_srgb: ui.state.serves[i].colour_srgb,
             ball_radius_m: ui
                 .results
                 .as_ref()
@@ -495,11 +547,17 @@ fn scene(ui: &SpinLabUi, time_s: f64) -> Scene<'_> {
                 .map_or(0.0335, |s| s.ball_radius_m as f32),
         })
         .collect();
-    Scene::new(
-        SurfaceLook::of_surface_name(&ui.state.conditions.surface),
-        serves,
-        Some(time_s),
-    )
+    let court = if shown.contains(&ui.state.selected) {
+        Some(ui.state.selected)
+    } else {
+        shown.first().copied()
+    };
+    let surface = court
+        .and_then(|i| ui.state.serves.get(i))
+        .map_or(SurfaceLook::Hard, |s| {
+            SurfaceLook::of_surface_name(&s.conditions.surface)
+        });
+    Scene::new(surface, serves, Some(time_s))
 }
 
 /// Opens an adapter that can present to `window`: the primary backends (Vulkan here) first,

@@ -225,13 +225,13 @@ fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();
     harness.run_steps(2);
     // By default the window flies the models' standard 1.21 kg/m³, as the command line does.
-    let standard = harness.state().state.conditions.air_density_kg_m3();
+    let standard = harness.state().state.serves[0].conditions.air_density_kg_m3();
     assert_eq!(standard, spinlab::physics::air::DEFAULT_DENSITY_KG_M3);
     harness
         .get_by_role_and_label(Role::Slider, "Temperature")
         .set_value_accesskit(35.0);
     harness.run_steps(2);
-    let conditions = &harness.state().state.conditions;
+    let conditions = &harness.state().state.serves[0].conditions;
     assert!(!conditions.standard_air);
     // 35 °C, sea level, 50 % humidity: 1.2929·273/308 − 0.0139 = 1.132 kg/m³ (Nathan's formula).
     let hot = conditions.air_density_kg_m3();

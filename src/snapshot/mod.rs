@@ -489,3 +489,49 @@ pub fn snapshot_frames(
     }
     Ok(count)
 }
+
+/// The window's view as a screenshot: the visible serves as last simulated, in their colours,
+/// laid out as the window shows them (overlay or split) with the window's cameras at its
+/// playback time, drawn off-screen at `request.size_px` whatever the window's size, with a
+/// legend, and the serve panel if asked. Writes the PNG atomically.
+pub fn window_screenshot(
+    snapshotter: &mut Snapshotter,
+    ui: &crate::ui::SpinLabUi,
+    request: &crate::ui::ScreenshotRequest,
+) -> Result<Picture, SnapshotError> {
+    check_size_nonzero(request.size_px)?;
+    let groups = ui.state.pane_groups();
+    let shown: Vec<usize> = groups.iter().flatten().copied().collect();
+    let serves: Vec<SimulatedServe> = shown
+        .iter()
+        .filter_map(|&i| {
+            let result = ui.results.as_ref()?.serves.get(i)?;
+            let trajectory = result.trajectory.as_ref().ok()?.clone();
+            let edit = &ui.state.serves[i];
+            Some(SimulatedServe {
+                name: edit.name.clone(),
+                trajectory,
+                colour_srgb: edit.colour_srgb,
+                ball_radius_m: result.ball_radius_m,
+                surface_name: edit.conditions.surface.clone(),
+                model_name: if edit.seed_stepping {
+                    "seed model".into()
+                } else {
+                    "validated model".into()
+                },
+            })
+        })
+        .collect();
+    let cameras: Vec<Camera> = (0..groups.len()).map(|i| ui.pane_camera(i)).collect();
+    let options = SnapshotOptions {
+        size_px: request.size_px,
+        view: ViewChoice::Camera(ui.rig.camera()),
+        time_s: Some(ui.state.playback.time_s),
+        ui: request.with_panels,
+        layout: ui.state.compare.layout,
+        legend: true,
+    };
+    let picture = snapshotter.render_with_cameras(&serves, &options, &cameras)?;
+    write_png_atomic(&request.path, &picture)?;
+    Ok(picture)
+}

@@ -1,5 +1,5 @@
-//! The serve editor: the serve list, presets, launch and spin sliders, the model choices,
-//! and the court and air shared by every serve.
+//! The serve editor: the serve list, then for the selected serve its name, preset, launch
+//! and spin sliders, model choices, and its own court and air.
 
 use egui::{ComboBox, RichText, Ui};
 
@@ -10,7 +10,7 @@ use crate::serve_file::presets;
 
 use super::serve_edit::{ServeEdit, BALL_WEAR};
 use super::value_slider::value_slider;
-use super::{SpinLabUi, UiState, MAX_SERVES};
+use super::{SpinLabUi, UiState};
 
 /// Slider ranges, in SI or the unit the label names.
 pub mod ranges {
@@ -41,17 +41,27 @@ pub mod ranges {
 /// The presets "Add serve" brings in, in turn.
 pub const ADD_ORDER: [&str; 5] = ["flat", "slice", "kick", "topspin", "second-serve"];
 
-/// Draws the editor for `state`'s selected serve and the shared conditions.
-pub fn editor_ui(ui: &mut Ui, state: &mut UiState) {
+/// Draws the serve list and the editor of the selected serve.
+pub fn editor_ui(ui: &mut Ui, app: &mut SpinLabUi) {
     ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            serve_list(ui, state);
+            super::serve_list::serve_list_ui(ui, app);
             ui.separator();
+            let state = &mut app.state;
             let units = state.units;
             let selected = state.selected;
             if let Some(serve) = state.serves.get_mut(selected) {
+                ui.horizontal(|ui| {
+                    ui.label("Name");
+                    ui.add(
+                        egui::TextEdit::singleline(&mut serve.name)
+                            .desired_width(170.0)
+                            .char_limit(60),
+                    )
+                    .on_hover_text("Rename the selected serve");
+                });
                 preset_picker(ui, serve);
                 launch_sliders(ui, serve, units);
                 ui.separator();
@@ -62,48 +72,18 @@ pub fn editor_ui(ui: &mut Ui, state: &mut UiState) {
         });
 }
 
-fn serve_list(ui: &mut Ui, state: &mut UiState) {
-    ui.heading("Serves");
-    let mut remove = None;
-    for i in 0..state.serves.len() {
-        ui.horizontal(|ui| {
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
-            ui.painter().rect_filled(rect, 3.0, SpinLabUi::colour(i));
-            let name = state.serves[i].name.clone();
-            if ui
-                .selectable_label(state.selected == i, format!("{}. {name}", i + 1))
-                .clicked()
-            {
-                state.selected = i;
-            }
-            if state.serves.len() > 1 && ui.small_button("x").on_hover_text("Remove").clicked() {
-                remove = Some(i);
-            }
-        });
-    }
-    if let Some(i) = remove {
-        state.serves.remove(i);
-        state.selected = state.selected.min(state.serves.len() - 1);
-    }
-    ui.horizontal(|ui| {
-        let can_add = state.serves.len() < MAX_SERVES;
-        if ui
-            .add_enabled(can_add, egui::Button::new("+ Add serve"))
-            .on_hover_text("The next preset, to compare with the others")
-            .clicked()
-        {
-            let next = ADD_ORDER[state.serves.len() % ADD_ORDER.len()];
-            let serve = ServeEdit::from_preset(next)
-                .unwrap_or_else(|_| state.serves[state.selected].clone());
-            state.serves.push(serve);
-            state.selected = state.serves.len() - 1;
-        }
-    });
-}
-
 fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.horizontal(|ui| {
-        let edited = ServeEdit::from_preset(&serve.name).map_or(true, |p| p != *serve);
+        // Edited when the launch or model differs from the preset's (colour, visibility and
+        // court belong to the list).
+        let edited = ServeEdit::from_preset(&serve.name).map_or(true, |p| {
+            ServeEdit {
+                colour_srgb: serve.colour_srgb,
+                visible: serve.visible,
+                conditions: serve.conditions.clone(),
+                ..p
+            } != *serve
+        });
         let shown = if edited {
             format!("{} (edited)", serve.name)
         } else {
@@ -115,7 +95,16 @@ fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
                 for name in presets::names() {
                     if ui.selectable_label(serve.name == name, name).clicked() {
                         match ServeEdit::from_preset(name) {
-                            Ok(preset) => *serve = preset,
+                            // The preset's launch and model; the list's colour, visibility
+                            // and the serve's court stay.
+                            Ok(preset) => {
+                                *serve = ServeEdit {
+                                    colour_srgb: serve.colour_srgb,
+                                    visible: serve.visible,
+                                    conditions: serve.conditions.clone(),
+                                    ..preset
+                                }
+                            }
                             Err(e) => log::error!("preset {name}: {e}"),
                         }
                     }
@@ -224,6 +213,24 @@ fn slider(
 
 fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.label(RichText::new("Model").strong());
+    ComboBox::from_label("Base model")
+        .selected_text(if serve.seed_stepping { "seed" } else { "validated" })
+        .show_ui(ui, |ui| {
+            if ui.selectable_label(!serve.seed_stepping, "validated").clicked() {
+                serve.seed_stepping = false;
+                serve.aero = AeroModel::Cross2020;
+                serve.bounce = BounceModel::Cross;
+            }
+            if ui
+                .selectable_label(serve.seed_stepping, "seed")
+                .on_hover_text("The seed program: its aero, bounce, stepping and gravity")
+                .clicked()
+            {
+                serve.seed_stepping = true;
+                serve.aero = AeroModel::Seed;
+                serve.bounce = BounceModel::Seed;
+            }
+        });
     ComboBox::from_label("Aero model")
         .selected_text(serve.aero.name())
         .show_ui(ui, |ui| {
@@ -260,8 +267,25 @@ fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
 }
 
 fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
-    ui.label(RichText::new("Court and air (all serves)").strong());
-    let conditions = &mut state.conditions;
+    ui.horizontal(|ui| {
+        ui.label(RichText::new("Court and air (this serve)").strong());
+        if state.serves.len() > 1
+            && ui
+                .small_button("apply to all")
+                .on_hover_text("Give every serve this serve's court and air")
+                .clicked()
+        {
+            let conditions = state.serves[state.selected].conditions.clone();
+            for serve in &mut state.serves {
+                serve.conditions = conditions.clone();
+            }
+        }
+    });
+    let selected = state.selected;
+    let Some(serve) = state.serves.get_mut(selected) else {
+        return;
+    };
+    let conditions = &mut serve.conditions;
     ComboBox::from_label("Surface")
         .selected_text(&conditions.surface)
         .show_ui(ui, |ui| {
@@ -288,6 +312,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
     );
     if (conditions.temperature_c, conditions.altitude_m) != weather_before {
         conditions.standard_air = false;
+        conditions.density_override_kg_m3 = None;
     }
     if conditions.standard_air {
         ui.label(format!(

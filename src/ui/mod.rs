@@ -1,5 +1,6 @@
-//! The window's egui panels: the serve editor (left), the readouts (right), the plots and
-//! the timeline (bottom) and the 3D view (centre, a texture the app draws into).
+//! The window's egui panels: the serve list and editor (left), the readouts (right), the
+//! comparison table, the plots and the timeline (bottom), the export window, and the 3D view
+//! (centre, a texture the app draws into: one view of every visible serve, or split panes).
 //!
 //! This module edits [`ServeEdit`]s, [`Conditions`] and view state, and shows simulation
 //! results. It must not step physics (the simulation thread does, see [`crate::sim`]), touch
@@ -7,10 +8,13 @@
 //! size the 3D view needs. So the whole UI runs in tests without a window (egui_kittest).
 
 pub mod camera_rig;
+pub mod compare_table;
 pub mod editor;
+pub mod export_panel;
 pub mod plots;
 pub mod readouts;
 pub mod serve_edit;
+pub mod serve_list;
 pub mod shortcuts;
 pub mod timeline;
 pub mod units;
@@ -23,20 +27,44 @@ use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
 use crate::physics::Trajectory;
-use crate::render::{palette, Camera};
+use crate::render::{palette, Camera, Layout, MAX_SPLIT_PANES};
 use crate::serve_file::NamedServe;
 use crate::sim::SimResult;
 
 pub use camera_rig::{CameraRig, OrbitPose};
+pub use export_panel::{ExportSettings, ScreenshotRequest};
 pub use serve_edit::{Conditions, ServeEdit};
 pub use timeline::Playback;
 pub use units::SpeedUnit;
 
-/// The most serves shown at once.
-pub const MAX_SERVES: usize = 8;
+/// The most serves in the list.
+pub const MAX_SERVES: usize = crate::serve_set::MAX_SET_SERVES;
 
 /// Version of [`UiState`]'s file layout; files of another version are replaced by defaults.
-pub const STATE_VERSION: u32 = 1;
+/// (2: each serve keeps its own court, air, colour and visibility.)
+pub const STATE_VERSION: u32 = 2;
+
+/// How the serves are compared in the view.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CompareSettings {
+    /// Every visible serve in one view, or one pane per visible serve (up to four).
+    pub layout: Layout,
+    /// Split panes share one camera (moving one moves all), else each has its own.
+    pub linked_cameras: bool,
+    /// Show the comparison table.
+    pub show_table: bool,
+}
+
+impl Default for CompareSettings {
+    fn default() -> Self {
+        Self {
+            layout: Layout::Overlay,
+            linked_cameras: true,
+            show_table: true,
+        }
+    }
+}
 
 /// Sizes and switches of the panels.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -77,10 +105,12 @@ pub struct UiState {
     pub version: u32,
     /// The serves, each with its own trail colour (by index).
     pub serves: Vec<ServeEdit>,
-    /// The serve the editor, readouts and plots are about.
+    /// The serve the editor and readouts are about, and the comparison is taken against.
     pub selected: usize,
-    /// Court and air.
-    pub conditions: Conditions,
+    /// Overlay or split, cameras linked, the table.
+    pub compare: CompareSettings,
+    /// Screenshot size, file names.
+    pub export: ExportSettings,
     /// Speed unit shown and typed.
     pub units: SpeedUnit,
     /// Camera.
@@ -97,7 +127,8 @@ impl Default for UiState {
             version: STATE_VERSION,
             serves: vec![ServeEdit::default()],
             selected: 0,
-            conditions: Conditions::default(),
+            compare: CompareSettings::default(),
+            export: ExportSettings::default(),
             units: SpeedUnit::default(),
             camera: OrbitPose::default(),
             layout: PanelLayout::default(),
@@ -120,11 +151,48 @@ impl UiState {
 
     /// The serves as the simulation takes them.
     pub fn named_serves(&self) -> Vec<NamedServe> {
-        self.serves
-            .iter()
-            .map(|s| s.to_named_serve(&self.conditions))
+        self.serves.iter().map(ServeEdit::to_named).collect()
+    }
+
+    /// The indices of the visible serves, in list order.
+    pub fn visible(&self) -> Vec<usize> {
+        (0..self.serves.len())
+            .filter(|&i| self.serves[i].visible)
             .collect()
     }
+
+    /// The serves each pane of the view shows: one pane with every visible serve, or in
+    /// split one pane per visible serve (the first four).
+    pub fn pane_groups(&self) -> Vec<Vec<usize>> {
+        let visible = self.visible();
+        match self.compare.layout {
+            Layout::Overlay => vec![visible],
+            Layout::Split if visible.is_empty() => vec![Vec::new()],
+            Layout::Split => visible
+                .into_iter()
+                .take(MAX_SPLIT_PANES)
+                .map(|i| vec![i])
+                .collect(),
+        }
+    }
+
+    /// The set as a serve-set file holds it.
+    pub fn serve_set(&self) -> crate::serve_set::ServeSet {
+        crate::serve_set::ServeSet {
+            serves: self.serves.iter().map(ServeEdit::to_set_serve).collect(),
+        }
+    }
+}
+
+/// One pane of the 3D view this frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PaneRequest {
+    /// Its rectangle in the view texture (x, y, width, height, px).
+    pub viewport_px: [u32; 4],
+    /// Its camera.
+    pub camera: Camera,
+    /// The serves it shows (indices into the list).
+    pub serves: Vec<usize>,
 }
 
 /// The texture the app drew the 3D view into, for the UI to show.
@@ -135,26 +203,36 @@ pub struct ViewImage {
 }
 
 /// What the app must draw into the view texture this frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ViewRequest {
     /// The view's size (px).
     pub size_px: [u32; 2],
-    /// The camera.
+    /// The camera (the first pane's).
     pub camera: Camera,
     /// Playback time (s).
     pub time_s: f64,
+    /// The panes: one in the overlay layout, one per visible serve in split.
+    pub panes: Vec<PaneRequest>,
 }
 
 /// The UI: persisted state plus what lives only while the window is open.
 pub struct SpinLabUi {
     /// What persists.
     pub state: UiState,
-    /// The camera and its transitions.
+    /// The camera and its transitions (every pane's while the cameras are linked).
     pub rig: CameraRig,
+    /// Each split pane's own camera while the cameras are free.
+    pub pane_rigs: Vec<CameraRig>,
+    /// Earlier serve lists (and selections), newest last, for Undo (Ctrl+Z).
+    pub undo: Vec<(Vec<ServeEdit>, usize)>,
+    /// A screenshot the user asked for, for the app to render off-screen and save.
+    pub screenshot_request: Option<ScreenshotRequest>,
     /// The newest simulation result received.
     pub results: Option<Arc<SimResult>>,
     /// Shortcut help shown.
     pub show_help: bool,
+    /// The export window shown.
+    pub show_export: bool,
     /// A message for the user (e.g. the settings file was replaced), until dismissed.
     pub notice: Option<String>,
     /// The user asked to quit (Ctrl+Q); the app saves and closes.
@@ -171,9 +249,13 @@ impl SpinLabUi {
         let state = state.sanitized();
         Self {
             rig: CameraRig::at(state.camera),
+            pane_rigs: Vec::new(),
+            undo: Vec::new(),
+            screenshot_request: None,
             state,
             results: None,
             show_help: false,
+            show_export: false,
             notice: None,
             quit_requested: false,
             last_sent: None,
@@ -214,11 +296,90 @@ impl SpinLabUi {
             .ok()
     }
 
-    /// Every simulated trajectory with its serve index.
+    /// Every simulated trajectory of a visible serve, with its serve index.
     pub fn trajectories(&self) -> Vec<(usize, &Trajectory)> {
-        (0..self.state.serves.len())
+        self.state
+            .visible()
+            .into_iter()
             .filter_map(|i| self.trajectory(i).map(|t| (i, t)))
             .collect()
+    }
+
+    /// Remembers the serve list before a change to it, for Undo.
+    pub fn push_undo(&mut self) {
+        const MAX_UNDO: usize = 50;
+        self.undo
+            .push((self.state.serves.clone(), self.state.selected));
+        if self.undo.len() > MAX_UNDO {
+            self.undo.remove(0);
+        }
+    }
+
+    /// Puts back the serve list as it was before the last change; false if there is none.
+    pub fn undo_last(&mut self) -> bool {
+        match self.undo.pop() {
+            Some((serves, selected)) => {
+                self.state.serves = serves;
+                self.state.selected = selected.min(self.state.serves.len().saturating_sub(1));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Replaces the list by the serve set in `path`; on any error the list is kept as it was
+    /// and the error (file, line, field) is returned. Undo brings the old list back.
+    pub fn load_set(&mut self, path: &std::path::Path) -> Result<usize, String> {
+        let set = crate::serve_set::load(path).map_err(|e| e.to_string())?;
+        let serves: Vec<ServeEdit> = set
+            .serves
+            .iter()
+            .map(ServeEdit::from_set_serve)
+            .collect::<Result<_, _>>()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        self.push_undo();
+        let count = serves.len();
+        self.state.serves = serves;
+        self.state.selected = 0;
+        Ok(count)
+    }
+
+    /// Saves the list as a serve set in `path` (a temporary file, then a rename).
+    pub fn save_set(&self, path: &std::path::Path) -> Result<(), String> {
+        crate::serve_set::save(path, &self.state.serve_set()).map_err(|e| e.to_string())
+    }
+
+    /// The rig that moves pane `pane`'s camera: the shared one while linked (or not split).
+    pub fn rig_of_pane(&mut self, pane: usize) -> &mut CameraRig {
+        let free = self.state.compare.layout == Layout::Split && !self.state.compare.linked_cameras;
+        if !free {
+            return &mut self.rig;
+        }
+        while self.pane_rigs.len() <= pane {
+            self.pane_rigs.push(CameraRig::at(self.rig.pose));
+        }
+        &mut self.pane_rigs[pane]
+    }
+
+    /// Moves every camera (shared and per pane) smoothly to the named view.
+    pub fn go_to_view(&mut self, view: crate::render::ViewName) {
+        let points = self.path_points_m();
+        let size = self.last_view.as_ref().map_or([1280, 720], |v| {
+            v.panes.first().map_or(v.size_px, |p| [p.viewport_px[2], p.viewport_px[3]])
+        });
+        self.rig.go_to(view, &points, size);
+        for rig in &mut self.pane_rigs {
+            rig.go_to(view, &points, size);
+        }
+    }
+
+    /// The camera of pane `pane`.
+    pub fn pane_camera(&self, pane: usize) -> Camera {
+        let free = self.state.compare.layout == Layout::Split && !self.state.compare.linked_cameras;
+        match self.pane_rigs.get(pane) {
+            Some(rig) if free => rig.camera(),
+            _ => self.rig.camera(),
+        }
     }
 
     /// The end of the longest path (s), for the timeline.
@@ -246,12 +407,22 @@ impl SpinLabUi {
 
     /// What the view asked for in the last frame.
     pub fn view_request(&self) -> Option<ViewRequest> {
-        self.last_view
+        self.last_view.clone()
     }
 
-    /// The trail colour of serve `index` as egui draws it.
-    pub fn colour(index: usize) -> egui::Color32 {
-        let [r, g, b] = palette::srgb_bytes(palette::trail_colour_srgb(index));
+    /// The colour of serve `index` as egui draws it.
+    pub fn colour_of(&self, index: usize) -> egui::Color32 {
+        let srgb = self
+            .state
+            .serves
+            .get(index)
+            .map_or(palette::trail_colour_srgb(index), |s| s.colour_srgb);
+        Self::egui_colour(srgb)
+    }
+
+    /// An sRGB 0xRRGGBB colour as egui draws it.
+    pub fn egui_colour(srgb: u32) -> egui::Color32 {
+        let [r, g, b] = palette::srgb_bytes(srgb);
         egui::Color32::from_rgb(r, g, b)
     }
 
@@ -273,7 +444,11 @@ impl SpinLabUi {
         if self.state.playback.playing {
             ctx.request_repaint();
         }
-        if self.rig.update(dt_s) {
+        let mut moving = self.rig.update(dt_s);
+        for rig in &mut self.pane_rigs {
+            moving |= rig.update(dt_s);
+        }
+        if moving {
             ctx.request_repaint();
         }
 
@@ -282,7 +457,7 @@ impl SpinLabUi {
             .resizable(true)
             .default_size(self.state.layout.editor_width)
             .size_range(240.0..=420.0)
-            .show(ui, |ui| editor::editor_ui(ui, &mut self.state));
+            .show(ui, |ui| editor::editor_ui(ui, self));
         self.state.layout.editor_width = editor.response.rect.width();
         let readouts = egui::Panel::right("readouts")
             .resizable(true)
@@ -297,6 +472,11 @@ impl SpinLabUi {
                 timeline::timeline_ui(ui, &mut self.state.playback, end_s);
                 ui.add_space(2.0);
             });
+        if self.state.compare.show_table {
+            egui::Panel::bottom("comparison")
+                .resizable(false)
+                .show(ui, |ui| compare_table::compare_ui(ui, self));
+        }
         if self.state.layout.show_plots {
             let plots = egui::Panel::bottom("plots")
                 .resizable(true)
@@ -311,8 +491,11 @@ impl SpinLabUi {
         if self.show_help {
             shortcuts::help_window(&ctx, &mut self.show_help);
         }
+        if self.show_export {
+            export_panel::export_window(&ctx, self);
+        }
         self.state.camera = self.rig.pose;
-        self.last_view = Some(request);
+        self.last_view = Some(request.clone());
         request
     }
 
@@ -327,6 +510,21 @@ impl SpinLabUi {
                 }
                 ui.separator();
                 ui.checkbox(&mut self.state.layout.show_plots, "Plots");
+                ui.checkbox(&mut self.state.compare.show_table, "Compare");
+                ui.separator();
+                ui.selectable_value(&mut self.state.compare.layout, Layout::Overlay, "Overlay")
+                    .on_hover_text("Every visible serve in one view");
+                ui.selectable_value(&mut self.state.compare.layout, Layout::Split, "Split")
+                    .on_hover_text("One pane per visible serve (up to four), on one clock");
+                if self.state.compare.layout == Layout::Split {
+                    let linked = ui
+                        .checkbox(&mut self.state.compare.linked_cameras, "Linked cameras")
+                        .on_hover_text("Moving one pane's camera moves all");
+                    if linked.changed() {
+                        // Free panes start where the linked camera was.
+                        self.pane_rigs.clear();
+                    }
+                }
                 ui.checkbox(&mut self.state.layout.dark_theme, "Dark theme");
                 ui.separator();
                 ui.label("View:");
@@ -336,10 +534,11 @@ impl SpinLabUi {
                         .selectable_label(selected, view.name())
                         .on_hover_text(format!("key {}", i + 1));
                     if button.clicked() {
-                        let points = self.path_points_m();
-                        let size = self.last_view.map_or([1280, 720], |v| v.size_px);
-                        self.rig.go_to(view, &points, size);
+                        self.go_to_view(view);
                     }
+                }
+                if ui.button("Export…").on_hover_text("Screenshot (S), CSV, JSON").clicked() {
+                    self.show_export = !self.show_export;
                 }
                 if ui.button("?").on_hover_text("Shortcuts (F1)").clicked() {
                     self.show_help = !self.show_help;

@@ -44,7 +44,7 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                         let points = decimated(trajectory, |s| [s.position_m.y, s.position_m.z]);
                         plot.line(
                             Line::new(name.clone(), PlotPoints::new(points))
-                                .color(SpinLabUi::colour(i)),
+                                .color(app.colour_of(i)),
                         );
                         if let Some(s) = trajectory.state_at(t_s) {
                             plot.points(
@@ -54,7 +54,7 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                                     PlotPoints::new(vec![[s.position_m.y, s.position_m.z]]),
                                 )
                                 .radius(4.0)
-                                .color(SpinLabUi::colour(i)),
+                                .color(app.colour_of(i)),
                             );
                         }
                     }
@@ -76,7 +76,7 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                         });
                         plot.line(
                             Line::new(app.state.serves[i].name.clone(), PlotPoints::new(points))
-                                .color(SpinLabUi::colour(i)),
+                                .color(app.colour_of(i)),
                         );
                     }
                     plot.vline(VLine::new("playback time", t_s).color(egui::Color32::WHITE));

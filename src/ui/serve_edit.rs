@@ -1,6 +1,7 @@
-//! What the sliders edit: one serve's launch ([`ServeEdit`]) and the conditions shared by
-//! every serve on the court ([`Conditions`]), in named units, turned into the physics'
-//! [`NamedServe`] only when the set is sent to the simulation.
+//! What the sliders edit: one serve of the set ([`ServeEdit`]: its launch, its model, its
+//! court and air ([`Conditions`]), its colour and visibility), in named units, turned into
+//! the physics' [`NamedServe`] only when the set is sent to the simulation, and into a
+//! serve-set file's [`SetServe`] when the set is saved.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -10,7 +11,9 @@ use crate::physics::air::density_from_weather;
 use crate::physics::bounce::BounceModel;
 use crate::physics::units::{rad_s_to_rpm, rpm_to_rad_s};
 use crate::physics::{Launch, LaunchAngles, Model, ServeSpec, Stepping, Surface};
-use crate::serve_file::{presets, NamedServe, ServeFileError};
+use crate::render::palette;
+use crate::serve_file::{presets, ModelLayer, NamedServe, ServeFileError, ServeLayer};
+use crate::serve_set::SetServe;
 
 /// One serve as the editor shows it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -44,6 +47,12 @@ pub struct ServeEdit {
     pub drag_coefficient: Option<f64>,
     /// The seed program's stepping and gravity (the `seed-*` presets), else the validated.
     pub seed_stepping: bool,
+    /// This serve's court and air (each serve keeps its own, so clay can face grass).
+    pub conditions: Conditions,
+    /// Trail, legend and plot colour (sRGB 0xRRGGBB).
+    pub colour_srgb: u32,
+    /// Shown in the view, the plots and the comparison.
+    pub visible: bool,
 }
 
 impl Default for ServeEdit {
@@ -78,6 +87,9 @@ impl ServeEdit {
             bounce: BounceModel::Cross,
             drag_coefficient: None,
             seed_stepping: false,
+            conditions: Conditions::default(),
+            colour_srgb: palette::trail_colour_srgb(0),
+            visible: true,
         }
     }
 
@@ -113,7 +125,79 @@ impl ServeEdit {
             bounce: serve.model.bounce,
             drag_coefficient: serve.model.drag_coefficient,
             seed_stepping: serve.model.stepping == Stepping::Seed,
+            conditions: Conditions::of_model(&serve.model),
+            colour_srgb: palette::trail_colour_srgb(0),
+            visible: true,
         }
+    }
+
+    /// A serve-set entry as the editor shows it: what the editor has no control for (a
+    /// custom surface's μ and e, the step, the humidity, a vertical wind) takes the
+    /// editor's defaults.
+    pub fn from_set_serve(serve: &SetServe) -> Result<Self, ServeFileError> {
+        let named = serve.resolve()?;
+        let mut edit = Self::from_named_serve(&named);
+        let model = serve.layer.model.clone().unwrap_or_default();
+        if model.temperature_c.is_some() || model.altitude_m.is_some() {
+            edit.conditions.standard_air = false;
+            edit.conditions.density_override_kg_m3 = None;
+            edit.conditions.temperature_c = model.temperature_c.unwrap_or(20.0);
+            edit.conditions.altitude_m = model.altitude_m.unwrap_or(0.0);
+        }
+        edit.colour_srgb = serve.colour_srgb;
+        edit.visible = serve.visible;
+        Ok(edit)
+    }
+
+    /// This serve as a serve-set entry (what [`Self::from_set_serve`] reads back equal).
+    pub fn to_set_serve(&self) -> SetServe {
+        let c = &self.conditions;
+        let wind = c.wind_vector_mps();
+        let (temperature_c, altitude_m, humidity_percent, air_density_kg_m3) =
+            match (c.standard_air, c.density_override_kg_m3) {
+                (true, _) => (None, None, None, None),
+                (false, Some(d)) => (None, None, None, Some(d)),
+                (false, None) => (
+                    Some(c.temperature_c),
+                    Some(c.altitude_m),
+                    Some(HUMIDITY * 100.0),
+                    None,
+                ),
+            };
+        let model = ModelLayer {
+            model: Some(if self.seed_stepping { "seed" } else { "validated" }.into()),
+            aero: Some(self.aero.name().into()),
+            bounce: Some(self.bounce.name().into()),
+            surface: Some(c.surface.clone()),
+            cd: self.drag_coefficient,
+            air_density_kg_m3,
+            temperature_c,
+            altitude_m,
+            humidity_percent,
+            wind_mps: (c.wind_speed_mps > 0.0).then(|| wind.to_array()),
+            ..ModelLayer::default()
+        };
+        SetServe {
+            layer: ServeLayer {
+                name: Some(self.name.clone()),
+                position_m: Some([self.lateral_m, self.forward_m, self.contact_height_m]),
+                speed_mps: Some(self.speed_mps),
+                elevation_deg: Some(self.elevation_deg),
+                azimuth_deg: Some(self.azimuth_deg),
+                topspin_rpm: Some(self.topspin_rpm),
+                sidespin_rpm: Some(self.sidespin_rpm),
+                gyro_rpm: Some(self.gyro_rpm),
+                model: Some(model),
+                ..ServeLayer::default()
+            },
+            colour_srgb: self.colour_srgb,
+            visible: self.visible,
+        }
+    }
+
+    /// This serve under its own conditions, ready to simulate.
+    pub fn to_named(&self) -> NamedServe {
+        self.to_named_serve(&self.conditions)
     }
 
     /// The launch in the physics' SI form.
@@ -133,7 +217,7 @@ impl ServeEdit {
         self.launch_angles().vectors().1
     }
 
-    /// This serve under `conditions`, ready to simulate.
+    /// This serve under `conditions` (not necessarily its own), ready to simulate.
     pub fn to_named_serve(&self, conditions: &Conditions) -> NamedServe {
         let mut model = if self.seed_stepping {
             Model::seed()
@@ -174,7 +258,7 @@ fn angles_of_vectors(velocity_mps: DVec3, spin_rad_s: DVec3) -> LaunchAngles {
     }
 }
 
-/// The court and the air, shared by every serve.
+/// A serve's court and air.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Conditions {
@@ -192,6 +276,9 @@ pub struct Conditions {
     /// Where the wind blows toward, clockwise from straight down the court (degrees; 0 =
     /// behind the server, a tailwind; 180 = a headwind).
     pub wind_toward_deg: f64,
+    /// A fixed density from a serve-set file (kg/m³), used when the air is not standard;
+    /// cleared when temperature or altitude is moved.
+    pub density_override_kg_m3: Option<f64>,
 }
 
 impl Default for Conditions {
@@ -203,6 +290,7 @@ impl Default for Conditions {
             altitude_m: 0.0,
             wind_speed_mps: 0.0,
             wind_toward_deg: 0.0,
+            density_override_kg_m3: None,
         }
     }
 }
@@ -211,6 +299,31 @@ impl Default for Conditions {
 pub const HUMIDITY: f64 = 0.5;
 
 impl Conditions {
+    /// The court and air of a resolved model (a custom surface shows as `hard`; the air as
+    /// standard, or as a fixed density when it differs).
+    pub fn of_model(model: &Model) -> Self {
+        let standard = crate::physics::air::DEFAULT_DENSITY_KG_M3;
+        let density = model.air.density_kg_m3;
+        let wind = model.air.wind_mps;
+        let surface = if crate::physics::surface::SURFACE_PRESETS.contains(&model.surface.name.as_str()) {
+            model.surface.name.clone()
+        } else {
+            "hard".into()
+        };
+        Self {
+            surface,
+            standard_air: density == standard,
+            density_override_kg_m3: (density != standard).then_some(density),
+            wind_speed_mps: wind.truncate().length(),
+            wind_toward_deg: if wind.truncate().length() > 0.0 {
+                wind.x.atan2(wind.y).to_degrees()
+            } else {
+                0.0
+            },
+            ..Self::default()
+        }
+    }
+
     /// The models' standard air density, or the density from temperature and altitude at
     /// 50 % humidity (kg/m³; the standard one if the values are out of the weather formula's
     /// range).
@@ -218,6 +331,9 @@ impl Conditions {
         let standard = crate::physics::air::DEFAULT_DENSITY_KG_M3;
         if self.standard_air {
             return standard;
+        }
+        if let Some(density) = self.density_override_kg_m3 {
+            return density;
         }
         density_from_weather(self.temperature_c, self.altitude_m, HUMIDITY).unwrap_or(standard)
     }

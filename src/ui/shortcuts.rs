@@ -8,7 +8,7 @@ use crate::render::ViewName;
 use super::SpinLabUi;
 
 /// Every shortcut and what it does, as the help window lists them.
-pub const SHORTCUTS: [(&str, &str); 12] = [
+pub const SHORTCUTS: [(&str, &str); 14] = [
     ("Space", "play / pause"),
     ("R", "restart"),
     ("Left / Right arrow", "one frame back / on"),
@@ -19,6 +19,8 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
     ("Wheel", "zoom"),
     ("Double click", "reset the view"),
     ("Click a number", "type a value (Enter to apply)"),
+    ("S", "screenshot (size and panels in Export…)"),
+    ("Ctrl + Z", "undo the last change to the serve list"),
     ("F1 or ?", "this help"),
     ("Ctrl + Q", "quit (the state is saved)"),
 ];
@@ -31,10 +33,16 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
     if ctx.egui_wants_keyboard_input() {
         return;
     }
+    if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Z)) && !app.undo_last() {
+        app.notice = Some("nothing to undo".into());
+    }
     let pressed = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
     let shifted = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::SHIFT, key));
     if pressed(Key::Space) {
         app.state.playback.toggle(end_s);
+    }
+    if pressed(Key::S) {
+        app.request_screenshot();
     }
     if pressed(Key::R) {
         app.state.playback.restart();
@@ -62,9 +70,7 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
     let views = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
     for (key, view) in views.into_iter().zip(ViewName::ALL) {
         if pressed(key) {
-            let points = app.path_points_m();
-            let size = app.view_request().map_or([1280, 720], |v| v.size_px);
-            app.rig.go_to(view, &points, size);
+            app.go_to_view(view);
         }
     }
 }

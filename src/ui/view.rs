@@ -1,15 +1,17 @@
-//! The 3D view in the middle of the window: shows the texture the app drew, turns mouse
-//! input into camera moves (left-drag orbit, right- or shift-drag pan, wheel zoom,
-//! double-click reset), and draws the overlays that are text or arrows rather than scene:
-//! the spin axis on the selected ball and the line call at each bounce.
+//! The 3D view in the middle of the window: shows the texture the app drew (one view of every
+//! visible serve, or split panes of one serve each), turns mouse input into camera moves
+//! (left-drag orbit, right- or shift-drag pan, wheel zoom, double-click reset; in the pane
+//! under the pointer, which moves every pane while the cameras are linked), and draws the
+//! overlays that are text or arrows rather than scene: a legend per pane, the spin axis on
+//! the selected ball and the line call at the bounce.
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::Vec3;
 
-use crate::render::{Camera, ViewName};
+use crate::render::{pane_rects_px, Camera, ViewName};
 
 use super::readouts::{verdict_colour, verdict_text};
-use super::{SpinLabUi, ViewImage, ViewRequest};
+use super::{PaneRequest, SpinLabUi, ViewImage, ViewRequest};
 
 /// Length of the spin-axis arrow (m in the world; the ball is drawn 0.1 m in radius).
 pub const SPIN_ARROW_M: f32 = 0.6;
@@ -24,7 +26,23 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
         ((rect.height() * ppp).round() as u32).max(1),
     ];
 
-    camera_input(ui, app, &response, rect, size_px);
+    let groups = app.state.pane_groups();
+    let rects_px = pane_rects_px([0, 0, size_px[0], size_px[1]], groups.len());
+    // The pane under the pointer takes the mouse.
+    let pane_rect = |r: [u32; 4]| {
+        Rect::from_min_size(
+            rect.min + egui::vec2(r[0] as f32, r[1] as f32) / ppp,
+            egui::vec2(r[2] as f32, r[3] as f32) / ppp,
+        )
+    };
+    let pointer = response
+        .interact_pointer_pos()
+        .or(response.hover_pos());
+    let active = pointer
+        .and_then(|p| rects_px.iter().position(|r| pane_rect(*r).contains(p)))
+        .unwrap_or(0);
+    let active_size = [rects_px[active][2], rects_px[active][3]];
+    camera_input(ui, app, &response, pane_rect(rects_px[active]), active_size, active);
 
     let painter = ui.painter_at(rect);
     match image.texture {
@@ -40,14 +58,35 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             painter.rect_filled(rect, 0.0, Color32::from_rgb(0x3A, 0x5F, 0x8A));
         }
     }
-    let camera = app.rig.camera();
     let time_s = app.state.playback.time_s;
-    let to_screen = |world_m: Vec3| -> Option<Pos2> {
-        let p = camera.pixel_of(world_m, size_px)?;
-        Some(rect.min + egui::vec2(p.x, p.y) / ppp)
-    };
-    call_labels(&painter, app, &to_screen, &camera);
-    spin_arrow(&painter, app, &to_screen, time_s);
+    let mut panes = Vec::with_capacity(groups.len());
+    for (index, (group, r)) in groups.iter().zip(&rects_px).enumerate() {
+        let camera = app.pane_camera(index);
+        let area = pane_rect(*r);
+        let pane_size = [r[2], r[3]];
+        let to_screen = |world_m: Vec3| -> Option<Pos2> {
+            let p = camera.pixel_of(world_m, pane_size)?;
+            Some(area.min + egui::vec2(p.x, p.y) / ppp)
+        };
+        let pane_painter = painter.with_clip_rect(area);
+        // In split each pane labels its own serve; in the overlay only the selected one's
+        // label is drawn (several would cover each other where serves land close).
+        let labelled: Vec<usize> = if groups.len() > 1 {
+            group.clone()
+        } else {
+            group.iter().copied().filter(|&i| i == app.state.selected).collect()
+        };
+        call_labels(&pane_painter, app, &to_screen, &camera, &labelled);
+        if group.contains(&app.state.selected) {
+            spin_arrow(&pane_painter, app, &to_screen, time_s);
+        }
+        legend(&pane_painter, app, area, group);
+        panes.push(PaneRequest {
+            viewport_px: *r,
+            camera,
+            serves: group.clone(),
+        });
+    }
     if app.results.is_none() {
         painter.text(
             rect.center(),
@@ -56,11 +95,59 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             FontId::proportional(16.0),
             Color32::WHITE,
         );
+    } else if app.state.visible().is_empty() {
+        painter.text(
+            rect.center(),
+            Align2::CENTER_CENTER,
+            "every serve is hidden: tick one in the serve list",
+            FontId::proportional(16.0),
+            Color32::WHITE,
+        );
     }
     ViewRequest {
         size_px,
-        camera,
+        camera: panes.first().map_or(app.rig.camera(), |p| p.camera),
         time_s,
+        panes,
+    }
+}
+
+/// The pane's serves in the top left corner: a swatch of each colour, the name, the court and
+/// model, and the call.
+fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize]) {
+    if group.is_empty() {
+        return;
+    }
+    let font = FontId::proportional(13.0);
+    let mut lines = Vec::new();
+    for &i in group {
+        let serve = &app.state.serves[i];
+        let call = app.trajectory(i).map_or(String::new(), |t| {
+            let margin = t.call.margin_mm.map_or(String::new(), |m| format!(" {m:+.0} mm"));
+            format!("  {}{margin}", verdict_text(t.call.result))
+        });
+        let model = if serve.seed_stepping { "seed" } else { "validated" };
+        let text = format!(
+            "{}  ({}, {model}){call}",
+            serve.name, serve.conditions.surface
+        );
+        lines.push((i, painter.layout_no_wrap(text, font.clone(), Color32::WHITE)));
+    }
+    let width = lines.iter().map(|(_, g)| g.size().x).fold(0.0, f32::max) + 30.0;
+    let height = lines.iter().map(|(_, g)| g.size().y + 2.0).sum::<f32>() + 8.0;
+    let origin = area.min + egui::vec2(8.0, 8.0);
+    painter.rect_filled(
+        Rect::from_min_size(origin, egui::vec2(width, height)),
+        4.0,
+        Color32::from_black_alpha(160),
+    );
+    let mut y = origin.y + 4.0;
+    for (i, galley) in lines {
+        let h = galley.size().y;
+        let swatch = Rect::from_min_size(Pos2::new(origin.x + 6.0, y + h / 2.0 - 3.0), egui::vec2(14.0, 6.0));
+        painter.rect_filled(swatch, 2.0, app.colour_of(i));
+        painter.galley(Pos2::new(origin.x + 24.0, y), galley, Color32::WHITE);
+        y += h + 2.0;
     }
 }
 
@@ -70,41 +157,43 @@ fn camera_input(
     response: &egui::Response,
     rect: Rect,
     size_px: [u32; 2],
+    pane: usize,
 ) {
     let shift = ui.input(|i| i.modifiers.shift);
     let delta = response.drag_delta();
+    let points = app.path_points_m();
+    let rig = app.rig_of_pane(pane);
     if response.dragged_by(egui::PointerButton::Secondary)
         || response.dragged_by(egui::PointerButton::Middle)
         || (response.dragged_by(egui::PointerButton::Primary) && shift)
     {
-        app.rig.pan([delta.x, delta.y], rect.height());
+        rig.pan([delta.x, delta.y], rect.height());
     } else if response.dragged_by(egui::PointerButton::Primary) {
-        app.rig.orbit([delta.x, delta.y]);
+        rig.orbit([delta.x, delta.y]);
     }
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         if scroll.abs() > 0.0 {
             // A wheel notch is about 50 points of scroll.
-            app.rig.zoom(scroll / 50.0);
+            rig.zoom(scroll / 50.0);
         }
     }
     if response.double_clicked() {
-        let points = app.path_points_m();
-        app.rig.go_to(ViewName::Broadcast, &points, size_px);
+        rig.go_to(ViewName::Broadcast, &points, size_px);
     }
 }
 
-/// "IN +35 mm" above the selected serve's first bounce, outlined in its trail colour (one
-/// label only: several would cover each other where serves land close together).
+/// "IN +35 mm" above each of `serves`' first bounce, outlined in its trail colour.
 fn call_labels(
     painter: &egui::Painter,
     app: &SpinLabUi,
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     camera: &Camera,
+    serves: &[usize],
 ) {
     let t_s = app.state.playback.time_s;
     for (i, trajectory) in app.trajectories() {
-        if i != app.state.selected {
+        if !serves.contains(&i) {
             continue;
         }
         let Some(bounce) = trajectory.first_bounce() else {
@@ -132,7 +221,7 @@ fn call_labels(
         painter.rect_stroke(
             box_rect,
             3.0,
-            Stroke::new(1.5, SpinLabUi::colour(i)),
+            Stroke::new(1.5, app.colour_of(i)),
             egui::StrokeKind::Outside,
         );
         painter.galley(box_rect.min + egui::vec2(5.0, 2.0), galley, Color32::WHITE);

@@ -1,0 +1,168 @@
+//! The export window: a screenshot of the 3D view alone or with the panels, at a size picked
+//! here (up to 3840×2160, whatever the window's size; the app renders it off-screen), the
+//! visible serves' trajectories as CSV and the comparison table as JSON or CSV. Every file is
+//! written to a temporary file and renamed.
+
+use std::path::{Path, PathBuf};
+
+use egui::{RichText, Ui};
+use serde::{Deserialize, Serialize};
+
+use crate::export::{save_text, trajectory_csv::serves_csv};
+
+use super::SpinLabUi;
+
+/// The largest screenshot (px).
+pub const MAX_SCREENSHOT_PX: [u32; 2] = [3840, 2160];
+/// The smallest screenshot side (px).
+pub const MIN_SCREENSHOT_PX: u32 = 16;
+
+/// What the export window remembers.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ExportSettings {
+    /// Screenshot size (px).
+    pub size_px: [u32; 2],
+    /// Draw the serve panel beside the 3D view in the screenshot.
+    pub with_panels: bool,
+    /// Where screenshots and exports go.
+    pub directory: String,
+    /// The serve-set file of the Load and Save buttons.
+    pub set_path: String,
+    /// Trajectory CSV: grid rows every N ms (event rows always).
+    pub every_ms: u32,
+}
+
+impl Default for ExportSettings {
+    fn default() -> Self {
+        Self {
+            size_px: [1920, 1080],
+            with_panels: false,
+            directory: ".".into(),
+            set_path: "serves.toml".into(),
+            every_ms: 10,
+        }
+    }
+}
+
+/// A screenshot for the app to render off-screen and write.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScreenshotRequest {
+    /// The PNG to write.
+    pub path: PathBuf,
+    /// Its size (px), within [`MAX_SCREENSHOT_PX`].
+    pub size_px: [u32; 2],
+    /// With the serve panel.
+    pub with_panels: bool,
+}
+
+/// `directory/stem-001.ext`, the first number not taken.
+pub fn next_free_path(directory: &Path, stem: &str, extension: &str) -> PathBuf {
+    (1..10_000)
+        .map(|n| directory.join(format!("{stem}-{n:03}.{extension}")))
+        .find(|p| !p.exists())
+        .unwrap_or_else(|| directory.join(format!("{stem}.{extension}")))
+}
+
+impl SpinLabUi {
+    /// Asks the app for a screenshot with the export settings (the S key, the button).
+    pub fn request_screenshot(&mut self) {
+        let export = &self.state.export;
+        let size_px = [
+            export.size_px[0].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[0]),
+            export.size_px[1].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[1]),
+        ];
+        let directory = PathBuf::from(export.directory.trim());
+        self.screenshot_request = Some(ScreenshotRequest {
+            path: next_free_path(&directory, "spinlab-shot", "png"),
+            size_px,
+            with_panels: export.with_panels,
+        });
+    }
+
+    /// The visible serves' trajectories as CSV (the `spinlab trajectory` columns after a
+    /// `serve` column).
+    pub fn trajectories_csv(&self) -> String {
+        let serves: Vec<(&str, &crate::physics::Trajectory)> = self
+            .trajectories()
+            .into_iter()
+            .map(|(i, t)| (self.state.serves[i].name.as_str(), t))
+            .collect();
+        serves_csv(&serves, self.state.export.every_ms)
+    }
+}
+
+/// The export window.
+pub fn export_window(ctx: &egui::Context, app: &mut SpinLabUi) {
+    let mut open = app.show_export;
+    egui::Window::new("Export")
+        .open(&mut open)
+        .collapsible(false)
+        .resizable(false)
+        .show(ctx, |ui| export_ui(ui, app));
+    app.show_export &= open;
+}
+
+fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
+    ui.label(RichText::new("Screenshot (S)").strong());
+    let export = &mut app.state.export;
+    ui.horizontal(|ui| {
+        ui.label("Size");
+        ui.add(
+            egui::DragValue::new(&mut export.size_px[0])
+                .range(MIN_SCREENSHOT_PX..=MAX_SCREENSHOT_PX[0])
+                .suffix(" px"),
+        );
+        ui.label("×");
+        ui.add(
+            egui::DragValue::new(&mut export.size_px[1])
+                .range(MIN_SCREENSHOT_PX..=MAX_SCREENSHOT_PX[1])
+                .suffix(" px"),
+        );
+    });
+    ui.horizontal(|ui| {
+        for size in [[1280, 720], [1920, 1080], [2560, 1440], [3840, 2160]] {
+            if ui
+                .selectable_label(export.size_px == size, format!("{}×{}", size[0], size[1]))
+                .clicked()
+            {
+                export.size_px = size;
+            }
+        }
+    });
+    ui.checkbox(&mut export.with_panels, "With the serve panel");
+    ui.horizontal(|ui| {
+        ui.label("Folder");
+        ui.text_edit_singleline(&mut export.directory);
+    });
+    if ui.button("Save screenshot").clicked() {
+        app.request_screenshot();
+    }
+    ui.separator();
+    ui.label(RichText::new("Data (visible serves)").strong());
+    let directory = PathBuf::from(app.state.export.directory.trim());
+    ui.horizontal(|ui| {
+        if ui.button("Trajectories CSV").clicked() {
+            let path = next_free_path(&directory, "spinlab-trajectories", "csv");
+            let text = app.trajectories_csv();
+            app.notice = Some(saved(&path, save_text(&path, &text)));
+        }
+        if ui.button("Comparison JSON").clicked() {
+            let path = next_free_path(&directory, "spinlab-comparison", "json");
+            let text = super::compare_table::table(app).to_json();
+            app.notice = Some(saved(&path, save_text(&path, &text)));
+        }
+        if ui.button("Comparison CSV").clicked() {
+            let path = next_free_path(&directory, "spinlab-comparison", "csv");
+            let text = super::compare_table::table(app).to_csv();
+            app.notice = Some(saved(&path, save_text(&path, &text)));
+        }
+    });
+}
+
+fn saved(path: &Path, result: Result<(), crate::atomic_file::WriteError>) -> String {
+    match result {
+        Ok(()) => format!("saved {}", path.display()),
+        Err(e) => e.to_string(),
+    }
+}

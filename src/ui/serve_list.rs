@@ -1,0 +1,209 @@
+//! The serve list: each serve's colour (click to recolour), visibility and name (click to
+//! select; the editor below edits the selected one); add from the editor or a preset,
+//! duplicate, delete, move up and down, all undoable; and the serve-set file (load, save).
+
+use egui::{ComboBox, RichText, Ui};
+
+use crate::render::palette;
+use crate::serve_file::presets;
+
+use super::serve_edit::ServeEdit;
+use super::{SpinLabUi, MAX_SERVES};
+
+/// The first palette colour no serve uses (the palette by count when all are used).
+pub fn unused_colour(serves: &[ServeEdit]) -> u32 {
+    palette::TRAIL_COLOURS_SRGB
+        .into_iter()
+        .find(|c| serves.iter().all(|s| s.colour_srgb != *c))
+        .unwrap_or_else(|| palette::trail_colour_srgb(serves.len()))
+}
+
+/// Adds `serve` at the end (in an unused colour, visible) and selects it.
+pub fn add_serve(app: &mut SpinLabUi, mut serve: ServeEdit) {
+    if app.state.serves.len() >= MAX_SERVES {
+        return;
+    }
+    app.push_undo();
+    serve.colour_srgb = unused_colour(&app.state.serves);
+    serve.visible = true;
+    app.state.serves.push(serve);
+    app.state.selected = app.state.serves.len() - 1;
+}
+
+/// Duplicates the selected serve right after it and selects the copy.
+pub fn duplicate_selected(app: &mut SpinLabUi) {
+    let state = &app.state;
+    if state.serves.len() >= MAX_SERVES {
+        return;
+    }
+    let Some(original) = state.serves.get(state.selected) else {
+        return;
+    };
+    let mut copy = original.clone();
+    copy.name = format!("{} (copy)", original.name);
+    copy.colour_srgb = unused_colour(&state.serves);
+    let at = state.selected + 1;
+    app.push_undo();
+    app.state.serves.insert(at, copy);
+    app.state.selected = at;
+}
+
+/// Deletes the selected serve (never the last one); Undo brings it back.
+pub fn delete_selected(app: &mut SpinLabUi) {
+    if app.state.serves.len() <= 1 {
+        return;
+    }
+    app.push_undo();
+    let state = &mut app.state;
+    state.serves.remove(state.selected);
+    state.selected = state.selected.min(state.serves.len() - 1);
+}
+
+/// Moves the selected serve one place up (`-1`) or down (`+1`) the list.
+pub fn move_selected(app: &mut SpinLabUi, by: isize) {
+    let from = app.state.selected;
+    let Some(to) = from.checked_add_signed(by) else {
+        return;
+    };
+    if to >= app.state.serves.len() {
+        return;
+    }
+    app.push_undo();
+    app.state.serves.swap(from, to);
+    app.state.selected = to;
+}
+
+/// Draws the list, its actions and the set file row.
+pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
+    ui.horizontal(|ui| {
+        ui.heading("Serves");
+        let can_undo = !app.undo.is_empty();
+        if ui
+            .add_enabled(can_undo, egui::Button::new("Undo").small())
+            .on_hover_text("Undo the last change to the list (Ctrl+Z)")
+            .clicked()
+        {
+            app.undo_last();
+        }
+    });
+    for i in 0..app.state.serves.len() {
+        ui.horizontal(|ui| {
+            let serve = &mut app.state.serves[i];
+            let mut rgb = palette::srgb_bytes(serve.colour_srgb);
+            if ui
+                .color_edit_button_srgb(&mut rgb)
+                .on_hover_text("Colour")
+                .changed()
+            {
+                serve.colour_srgb =
+                    (u32::from(rgb[0]) << 16) | (u32::from(rgb[1]) << 8) | u32::from(rgb[2]);
+            }
+            ui.checkbox(&mut serve.visible, "")
+                .on_hover_text("Show in the view, plots and comparison");
+            let label = format!("{}. {}", i + 1, serve.name);
+            let text = if serve.visible {
+                RichText::new(label)
+            } else {
+                RichText::new(label).weak()
+            };
+            if ui
+                .selectable_label(app.state.selected == i, text)
+                .clicked()
+            {
+                app.state.selected = i;
+            }
+        });
+    }
+    let count = app.state.serves.len();
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .add_enabled(count < MAX_SERVES, egui::Button::new("Duplicate"))
+            .on_hover_text("A copy of the selected serve, to change one thing")
+            .clicked()
+        {
+            duplicate_selected(app);
+        }
+        if ui
+            .add_enabled(count > 1, egui::Button::new("Delete"))
+            .on_hover_text("Delete the selected serve (Undo brings it back)")
+            .clicked()
+        {
+            delete_selected(app);
+        }
+        if ui
+            .add_enabled(app.state.selected > 0, egui::Button::new("Move up"))
+            .clicked()
+        {
+            move_selected(app, -1);
+        }
+        if ui
+            .add_enabled(app.state.selected + 1 < count, egui::Button::new("Move down"))
+            .clicked()
+        {
+            move_selected(app, 1);
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        let can_add = count < MAX_SERVES;
+        if ui
+            .add_enabled(can_add, egui::Button::new("+ Add from editor"))
+            .on_hover_text("A new serve with the editor's current values")
+            .clicked()
+        {
+            if let Some(current) = app.state.serves.get(app.state.selected).cloned() {
+                let n = app.state.serves.len() + 1;
+                add_serve(
+                    app,
+                    ServeEdit {
+                        name: format!("serve {n}"),
+                        ..current
+                    },
+                );
+            }
+        }
+        ui.add_enabled_ui(can_add, |ui| {
+            ComboBox::from_id_salt("add preset")
+                .selected_text("+ Add preset")
+                .show_ui(ui, |ui| {
+                    for name in presets::names() {
+                        if ui.selectable_label(false, name).clicked() {
+                            match ServeEdit::from_preset(name) {
+                                Ok(serve) => add_serve(app, serve),
+                                Err(e) => app.notice = Some(format!("preset {name}: {e}")),
+                            }
+                        }
+                    }
+                });
+        });
+    });
+    if count >= MAX_SERVES {
+        ui.label(RichText::new(format!("At most {MAX_SERVES} serves.")).small().weak());
+    }
+    set_file_row(ui, app);
+}
+
+fn set_file_row(ui: &mut Ui, app: &mut SpinLabUi) {
+    ui.horizontal(|ui| {
+        ui.label("Set file");
+        ui.add(
+            egui::TextEdit::singleline(&mut app.state.export.set_path)
+                .desired_width(130.0)
+                .hint_text("serves.toml"),
+        )
+        .on_hover_text("A serve-set TOML file (see the README)");
+        let path = std::path::PathBuf::from(app.state.export.set_path.trim());
+        let has_path = !app.state.export.set_path.trim().is_empty();
+        if ui.add_enabled(has_path, egui::Button::new("Load")).clicked() {
+            app.notice = Some(match app.load_set(&path) {
+                Ok(n) => format!("loaded {n} serves from {}", path.display()),
+                Err(e) => format!("not loaded, the list is unchanged: {e}"),
+            });
+        }
+        if ui.add_enabled(has_path, egui::Button::new("Save")).clicked() {
+            app.notice = Some(match app.save_set(&path) {
+                Ok(()) => format!("saved {} serves to {}", app.state.serves.len(), path.display()),
+                Err(e) => format!("not saved: {e}"),
+            });
+        }
+    });
+}
