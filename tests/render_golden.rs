@@ -167,3 +167,34 @@ fn the_tolerance_catches_two_extra_trails() {
         fraction * 100.0
     );
 }
+
+/// The shipped example set (kick on clay, kick on grass, kick under the seed model, a flat
+/// serve), its visible serves in their own colours.
+fn example_set() -> Vec<spinlab::snapshot::SimulatedServe> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/sets/kick-clay-grass-seed.toml");
+    let set = spinlab::serve_set::load(&path).expect("the example set loads");
+    spinlab::snapshot::simulate_coloured(&set.visible_resolved().unwrap()).unwrap()
+}
+
+#[test]
+fn golden_split_panes_of_a_serve_set() {
+    // Four panes, each on its own court (clay, grass, hard, hard) with its legend.
+    let mut snapshotter = snapshotter();
+    let mut opts = options([640, 360], false);
+    opts.layout = spinlab::snapshot::Layout::Split;
+    opts.legend = true;
+    let picture = snapshotter.render(&example_set(), &opts).unwrap();
+    assert_eq!(picture.panes.len(), 4);
+    compare_with_golden("split_example_set_640x360", &picture);
+}
+
+#[test]
+fn golden_overlay_of_a_serve_set_with_legend() {
+    let mut snapshotter = snapshotter();
+    let mut opts = options([640, 360], false);
+    opts.legend = true;
+    let picture = snapshotter.render(&example_set(), &opts).unwrap();
+    assert_eq!(picture.panes.len(), 1);
+    compare_with_golden("overlay_example_set_legend_640x360", &picture);
+}

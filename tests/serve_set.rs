@@ -1,0 +1,187 @@
+//! Serve-set files: every field survives a save and a load; truncated or corrupt files are
+//! refused with their line and field; saving never leaves a half-written file.
+
+use spinlab::serve_file::{ModelLayer, ServeLayer};
+use spinlab::serve_set::{load, parse, save, to_toml, ServeSet, SetServe};
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("spinlab-set-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Three serves that between them set every field a set file has, with values that are not
+/// round in binary (so a lossy float format would show).
+fn every_field_set() -> ServeSet {
+    let angles = SetServe {
+        layer: ServeLayer {
+            name: Some("kick \"wide\", on clay".into()),
+            description: Some("every angle field".into()),
+            position_m: Some([0.51, 0.3, 2.843]),
+            speed_kmh: Some(151.3),
+            elevation_deg: Some(-3.298),
+            azimuth_deg: Some(-9.005),
+            topspin_rpm: Some(2801.7),
+            sidespin_rpm: Some(-123.4),
+            gyro_rpm: Some(2200.1),
+            model: Some(ModelLayer {
+                model: Some("validated".into()),
+                aero: Some("stepanek1988".into()),
+                bounce: Some("cross".into()),
+                surface: Some("clay".into()),
+                cd: Some(0.579),
+                dt_ms: Some(0.5),
+                temperature_c: Some(31.5),
+                altitude_m: Some(1609.3),
+                humidity_percent: Some(35.0),
+                wind_mps: Some([0.5, -3.1, 0.0]),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0xE69F00,
+        visible: true,
+    };
+    let vectors = SetServe {
+        layer: ServeLayer {
+            name: Some("raw vectors".into()),
+            velocity_mps: Some([-2.1, 49.7, -3.3]),
+            spin_rad_s: Some([-180.5, 12.25, 40.125]),
+            model: Some(ModelLayer {
+                model: Some("seed".into()),
+                aero: Some("seed".into()),
+                bounce: Some("seed".into()),
+                mu: Some(0.71),
+                e_y: Some(0.83),
+                e_x: Some(0.05),
+                air_density_kg_m3: Some(1.1875),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0x56B4E9,
+        visible: false,
+    };
+    let other_speeds = SetServe {
+        layer: ServeLayer {
+            name: Some("mph".into()),
+            speed_mph: Some(118.7),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0x0072B2,
+        visible: true,
+    };
+    let metres_per_second = SetServe {
+        layer: ServeLayer {
+            speed_mps: Some(47.25),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0xCC79A7,
+        visible: true,
+    };
+    ServeSet {
+        serves: vec![angles, vectors, other_speeds, metres_per_second],
+    }
+}
+
+#[test]
+fn a_set_round_trips_through_save_and_load_with_every_field() {
+    let dir = temp_dir("roundtrip");
+    let path = dir.join("set.toml");
+    let set = every_field_set();
+    save(&path, &set).unwrap();
+    let loaded = load(&path).unwrap();
+    // Exact equality: every optional field, the colours, the visibility and the order.
+    assert_eq!(loaded, set);
+    assert!(!loaded.serves[1].visible);
+    assert_eq!(loaded.serves[3].name(), "custom");
+    // The set's serves resolve as --serve files do: the mph serve is 118.7 mph = 53.06 m/s.
+    let mph = loaded.serves[2].resolve().unwrap();
+    let (v, _) = mph.spec.initial_velocity_and_spin();
+    assert!((v.length() - 118.7 * 0.44704).abs() < 1e-9, "{}", v.length());
+    // Only the file is left in the directory: the temporary was renamed.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+#[test]
+fn the_shipped_example_set_loads() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/sets/kick-clay-grass-seed.toml");
+    let set = load(&path).unwrap();
+    let names: Vec<&str> = set.serves.iter().map(SetServe::name).collect();
+    assert_eq!(
+        names,
+        ["kick on clay", "kick on grass", "kick, seed model", "flat T"]
+    );
+    let surfaces: Vec<String> = set
+        .serves
+        .iter()
+        .map(|s| s.resolve().unwrap().model.surface.name)
+        .collect();
+    assert_eq!(surfaces, ["clay", "grass", "hard", "hard"]);
+    // The same file written back reads back equal.
+    assert_eq!(parse(&to_toml(&set), "again").unwrap(), set);
+}
+
+/// The error of loading `text`, which must fail.
+fn error_of(text: &str) -> String {
+    parse(text, "bad.toml").unwrap_err().to_string()
+}
+
+#[test]
+fn a_truncated_file_is_refused_with_its_line() {
+    let full = to_toml(&every_field_set());
+    // Cut inside the second serve's colour string: an unterminated string on that line.
+    let cut = full.find("colour = \"#56B4").unwrap() + "colour = \"#56B4".len();
+    let line = full[..cut].matches('\n').count() + 1;
+    let err = error_of(&full[..cut]);
+    assert!(err.starts_with(&format!("bad.toml:{line}: ")), "{err}");
+    // Cut after a key's '=': the value is missing on that line.
+    let cut = full.find("speed_mph =").unwrap() + "speed_mph =".len();
+    let line = full[..cut].matches('\n').count() + 1;
+    let err = error_of(&full[..cut]);
+    assert!(err.starts_with(&format!("bad.toml:{line}: ")), "{err}");
+}
+
+#[test]
+fn corrupt_fields_are_refused_with_file_line_field_and_range() {
+    let good = "[[serve]]\nname = \"a\"\ncolour = \"#E69F00\"\n\n[[serve]]\nname = \"b\"\ncolour = \"#56B4E9\"\n";
+    assert!(parse(good, "ok.toml").is_ok());
+    let cases = [
+        ("speed_kmh = 900\n", "bad.toml:8: serve 2: speed_kmh: 900 is out of range; accepted 1 to 300 km/h"),
+        ("elevaton_deg = 3\n", "bad.toml:8: serve 2: unknown field `elevaton_deg`"),
+        ("topspin_rpm = \"lots\"\n", "bad.toml:8: serve 2: topspin_rpm: invalid type"),
+        ("visible = \"yes\"\n", "bad.toml:8: serve 2: visible: \"yes\"; accepted true or false"),
+        ("[serve.model]\nsurface = \"ice\"\n", "bad.toml:9: serve 2: surface: ice is out of range; accepted hard, clay, grass, itf-lab"),
+    ];
+    for (extra, expected) in cases {
+        let err = error_of(&format!("{good}{extra}"));
+        assert!(err.starts_with(expected), "{extra:?}: {err}");
+    }
+    let err = error_of("[[serve]]\nname = \"a\"\ncolour = \"orange\"\n");
+    assert!(
+        err.starts_with("bad.toml:3: serve 1: colour: 'orange' is not a colour; accepted \"#RRGGBB\""),
+        "{err}"
+    );
+    let err = error_of("[[serve]]\nname = \"a\"\n");
+    assert!(err.starts_with("bad.toml:1: serve 1: colour: missing"), "{err}");
+    let err = error_of("");
+    assert!(err.contains("no [[serve]] table"), "{err}");
+    let err = error_of("[serves]\nname = \"a\"\n");
+    assert!(err.starts_with("bad.toml:1: table [serves]"), "{err}");
+}
+
+#[test]
+fn a_failed_load_leaves_the_old_file_and_a_failed_save_leaves_no_file() {
+    let dir = temp_dir("failures");
+    let path = dir.join("set.toml");
+    save(&path, &every_field_set()).unwrap();
+    let before = std::fs::read_to_string(&path).unwrap();
+    // Saving into a directory that does not exist fails with the path, and writes nothing.
+    let missing = dir.join("no-such-dir").join("set.toml");
+    let err = save(&missing, &every_field_set()).unwrap_err().to_string();
+    assert!(err.contains("no-such-dir"), "{err}");
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), before);
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
