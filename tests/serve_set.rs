@@ -99,7 +99,11 @@ fn a_set_round_trips_through_save_and_load_with_every_field() {
     // The set's serves resolve as --serve files do: the mph serve is 118.7 mph = 53.06 m/s.
     let mph = loaded.serves[2].resolve().unwrap();
     let (v, _) = mph.spec.initial_velocity_and_spin();
-    assert!((v.length() - 118.7 * 0.44704).abs() < 1e-9, "{}", v.length());
+    assert!(
+        (v.length() - 118.7 * 0.44704).abs() < 1e-9,
+        "{}",
+        v.length()
+    );
     // Only the file is left in the directory: the temporary was renamed.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
 }
@@ -112,7 +116,12 @@ fn the_shipped_example_set_loads() {
     let names: Vec<&str> = set.serves.iter().map(SetServe::name).collect();
     assert_eq!(
         names,
-        ["kick on clay", "kick on grass", "kick, seed model", "flat T"]
+        [
+            "kick on clay",
+            "kick on grass",
+            "kick, seed model",
+            "flat T"
+        ]
     );
     let surfaces: Vec<String> = set
         .serves
@@ -161,11 +170,16 @@ fn corrupt_fields_are_refused_with_file_line_field_and_range() {
     }
     let err = error_of("[[serve]]\nname = \"a\"\ncolour = \"orange\"\n");
     assert!(
-        err.starts_with("bad.toml:3: serve 1: colour: 'orange' is not a colour; accepted \"#RRGGBB\""),
+        err.starts_with(
+            "bad.toml:3: serve 1: colour: 'orange' is not a colour; accepted \"#RRGGBB\""
+        ),
         "{err}"
     );
     let err = error_of("[[serve]]\nname = \"a\"\n");
-    assert!(err.starts_with("bad.toml:1: serve 1: colour: missing"), "{err}");
+    assert!(
+        err.starts_with("bad.toml:1: serve 1: colour: missing"),
+        "{err}"
+    );
     let err = error_of("");
     assert!(err.contains("no [[serve]] table"), "{err}");
     let err = error_of("[serves]\nname = \"a\"\n");

@@ -136,7 +136,9 @@ fn the_call_readout_shows_out_for_a_long_serve() {
     assert!(margin < -1000.0, "margin {margin} mm");
     harness.get_by_label("OUT");
     harness.get_by_label_contains("out (long), deuce box");
-    harness.get_by_label(&format!("{margin:+.0} mm"));
+    // The margin shows in the readout and in the comparison table's row of the serve.
+    let label = format!("{margin:+.0} mm");
+    assert_eq!(harness.get_all_by_label(&label).count(), 2);
 }
 
 #[test]
@@ -225,7 +227,9 @@ fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();
     harness.run_steps(2);
     // By default the window flies the models' standard 1.21 kg/m³, as the command line does.
-    let standard = harness.state().state.serves[0].conditions.air_density_kg_m3();
+    let standard = harness.state().state.serves[0]
+        .conditions
+        .air_density_kg_m3();
     assert_eq!(standard, spinlab::physics::air::DEFAULT_DENSITY_KG_M3);
     harness
         .get_by_role_and_label(Role::Slider, "Temperature")
@@ -237,4 +241,151 @@ fn the_air_is_standard_until_the_weather_is_moved() {
     let hot = conditions.air_density_kg_m3();
     assert!((hot - 1.132).abs() < 0.002, "{hot}");
     harness.get_by_label_contains("Air density 1.13");
+}
+
+#[test]
+fn adding_duplicating_and_deleting_a_serve_and_undoing_the_delete() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    // Add the kick preset from the list's preset picker.
+    harness
+        .get_by_role_and_label(Role::ComboBox, "Add preset")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("kick").click();
+    harness.run_steps(2);
+    let names = |h: &Harness<'static, SpinLabUi>| -> Vec<String> {
+        h.state()
+            .state
+            .serves
+            .iter()
+            .map(|s| s.name.clone())
+            .collect()
+    };
+    assert_eq!(names(&harness), ["flat", "kick"]);
+    assert_eq!(harness.state().state.selected, 1);
+    harness.get_by_label("Duplicate").click();
+    harness.run_steps(2);
+    assert_eq!(names(&harness), ["flat", "kick", "kick (copy)"]);
+    let serves = &harness.state().state.serves;
+    // The copy flies the same serve in a colour of its own (Okabe–Ito, in palette order).
+    assert_eq!(serves[2].speed_mps, serves[1].speed_mps);
+    assert_eq!(
+        [
+            serves[0].colour_srgb,
+            serves[1].colour_srgb,
+            serves[2].colour_srgb
+        ],
+        [0xE69F00, 0x56B4E9, 0xCC79A7]
+    );
+    // Select the original kick and delete it.
+    harness.get_by_label("2. kick").click();
+    harness.run_steps(2);
+    harness.get_by_label("Delete").click();
+    harness.run_steps(2);
+    assert_eq!(names(&harness), ["flat", "kick (copy)"]);
+    harness.get_by_label("Undo").click();
+    harness.run_steps(2);
+    assert_eq!(names(&harness), ["flat", "kick", "kick (copy)"]);
+    assert_eq!(harness.state().state.selected, 1);
+    assert_eq!(harness.state().state.serves[1].colour_srgb, 0x56B4E9);
+}
+
+#[test]
+fn a_bad_set_file_is_reported_with_its_line_and_the_list_is_kept() {
+    let dir = std::env::temp_dir().join(format!("spinlab-ui-set-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.toml");
+    std::fs::write(
+        &path,
+        "[[serve]]\nname = \"a\"\ncolour = \"#E69F00\"\nspeed_kmh = 900\n",
+    )
+    .unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.state_mut().state.export.set_path = path.display().to_string();
+    let before = harness.state().state.serves.clone();
+    harness.get_by_label("Load").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.serves, before);
+    let notice = harness.state().notice.clone().unwrap();
+    assert!(
+        notice.contains("bad.toml:4: serve 1: speed_kmh: 900 is out of range"),
+        "{notice}"
+    );
+    // A good set replaces the list; the serves keep their own courts.
+    let good = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/sets/kick-clay-grass-seed.toml");
+    harness.state_mut().state.export.set_path = good.display().to_string();
+    harness.get_by_label("Load").click();
+    harness.run_steps(2);
+    let surfaces: Vec<String> = harness
+        .state()
+        .state
+        .serves
+        .iter()
+        .map(|s| s.conditions.surface.clone())
+        .collect();
+    assert_eq!(surfaces, ["clay", "grass", "hard", "hard"]);
+    assert!(harness.state().state.serves[2].seed_stepping);
+}
+
+#[test]
+fn the_screenshot_has_the_requested_size_whatever_the_window_size() {
+    let dir = std::env::temp_dir().join(format!("spinlab-ui-shot-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    let mut snapshotter = spinlab::snapshot::Snapshotter::new().expect("a CPU adapter");
+    // (window size in points, screenshot size in px, split, with the panel)
+    let cases = [
+        ([900.0, 560.0], [1920, 1080], false, true),
+        ([1600.0, 1000.0], [640, 200], true, false),
+    ];
+    for (window, shot, split, panels) in cases {
+        let mut state = UiState::default();
+        state.playback.playing = false;
+        state
+            .serves
+            .push(spinlab::ui::ServeEdit::from_preset("kick").unwrap());
+        state.serves[1].colour_srgb = 0x56B4E9;
+        state.export.size_px = shot;
+        state.export.with_panels = panels;
+        state.export.directory = dir.display().to_string();
+        if split {
+            state.compare.layout = spinlab::render::Layout::Split;
+        }
+        let mut harness = Harness::builder()
+            .with_size(egui::vec2(window[0], window[1]))
+            .build_ui_state(
+                |ui, app: &mut SpinLabUi| {
+                    app.ui(ui, ViewImage::default());
+                },
+                SpinLabUi::new(state),
+            );
+        harness.run_steps(2);
+        simulate(&mut harness, &mut sim);
+        harness.key_press(egui::Key::S);
+        harness.run_steps(1);
+        let request = harness
+            .state_mut()
+            .screenshot_request
+            .take()
+            .expect("S asks for a screenshot");
+        assert_eq!(request.size_px, shot);
+        let picture =
+            spinlab::snapshot::window_screenshot(&mut snapshotter, harness.state(), &request)
+                .unwrap();
+        assert_eq!(picture.size_px, shot);
+        assert_eq!(picture.panes.len(), if split { 2 } else { 1 });
+        let png = image::open(&request.path).unwrap();
+        assert_eq!(
+            [png.width(), png.height()],
+            shot,
+            "{}",
+            request.path.display()
+        );
+    }
+    // Two files, numbered; no temporary left.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
 }

@@ -8,8 +8,8 @@ use clap::Args;
 use spinlab::render::ViewName;
 use spinlab::serve_file::{resolve, NamedServe};
 use spinlab::snapshot::{
-    simulate_coloured, snapshot_frames, write_png_atomic, Layout, SnapshotError,
-    SnapshotOptions, Snapshotter, ViewChoice, MAX_SPLIT_PANES,
+    simulate_coloured, snapshot_frames, write_png_atomic, Layout, SnapshotError, SnapshotOptions,
+    Snapshotter, ViewChoice, MAX_SPLIT_PANES,
 };
 
 use super::{usage, ServeArgs};
@@ -18,7 +18,12 @@ use super::{usage, ServeArgs};
 #[derive(Args, Debug)]
 pub struct SnapshotArgs {
     /// The PNG to write (written atomically: a temporary file, then a rename).
-    #[arg(long, value_name = "FILE.png", required_unless_present = "frames", conflicts_with = "frames")]
+    #[arg(
+        long,
+        value_name = "FILE.png",
+        required_unless_present = "frames",
+        conflicts_with = "frames"
+    )]
     pub out: Option<PathBuf>,
     /// Write an image sequence of the replay instead: DIR/frame_00000.png, … from contact to
     /// the end of the longest path, every serve launched together.
@@ -111,7 +116,11 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
     };
     let result = match (&args.frames, &args.out) {
         (Some(directory), _) => snapshot_frames(&serves, &options, directory, args.fps).map(|n| {
-            eprintln!("spinlab: {n} frames at {} fps in {}", args.fps, directory.display());
+            eprintln!(
+                "spinlab: {n} frames at {} fps in {}",
+                args.fps,
+                directory.display()
+            );
         }),
         (None, Some(out)) => picture_to_file(&serves, &options, out),
         (None, None) => Err(SnapshotError::Serve("--out or --frames is required".into())),

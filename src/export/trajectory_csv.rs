@@ -19,7 +19,9 @@ pub fn write_trajectory_csv(
     serve: Option<&str>,
 ) -> std::io::Result<()> {
     let every_us = i64::from(every_ms.max(1)) * 1000;
-    let lead = serve.map(|s| format!("{},", csv_field(s))).unwrap_or_default();
+    let lead = serve
+        .map(|s| format!("{},", csv_field(s)))
+        .unwrap_or_default();
     for s in &trajectory.samples {
         let t_us = (s.t_s * 1e6).round() as i64;
         if !s.event && t_us % every_us != 0 {

@@ -30,8 +30,8 @@ pub mod trail;
 
 pub use camera::{Camera, OrbitCamera, ViewName};
 pub use device::Gpu;
-pub use layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
 pub use error::RenderError;
+pub use layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
 pub use renderer::{Pane, PreparedScene, Renderer};
 pub use scene::{Scene, SceneServe, SurfaceLook};
 

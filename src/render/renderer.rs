@@ -274,11 +274,8 @@ impl Renderer {
                 ],
             };
             self.frame_slot(&gpu.device, index);
-            gpu.queue.write_buffer(
-                &self.frame_slots[index].0,
-                0,
-                bytemuck::bytes_of(&frame),
-            );
+            gpu.queue
+                .write_buffer(&self.frame_slots[index].0, 0, bytemuck::bytes_of(&frame));
         }
 
         // ensure_targets has just set them.

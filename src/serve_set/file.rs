@@ -54,7 +54,8 @@ pub fn save(path: &Path, set: &ServeSet) -> Result<(), SetFileError> {
 
 /// The set as the TOML text [`save`] writes and [`parse`] reads back equal.
 pub fn to_toml(set: &ServeSet) -> String {
-    let mut out = String::from("# SpinLab serve set: one [[serve]] table per serve (see the README).\n");
+    let mut out =
+        String::from("# SpinLab serve set: one [[serve]] table per serve (see the README).\n");
     for serve in &set.serves {
         out.push_str("\n[[serve]]\n");
         if let Some(name) = &serve.layer.name {
@@ -119,7 +120,14 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
     let line_at = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
     let document: toml::Table = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_at(s.start));
-        invalid(line, e.message().lines().next().unwrap_or("invalid TOML").to_string())
+        invalid(
+            line,
+            e.message()
+                .lines()
+                .next()
+                .unwrap_or("invalid TOML")
+                .to_string(),
+        )
     })?;
 
     let lines: Vec<&str> = text.lines().collect();
@@ -149,7 +157,9 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
                 if let Some(key) = key_of(line) {
                     return Err(invalid(
                         i + 1,
-                        format!("{key}: outside any [[serve]] table; every field belongs to a serve"),
+                        format!(
+                            "{key}: outside any [[serve]] table; every field belongs to a serve"
+                        ),
                     ));
                 }
             }
@@ -157,7 +167,10 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
         }
     }
     if let Some(key) = document.keys().find(|k| *k != "serve") {
-        return Err(invalid(1, format!("{key}: not a serve-set field; accepted [[serve]] tables")));
+        return Err(invalid(
+            1,
+            format!("{key}: not a serve-set field; accepted [[serve]] tables"),
+        ));
     }
     let tables = match document.get("serve") {
         Some(toml::Value::Array(tables)) => tables,
@@ -254,9 +267,9 @@ fn parse_serve(
         local.push('\n');
     }
     let layer: ServeLayer = toml::from_str(&local).map_err(|e| {
-        let line = e
-            .span()
-            .map_or(section.header + 1, |s| local[..s.start.min(local.len())].matches('\n').count() + 1);
+        let line = e.span().map_or(section.header + 1, |s| {
+            local[..s.start.min(local.len())].matches('\n').count() + 1
+        });
         let message = e.message().lines().next().unwrap_or("invalid serve");
         // A type error names no field: name the key written on its line.
         let key = lines.get(line.wrapping_sub(1)).and_then(|l| key_of(l));
@@ -268,7 +281,12 @@ fn parse_serve(
         }
     })?;
     let field_error = |source: crate::physics::InputError| {
-        let key = source.field.split('[').next().unwrap_or_default().to_string();
+        let key = source
+            .field
+            .split('[')
+            .next()
+            .unwrap_or_default()
+            .to_string();
         invalid(line_of(&key), format!("serve {number}: {source}"))
     };
     layer.check(Naming::FileKey).map_err(field_error)?;
@@ -280,6 +298,9 @@ fn parse_serve(
     match serve.resolve() {
         Ok(_) => Ok(serve),
         Err(ServeFileError::Input(source)) => Err(field_error(source)),
-        Err(other) => Err(invalid(section.header + 1, format!("serve {number}: {other}"))),
+        Err(other) => Err(invalid(
+            section.header + 1,
+            format!("serve {number}: {other}"),
+        )),
     }
 }

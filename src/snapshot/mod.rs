@@ -12,9 +12,9 @@ mod png;
 
 use glam::Vec3;
 
+use crate::physics::Stepping;
 use crate::physics::{self, Trajectory};
 use crate::render::readback::{read_rgba, OffscreenTarget};
-use crate::physics::Stepping;
 use crate::render::{
     palette, Camera, Gpu, Pane, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName,
 };
@@ -138,7 +138,9 @@ pub fn simulate_serves(serves: &[NamedServe]) -> Result<Vec<SimulatedServe>, Sna
 }
 
 /// Simulates each serve under its own model, in the colour given with it (a serve set's).
-pub fn simulate_coloured(serves: &[(NamedServe, u32)]) -> Result<Vec<SimulatedServe>, SnapshotError> {
+pub fn simulate_coloured(
+    serves: &[(NamedServe, u32)],
+) -> Result<Vec<SimulatedServe>, SnapshotError> {
     serves
         .iter()
         .map(|(serve, colour_srgb)| {
@@ -337,13 +339,16 @@ impl Snapshotter {
                 let surface = group
                     .first()
                     .and_then(|&i| serves.get(i))
-                    .map_or(SurfaceLook::Hard, |s| SurfaceLook::of_surface_name(&s.surface_name));
+                    .map_or(SurfaceLook::Hard, |s| {
+                        SurfaceLook::of_surface_name(&s.surface_name)
+                    });
                 Scene::new(surface, chosen, options.time_s)
             })
             .collect();
         // Named views frame every serve shown, the same in every pane, so split panes compare
         // like for like.
-        let all_points: Vec<Vec3> = scene_of(serves, SurfaceLook::Hard, options.time_s).path_points_m();
+        let all_points: Vec<Vec3> =
+            scene_of(serves, SurfaceLook::Hard, options.time_s).path_points_m();
         let pane_cameras: Vec<Camera> = rects
             .iter()
             .enumerate()
@@ -421,7 +426,10 @@ impl Snapshotter {
         Ok(Picture {
             size_px,
             rgba,
-            camera: pane_cameras.first().copied().unwrap_or(ViewName::Broadcast.camera(&[], size_px)),
+            camera: pane_cameras
+                .first()
+                .copied()
+                .unwrap_or(ViewName::Broadcast.camera(&[], size_px)),
             viewport_px: rects.first().copied().unwrap_or(area_px),
             panes: rects.into_iter().zip(pane_cameras).collect(),
         })

@@ -286,8 +286,8 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                     for row in &legend.rows {
                         let [r, g, b] = palette::srgb_bytes(row.colour_srgb);
                         ui.horizontal(|ui| {
-                            let (rect, _) = ui
-                                .allocate_exact_size(egui::vec2(18.0, 6.0), egui::Sense::hover());
+                            let (rect, _) =
+                                ui.allocate_exact_size(egui::vec2(18.0, 6.0), egui::Sense::hover());
                             ui.painter()
                                 .rect_filled(rect, 2.0, Color32::from_rgb(r, g, b));
                             ui.label(RichText::new(&row.name).strong().color(Color32::WHITE));

@@ -107,7 +107,7 @@ pub fn compare_ui(ui: &mut Ui, app: &SpinLabUi) {
                         _ => "–".into(),
                     };
                     ui.label(cell(landing, landing_delta));
-                    ui.label(r.call.to_uppercase());
+                    ui.label(&r.call);
                     ui.label(cell(
                         plain(r.margin_mm, 0, " mm"),
                         signed(d.margin_mm, 0, ""),

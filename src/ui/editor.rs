@@ -214,9 +214,16 @@ fn slider(
 fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.label(RichText::new("Model").strong());
     ComboBox::from_label("Base model")
-        .selected_text(if serve.seed_stepping { "seed" } else { "validated" })
+        .selected_text(if serve.seed_stepping {
+            "seed"
+        } else {
+            "validated"
+        })
         .show_ui(ui, |ui| {
-            if ui.selectable_label(!serve.seed_stepping, "validated").clicked() {
+            if ui
+                .selectable_label(!serve.seed_stepping, "validated")
+                .clicked()
+            {
                 serve.seed_stepping = false;
                 serve.aero = AeroModel::Cross2020;
                 serve.bounce = BounceModel::Cross;

@@ -365,7 +365,9 @@ impl SpinLabUi {
     pub fn go_to_view(&mut self, view: crate::render::ViewName) {
         let points = self.path_points_m();
         let size = self.last_view.as_ref().map_or([1280, 720], |v| {
-            v.panes.first().map_or(v.size_px, |p| [p.viewport_px[2], p.viewport_px[3]])
+            v.panes
+                .first()
+                .map_or(v.size_px, |p| [p.viewport_px[2], p.viewport_px[3]])
         });
         self.rig.go_to(view, &points, size);
         for rig in &mut self.pane_rigs {
@@ -537,7 +539,11 @@ impl SpinLabUi {
                         self.go_to_view(view);
                     }
                 }
-                if ui.button("Export…").on_hover_text("Screenshot (S), CSV, JSON").clicked() {
+                if ui
+                    .button("Export…")
+                    .on_hover_text("Screenshot (S), CSV, JSON")
+                    .clicked()
+                {
                     self.show_export = !self.show_export;
                 }
                 if ui.button("?").on_hover_text("Shortcuts (F1)").clicked() {

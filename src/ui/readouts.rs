@@ -128,8 +128,7 @@ pub fn readouts_ui(ui: &mut Ui, app: &SpinLabUi) {
     let selected = app.state.selected;
     ui.horizontal(|ui| {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
-        ui.painter()
-            .rect_filled(rect, 3.0, app.colour_of(selected));
+        ui.painter().rect_filled(rect, 3.0, app.colour_of(selected));
         let name = app
             .state
             .serves

@@ -165,7 +165,14 @@ impl ServeEdit {
                 ),
             };
         let model = ModelLayer {
-            model: Some(if self.seed_stepping { "seed" } else { "validated" }.into()),
+            model: Some(
+                if self.seed_stepping {
+                    "seed"
+                } else {
+                    "validated"
+                }
+                .into(),
+            ),
             aero: Some(self.aero.name().into()),
             bounce: Some(self.bounce.name().into()),
             surface: Some(c.surface.clone()),
@@ -305,11 +312,12 @@ impl Conditions {
         let standard = crate::physics::air::DEFAULT_DENSITY_KG_M3;
         let density = model.air.density_kg_m3;
         let wind = model.air.wind_mps;
-        let surface = if crate::physics::surface::SURFACE_PRESETS.contains(&model.surface.name.as_str()) {
-            model.surface.name.clone()
-        } else {
-            "hard".into()
-        };
+        let surface =
+            if crate::physics::surface::SURFACE_PRESETS.contains(&model.surface.name.as_str()) {
+                model.surface.name.clone()
+            } else {
+                "hard".into()
+            };
         Self {
             surface,
             standard_air: density == standard,

@@ -106,10 +106,7 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             } else {
                 RichText::new(label).weak()
             };
-            if ui
-                .selectable_label(app.state.selected == i, text)
-                .clicked()
-            {
+            if ui.selectable_label(app.state.selected == i, text).clicked() {
                 app.state.selected = i;
             }
         });
@@ -137,7 +134,10 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             move_selected(app, -1);
         }
         if ui
-            .add_enabled(app.state.selected + 1 < count, egui::Button::new("Move down"))
+            .add_enabled(
+                app.state.selected + 1 < count,
+                egui::Button::new("Move down"),
+            )
             .clicked()
         {
             move_selected(app, 1);
@@ -162,8 +162,8 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             }
         }
         ui.add_enabled_ui(can_add, |ui| {
-            ComboBox::from_id_salt("add preset")
-                .selected_text("+ Add preset")
+            ComboBox::from_label("Add preset")
+                .selected_text("+ preset")
                 .show_ui(ui, |ui| {
                     for name in presets::names() {
                         if ui.selectable_label(false, name).clicked() {
@@ -177,7 +177,11 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
         });
     });
     if count >= MAX_SERVES {
-        ui.label(RichText::new(format!("At most {MAX_SERVES} serves.")).small().weak());
+        ui.label(
+            RichText::new(format!("At most {MAX_SERVES} serves."))
+                .small()
+                .weak(),
+        );
     }
     set_file_row(ui, app);
 }
@@ -193,15 +197,25 @@ fn set_file_row(ui: &mut Ui, app: &mut SpinLabUi) {
         .on_hover_text("A serve-set TOML file (see the README)");
         let path = std::path::PathBuf::from(app.state.export.set_path.trim());
         let has_path = !app.state.export.set_path.trim().is_empty();
-        if ui.add_enabled(has_path, egui::Button::new("Load")).clicked() {
+        if ui
+            .add_enabled(has_path, egui::Button::new("Load"))
+            .clicked()
+        {
             app.notice = Some(match app.load_set(&path) {
                 Ok(n) => format!("loaded {n} serves from {}", path.display()),
                 Err(e) => format!("not loaded, the list is unchanged: {e}"),
             });
         }
-        if ui.add_enabled(has_path, egui::Button::new("Save")).clicked() {
+        if ui
+            .add_enabled(has_path, egui::Button::new("Save"))
+            .clicked()
+        {
             app.notice = Some(match app.save_set(&path) {
-                Ok(()) => format!("saved {} serves to {}", app.state.serves.len(), path.display()),
+                Ok(()) => format!(
+                    "saved {} serves to {}",
+                    app.state.serves.len(),
+                    path.display()
+                ),
                 Err(e) => format!("not saved: {e}"),
             });
         }

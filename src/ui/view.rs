@@ -35,14 +35,19 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             egui::vec2(r[2] as f32, r[3] as f32) / ppp,
         )
     };
-    let pointer = response
-        .interact_pointer_pos()
-        .or(response.hover_pos());
+    let pointer = response.interact_pointer_pos().or(response.hover_pos());
     let active = pointer
         .and_then(|p| rects_px.iter().position(|r| pane_rect(*r).contains(p)))
         .unwrap_or(0);
     let active_size = [rects_px[active][2], rects_px[active][3]];
-    camera_input(ui, app, &response, pane_rect(rects_px[active]), active_size, active);
+    camera_input(
+        ui,
+        app,
+        &response,
+        pane_rect(rects_px[active]),
+        active_size,
+        active,
+    );
 
     let painter = ui.painter_at(rect);
     match image.texture {
@@ -74,7 +79,11 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
         let labelled: Vec<usize> = if groups.len() > 1 {
             group.clone()
         } else {
-            group.iter().copied().filter(|&i| i == app.state.selected).collect()
+            group
+                .iter()
+                .copied()
+                .filter(|&i| i == app.state.selected)
+                .collect()
         };
         call_labels(&pane_painter, app, &to_screen, &camera, &labelled);
         if group.contains(&app.state.selected) {
@@ -123,15 +132,25 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
     for &i in group {
         let serve = &app.state.serves[i];
         let call = app.trajectory(i).map_or(String::new(), |t| {
-            let margin = t.call.margin_mm.map_or(String::new(), |m| format!(" {m:+.0} mm"));
+            let margin = t
+                .call
+                .margin_mm
+                .map_or(String::new(), |m| format!(" {m:+.0} mm"));
             format!("  {}{margin}", verdict_text(t.call.result))
         });
-        let model = if serve.seed_stepping { "seed" } else { "validated" };
+        let model = if serve.seed_stepping {
+            "seed"
+        } else {
+            "validated"
+        };
         let text = format!(
             "{}  ({}, {model}){call}",
             serve.name, serve.conditions.surface
         );
-        lines.push((i, painter.layout_no_wrap(text, font.clone(), Color32::WHITE)));
+        lines.push((
+            i,
+            painter.layout_no_wrap(text, font.clone(), Color32::WHITE),
+        ));
     }
     let width = lines.iter().map(|(_, g)| g.size().x).fold(0.0, f32::max) + 30.0;
     let height = lines.iter().map(|(_, g)| g.size().y + 2.0).sum::<f32>() + 8.0;
@@ -144,7 +163,10 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
     let mut y = origin.y + 4.0;
     for (i, galley) in lines {
         let h = galley.size().y;
-        let swatch = Rect::from_min_size(Pos2::new(origin.x + 6.0, y + h / 2.0 - 3.0), egui::vec2(14.0, 6.0));
+        let swatch = Rect::from_min_size(
+            Pos2::new(origin.x + 6.0, y + h / 2.0 - 3.0),
+            egui::vec2(14.0, 6.0),
+        );
         painter.rect_filled(swatch, 2.0, app.colour_of(i));
         painter.galley(Pos2::new(origin.x + 24.0, y), galley, Color32::WHITE);
         y += h + 2.0;
