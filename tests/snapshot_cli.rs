@@ -111,3 +111,76 @@ fn no_adapter_is_one_clear_line_not_a_panic() {
     assert!(stderr.contains("no graphics adapter"), "{stderr}");
     assert!(!stderr.contains("panicked") && !out.exists(), "{stderr}");
 }
+
+fn example_set() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/sets/kick-clay-grass-seed.toml")
+}
+
+#[test]
+fn a_set_in_split_panes_and_a_frame_sequence() {
+    let dir = temp_dir("set");
+    let out = dir.join("split.png");
+    let result = spinlab()
+        .args(["snapshot", "--split", "--size", "800x450", "--set"])
+        .arg(example_set())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    assert_eq!(png_size(&out), Some((800, 450)));
+
+    // The longest serve of the set is the seed model's kick: its second bounce is at 1.579 s
+    // (`spinlab simulate --preset kick --model seed --json`, end.t_s). At 10 fps that is the
+    // frames at 0.0, 0.1 … 1.5 s and one at 1.579 s: 17 frames.
+    let frames = dir.join("frames");
+    let result = spinlab()
+        .args(["snapshot", "--size", "160x90", "--fps", "10", "--set"])
+        .arg(example_set())
+        .arg("--frames")
+        .arg(&frames)
+        .output()
+        .unwrap();
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&frames)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names.first().map(String::as_str), Some("frame_00000.png"));
+    assert_eq!(names.len(), 17, "{names:?}");
+    assert_eq!(png_size(&frames.join("frame_00016.png")), Some((160, 90)));
+}
+
+#[test]
+fn a_bad_set_file_exits_2_naming_file_line_and_field() {
+    let dir = temp_dir("badset");
+    let set = dir.join("bad.toml");
+    std::fs::write(&set, "[[serve]]\ncolour = \"#E69F00\"\nspeed_kmh = 900\n").unwrap();
+    let out = dir.join("x.png");
+    let result = spinlab()
+        .args(["snapshot", "--set"])
+        .arg(&set)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(result.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(
+        stderr.contains(
+            "bad.toml:3: serve 1: speed_kmh: 900 is out of range; accepted 1 to 300 km/h"
+        ),
+        "{stderr}"
+    );
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(!out.exists());
+}
