@@ -22,8 +22,10 @@ use winit::window::{Window, WindowId};
 
 use crate::render::{Gpu, Pane, Renderer, Scene, SceneServe, SurfaceLook};
 use crate::settings;
+use crate::sim::analysis::AnalysisThread;
 use crate::sim::SimThread;
 use crate::snapshot::{encode_egui_pass, window_screenshot, EguiFrame, Snapshotter};
+use crate::ui::window_panel::{landing_cloud, AnalysisRequest};
 use crate::ui::{SpinLabUi, UiState, ViewImage};
 
 pub use frame_stats::{FrameTimes, FRAME_STATS_ENV};
@@ -207,6 +209,8 @@ struct Running {
     egui_renderer: egui_wgpu::Renderer,
     view: view_target::ViewTarget,
     sim: SimThread,
+    /// Service-window maps and click-to-aim solves, off the UI thread.
+    analysis: AnalysisThread,
     ui: SpinLabUi,
     stats: FrameStats,
     config_dir: Option<PathBuf>,
@@ -284,9 +288,13 @@ impl Running {
             window.theme(),
             Some(gpu.max_texture_side_px() as usize),
         );
+        let analysis_proxy = proxy.clone();
         let sim = SimThread::spawn(move || {
             // The loop is gone only while the program exits.
             let _ = proxy.send_event(UserEvent::SimFinished);
+        })?;
+        let analysis = AnalysisThread::spawn(move || {
+            let _ = analysis_proxy.send_event(UserEvent::SimFinished);
         })?;
         let mut ui = SpinLabUi::new(state.clone());
         ui.notice = notice;
@@ -303,6 +311,7 @@ impl Running {
             egui_renderer,
             view,
             sim,
+            analysis,
             ui,
             stats: FrameStats::new(options.frame_stats, started),
             config_dir,
@@ -349,6 +358,9 @@ impl Running {
         if let Some(result) = self.sim.latest() {
             self.ui.set_results(result);
         }
+        for result in self.analysis.poll() {
+            self.ui.set_analysis(result);
+        }
         let raw_input = self.egui_state.take_egui_input(&self.window);
         let image = ViewImage {
             texture: Some(self.view.texture_id),
@@ -366,6 +378,16 @@ impl Running {
         );
         if let Some(serves) = self.ui.take_changed_serves() {
             self.sim.request(serves);
+        }
+        for request in std::mem::take(&mut self.ui.analysis.outgoing) {
+            match request {
+                AnalysisRequest::Window { serve, grid } => {
+                    self.analysis.request_window(serve, grid);
+                }
+                AnalysisRequest::Aim { serve, target_m } => {
+                    self.analysis.request_aim(serve, target_m);
+                }
+            }
         }
         if let Some(shot) = self.ui.screenshot_request.take() {
             self.take_screenshot(&shot);
@@ -557,8 +579,21 @@ fn scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scene<'a> {
         .map_or(SurfaceLook::Hard, |s| {
             SurfaceLook::of_surface_name(&s.conditions.surface)
         });
-    Scene::new(surface, serves, Some(time_s))
+    let mut scene = Scene::new(surface, serves, Some(time_s));
+    // The service window's landing cloud, in the panes that show the selected serve.
+    if ui.state.window_panel.open
+        && ui.state.window_panel.show_cloud
+        && shown.contains(&ui.state.selected)
+    {
+        if let Some((window, _, _)) = ui.service_window() {
+            scene.landing_cloud = landing_cloud(window, CLOUD_MAX_DOTS);
+        }
+    }
+    scene
 }
+
+/// The most landing-cloud dots drawn (every k-th launch of the map beyond that).
+const CLOUD_MAX_DOTS: usize = 6000;
 
 /// Opens an adapter that can present to `window`: the primary backends (Vulkan here) first,
 /// then GL, unless `WGPU_BACKEND` chooses.

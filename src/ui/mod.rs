@@ -120,6 +120,8 @@ pub struct UiState {
     pub layout: PanelLayout,
     /// Slow-motion rate (time and play state start fresh).
     pub playback: Playback,
+    /// The service-window panel.
+    pub window_panel: window_panel::WindowPanelState,
 }
 
 impl Default for UiState {
@@ -134,6 +136,7 @@ impl Default for UiState {
             camera: OrbitPose::default(),
             layout: PanelLayout::default(),
             playback: Playback::default(),
+            window_panel: window_panel::WindowPanelState::default(),
         }
     }
 }
@@ -238,6 +241,11 @@ pub struct SpinLabUi {
     pub notice: Option<String>,
     /// The user asked to quit (Ctrl+Q); the app saves and closes.
     pub quit_requested: bool,
+    /// The service window and click-to-aim: results from the analysis thread and requests
+    /// for it.
+    pub analysis: window_panel::AnalysisLink,
+    /// Clicking the court aims the selected serve there (also Ctrl + click).
+    pub aim_mode: bool,
     /// The serves last handed to the simulation, to tell when to send again.
     last_sent: Option<Vec<NamedServe>>,
     /// What the view asked for last frame.
@@ -259,6 +267,8 @@ impl SpinLabUi {
             show_export: false,
             notice: None,
             quit_requested: false,
+            analysis: window_panel::AnalysisLink::default(),
+            aim_mode: false,
             last_sent: None,
             last_view: None,
         }
@@ -283,6 +293,115 @@ impl SpinLabUi {
             .is_none_or(|old| result.generation >= old.generation);
         if newer {
             self.results = Some(result);
+        }
+    }
+
+    /// Takes a result of the analysis thread: a map is shown; an aim moves the serve it was
+    /// for (undoable), or says why it cannot.
+    pub fn set_analysis(&mut self, result: crate::sim::analysis::AnalysisResult) {
+        use crate::sim::analysis::AnalysisResult;
+        match result {
+            AnalysisResult::Window(w) => {
+                let newer = self
+                    .analysis
+                    .window
+                    .as_ref()
+                    .is_none_or(|old| w.generation >= old.generation);
+                if newer {
+                    if let Err(e) = &w.window {
+                        self.notice = Some(format!("service window: {e}"));
+                    }
+                    self.analysis.window = Some(w);
+                }
+            }
+            AnalysisResult::Aim(a) => match self.analysis.take_aim(&a) {
+                Some(Ok((index, elevation_deg, azimuth_deg)))
+                    if index < self.state.serves.len() =>
+                {
+                    self.push_undo();
+                    let serve = &mut self.state.serves[index];
+                    serve.elevation_deg = elevation_deg;
+                    serve.azimuth_deg = azimuth_deg;
+                    self.notice = Some(format!(
+                        "aimed {} at ({:.2}, {:.2}) m: elevation {elevation_deg:+.2}°, azimuth {azimuth_deg:+.2}° (Ctrl+Z undoes)",
+                        serve.name, a.target_m.x, a.target_m.y
+                    ));
+                }
+                Some(Err(message)) => self.notice = Some(message),
+                _ => {}
+            },
+        }
+    }
+
+    /// Asks to aim the selected serve at a court point (the analysis thread solves it).
+    pub fn aim_selected_at(&mut self, target_m: glam::DVec2) {
+        let index = self.state.selected;
+        if let Some(serve) = self.state.serves.get(index) {
+            let named = serve.to_named();
+            self.analysis.want_aim(index, named, target_m);
+            self.notice = Some(format!(
+                "aiming at ({:.2}, {:.2}) m…",
+                target_m.x, target_m.y
+            ));
+        }
+    }
+
+    /// The map shown for the selected serve, and whether it is for an older version of it.
+    pub fn service_window(&self) -> Option<(&crate::analysis::window::ServiceWindow, u64, bool)> {
+        let result = self.analysis.window.as_ref()?;
+        let window = result.window.as_ref().ok()?;
+        let selected = self.state.serves.get(self.state.selected)?.to_named();
+        Some((window, result.generation, self.analysis.is_stale(&selected)))
+    }
+
+    /// The service-window panel, as a floating window while it is open.
+    fn window_panel(&mut self, ctx: &egui::Context) {
+        if !self.state.window_panel.open {
+            return;
+        }
+        if let Some(serve) = self.state.serves.get(self.state.selected) {
+            let named = serve.to_named();
+            self.analysis
+                .want_window(&named, self.state.window_panel.grid);
+        }
+        let mut open = true;
+        let mut state = self.state.window_panel.clone();
+        let mut action = None;
+        let shown = self
+            .service_window()
+            .map(|(w, g, stale)| (w.clone(), g, stale));
+        egui::Window::new("Service window")
+            .open(&mut open)
+            .default_width(300.0)
+            .show(ctx, |ui| {
+                ui.label("Launch angles that land in the box (click to aim there)");
+                action = self.analysis.panel.show(
+                    ui,
+                    &mut state,
+                    shown.as_ref().map(|(w, g, _)| (w, *g)),
+                    shown.as_ref().is_some_and(|(_, _, stale)| *stale),
+                );
+                ui.checkbox(
+                    &mut self.aim_mode,
+                    "click the court to aim (or Ctrl + click)",
+                );
+            });
+        if state.grid != self.state.window_panel.grid {
+            self.analysis.invalidate();
+        }
+        state.open = open;
+        self.state.window_panel = state;
+        if let Some(window_panel::WindowPanelAction::AimAt {
+            elevation_deg,
+            azimuth_deg,
+        }) = action
+        {
+            let index = self.state.selected;
+            if index < self.state.serves.len() {
+                self.push_undo();
+                self.state.serves[index].elevation_deg = elevation_deg;
+                self.state.serves[index].azimuth_deg = azimuth_deg;
+            }
         }
     }
 
@@ -497,6 +616,7 @@ impl SpinLabUi {
         if self.show_export {
             export_panel::export_window(&ctx, self);
         }
+        self.window_panel(&ctx);
         self.state.camera = self.rig.pose;
         self.last_view = Some(request.clone());
         request
@@ -540,6 +660,8 @@ impl SpinLabUi {
                         self.go_to_view(view);
                     }
                 }
+                ui.toggle_value(&mut self.state.window_panel.open, "Window")
+                    .on_hover_text("The service window: launch angles that land in the box (W)");
                 if ui
                     .button("Export…")
                     .on_hover_text("Screenshot (S), CSV, JSON")

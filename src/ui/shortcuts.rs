@@ -8,7 +8,7 @@ use crate::render::ViewName;
 use super::SpinLabUi;
 
 /// Every shortcut and what it does, as the help window lists them.
-pub const SHORTCUTS: [(&str, &str); 14] = [
+pub const SHORTCUTS: [(&str, &str); 16] = [
     ("Space", "play / pause"),
     ("R", "restart"),
     ("Left / Right arrow", "one frame back / on"),
@@ -20,6 +20,8 @@ pub const SHORTCUTS: [(&str, &str); 14] = [
     ("Double click", "reset the view"),
     ("Click a number", "type a value (Enter to apply)"),
     ("S", "screenshot (size and panels in Export…)"),
+    ("W", "service window panel"),
+    ("Ctrl + click the court", "aim the selected serve there"),
     ("Ctrl + Z", "undo the last change to the serve list"),
     ("F1 or ?", "this help"),
     ("Ctrl + Q", "quit (the state is saved)"),
@@ -40,6 +42,9 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
     let shifted = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::SHIFT, key));
     if pressed(Key::Space) {
         app.state.playback.toggle(end_s);
+    }
+    if pressed(Key::W) {
+        app.state.window_panel.open = !app.state.window_panel.open;
     }
     if pressed(Key::S) {
         app.request_screenshot();

@@ -1,6 +1,7 @@
 //! The 3D view in the middle of the window: shows the texture the app drew (one view of every
 //! visible serve, or split panes of one serve each), turns mouse input into camera moves
-//! (left-drag orbit, right- or shift-drag pan, wheel zoom, double-click reset; in the pane
+//! (left-drag orbit, right- or shift-drag pan, wheel zoom, double-click reset, Ctrl + click
+//! or a click in aim mode aims the selected serve at that court point; in the pane
 //! under the pointer, which moves every pane while the cameras are linked), and draws the
 //! overlays that are text or arrows rather than scene: a legend per pane, the spin axis on
 //! the selected ball and the line call at the bounce.
@@ -202,6 +203,20 @@ fn camera_input(
     }
     if response.double_clicked() {
         rig.go_to(ViewName::Broadcast, &points, size_px);
+    }
+    // Click-to-aim: in aim mode, or with Ctrl (Cmd) held, a click on the court aims the
+    // selected serve's first bounce there.
+    let command = ui.input(|i| i.modifiers.command);
+    if response.clicked() && (app.aim_mode || command) {
+        if let Some(pointer) = response.interact_pointer_pos() {
+            let ppp = ui.ctx().pixels_per_point();
+            let pixel = (pointer - rect.min) * ppp;
+            let camera = app.pane_camera(pane);
+            match camera.court_point_of(glam::Vec2::new(pixel.x, pixel.y), size_px) {
+                Some(p) => app.aim_selected_at(glam::DVec2::new(f64::from(p.x), f64::from(p.y))),
+                None => app.notice = Some("click on the court to aim there".into()),
+            }
+        }
     }
 }
 

@@ -83,8 +83,7 @@ impl WindowPanel {
         stale: bool,
     ) -> Option<WindowPanelAction> {
         ui.horizontal(|ui| {
-            ui.label("grid");
-            egui::ComboBox::from_id_salt("window-grid")
+            egui::ComboBox::from_label("grid")
                 .selected_text(format!("{0}×{0}", state.grid))
                 .show_ui(ui, |ui| {
                     for n in GRID_CHOICES {
@@ -170,7 +169,8 @@ impl WindowPanel {
         ui.horizontal_wrapped(|ui| {
             let counts = map.counts();
             for (k, outcome) in Outcome::ALL.iter().enumerate() {
-                ui.colored_label(colour32(*outcome), "■");
+                let (swatch, _) = ui.allocate_exact_size(Vec2::splat(10.0), Sense::hover());
+                ui.painter().rect_filled(swatch, 2.0, colour32(*outcome));
                 ui.label(format!("{} {}", outcome.name(), counts[k]));
             }
         });
@@ -228,4 +228,104 @@ pub fn landing_cloud(window: &ServiceWindow, max_dots: usize) -> Vec<crate::rend
         }
     }
     dots
+}
+
+/// A request the UI wants the analysis thread to take; the app forwards it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnalysisRequest {
+    /// The service window of this serve on a grid×grid map.
+    Window {
+        /// The serve.
+        serve: crate::serve_file::NamedServe,
+        /// Launches per side.
+        grid: usize,
+    },
+    /// The launch that lands this serve on a court point.
+    Aim {
+        /// The serve.
+        serve: crate::serve_file::NamedServe,
+        /// The point (m).
+        target_m: glam::DVec2,
+    },
+}
+
+/// What the UI knows of the analysis thread's work, and what it asks of it next.
+#[derive(Default)]
+pub struct AnalysisLink {
+    /// The panel's texture cache.
+    pub panel: WindowPanel,
+    /// The newest map received.
+    pub window: Option<std::sync::Arc<crate::sim::analysis::WindowResult>>,
+    /// Requests for the app to send, oldest first.
+    pub outgoing: Vec<AnalysisRequest>,
+    /// The serve and grid of the last map asked for.
+    last_requested: Option<(crate::serve_file::NamedServe, usize)>,
+    /// The serve (index, as sent) of the click-to-aim being solved.
+    pending_aim: Option<(usize, crate::serve_file::NamedServe)>,
+}
+
+impl AnalysisLink {
+    /// Asks for the map of `serve` unless the last request was for the same serve and grid.
+    pub fn want_window(&mut self, serve: &crate::serve_file::NamedServe, grid: usize) {
+        let wanted = (serve.clone(), grid);
+        if self.last_requested.as_ref() != Some(&wanted) {
+            self.outgoing.push(AnalysisRequest::Window {
+                serve: serve.clone(),
+                grid,
+            });
+            self.last_requested = Some(wanted);
+        }
+    }
+
+    /// Asks for the launch that lands serve `index` (`serve`) on `target_m`.
+    pub fn want_aim(
+        &mut self,
+        index: usize,
+        serve: crate::serve_file::NamedServe,
+        target_m: glam::DVec2,
+    ) {
+        self.pending_aim = Some((index, serve.clone()));
+        self.outgoing.push(AnalysisRequest::Aim { serve, target_m });
+    }
+
+    /// Forgets the last map request, so the next frame asks again (after a grid change).
+    pub fn invalidate(&mut self) {
+        self.last_requested = None;
+    }
+
+    /// Whether the shown map is for another version of `serve` than the current one.
+    pub fn is_stale(&self, serve: &crate::serve_file::NamedServe) -> bool {
+        self.window.as_ref().is_some_and(|w| &w.serve != serve)
+    }
+
+    /// Takes an aim result: the serve index it applies to and its launch angles, when it is
+    /// the newest aim asked for and it lands on the target; else a message for the user.
+    pub fn take_aim(
+        &mut self,
+        result: &crate::sim::analysis::AimResult,
+    ) -> Option<Result<(usize, f64, f64), String>> {
+        let (index, sent) = self.pending_aim.as_ref()?;
+        if *sent != result.serve {
+            return None; // an older click
+        }
+        let index = *index;
+        self.pending_aim = None;
+        let target = result.target_m;
+        Some(match &result.solution {
+            Ok(s) => match s.unreachable {
+                None => Ok((index, s.aim.elevation_deg, s.aim.azimuth_deg)),
+                Some(why) => Err(format!(
+                    "no launch lands on ({:.2}, {:.2}) m: {}; the closest lands {:.2} m away",
+                    target.x,
+                    target.y,
+                    why.describe(),
+                    s.aim.miss_m
+                )),
+            },
+            Err(e) => Err(format!(
+                "cannot aim at ({:.2}, {:.2}) m: {e}",
+                target.x, target.y
+            )),
+        })
+    }
 }
