@@ -20,12 +20,13 @@ pub const SHADOW_LIFT_M: f32 = 0.005;
 pub const MARK_LIFT_M: f32 = 0.007;
 /// Opacity of the first bounce's mark (the one the line call is about).
 pub const MARK_ALPHA: f32 = 0.92;
-/// Radius of a landing-cloud dot (m): a little under a ball's, so neighbours stay apart.
-pub const CLOUD_DOT_RADIUS_M: f32 = 0.03;
+/// Radius of a landing-cloud dot (m): about half the spacing of neighbouring landings of a
+/// 2,500–6,000-dot cloud, so the cloud reads as a patch of colour from the broadcast view.
+pub const CLOUD_DOT_RADIUS_M: f32 = 0.07;
 /// Height of the landing cloud above the court (m): over the shadows, under the marks.
 pub const CLOUD_LIFT_M: f32 = 0.006;
 /// Opacity of a landing-cloud dot.
-pub const CLOUD_ALPHA: f32 = 0.7;
+pub const CLOUD_ALPHA: f32 = 0.8;
 
 /// Opacity of the marks of later bounces.
 pub const LATER_MARK_ALPHA: f32 = 0.55;

@@ -370,9 +370,17 @@ impl SpinLabUi {
         let shown = self
             .service_window()
             .map(|(w, g, stale)| (w.clone(), g, stale));
+        // First shown at the top right of the 3D view, clear of the notice line and the
+        // serve's legend.
+        let top_right = egui::pos2(
+            ctx.content_rect().right() - self.state.layout.readouts_width - 16.0,
+            90.0,
+        );
         egui::Window::new("Service window")
             .open(&mut open)
             .default_width(300.0)
+            .pivot(egui::Align2::RIGHT_TOP)
+            .default_pos(top_right)
             .show(ctx, |ui| {
                 ui.label("Launch angles that land in the box (click to aim there)");
                 action = self.analysis.panel.show(

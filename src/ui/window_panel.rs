@@ -166,6 +166,10 @@ impl WindowPanel {
                 });
             }
         }
+        ui.label(format!(
+            "elevation {:+.1}° (bottom) to {:+.1}° (top), azimuth {:+.1}° (left) to {:+.1}° (right)",
+            grid.elevation.min_deg, grid.elevation.max_deg, grid.azimuth.min_deg, grid.azimuth.max_deg
+        ));
         ui.horizontal_wrapped(|ui| {
             let counts = map.counts();
             for (k, outcome) in Outcome::ALL.iter().enumerate() {
