@@ -1,23 +1,8 @@
 //! `spinlab solve` and `spinlab service-window` as a user's script runs them.
 
-use std::process::{Command, Output};
+mod cli_support;
 
-fn spinlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_spinlab"))
-        .args(args)
-        .output()
-        .expect("spinlab runs")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = spinlab(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON")
-}
+use cli_support::{json, spinlab};
 
 /// One line on stderr naming `field`, exit 2, nothing on stdout.
 fn refused(args: &[&str], field: &str) {

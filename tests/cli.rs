@@ -1,23 +1,8 @@
 //! The command-line contract that scripts rely on, run as a user's script would.
 
-use std::process::{Command, Output};
+mod cli_support;
 
-fn spinlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_spinlab"))
-        .args(args)
-        .output()
-        .expect("spinlab runs")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = spinlab(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON")
-}
+use cli_support::{json, spinlab};
 
 #[test]
 fn simulate_json_has_the_contract_keys_and_the_flat_preset_is_in() {

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crossbeam_channel::{Receiver, RecvTimeoutError, Sender};
+use crossbeam_channel::{Receiver, Sender};
 use glam::DVec2;
 
 use crate::analysis::aim::{solve_aim, AimSolution};
@@ -134,15 +134,7 @@ impl AnalysisThread {
 
     /// Waits up to `timeout` for a result of `generation` or later. Tests only.
     pub fn wait_for(&self, generation: u64, timeout: Duration) -> Option<AnalysisResult> {
-        let deadline = Instant::now() + timeout;
-        loop {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.results.recv_timeout(left) {
-                Ok(r) if result_generation(&r) >= generation => return Some(r),
-                Ok(_) => continue,
-                Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => return None,
-            }
-        }
+        super::receive_generation(&self.results, generation, timeout, result_generation)
     }
 }
 

@@ -128,14 +128,25 @@ impl SimThread {
     /// Waits up to `timeout` for the result of `generation` (or a later one). For tests
     /// and headless callers only: the window never calls it.
     pub fn wait_for(&self, generation: u64, timeout: Duration) -> Option<Arc<SimResult>> {
-        let deadline = Instant::now() + timeout;
-        loop {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.results.recv_timeout(left) {
-                Ok(result) if result.generation >= generation => return Some(result),
-                Ok(_) => continue,
-                Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => return None,
-            }
+        receive_generation(&self.results, generation, timeout, |r| r.generation)
+    }
+}
+
+/// Waits up to `timeout` on `results` for one whose generation is `generation` or later,
+/// dropping older ones (the tests' and headless callers' wait on a worker thread).
+fn receive_generation<T>(
+    results: &Receiver<T>,
+    generation: u64,
+    timeout: Duration,
+    generation_of: impl Fn(&T) -> u64,
+) -> Option<T> {
+    let deadline = Instant::now() + timeout;
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        match results.recv_timeout(left) {
+            Ok(result) if generation_of(&result) >= generation => return Some(result),
+            Ok(_) => continue,
+            Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => return None,
         }
     }
 }
