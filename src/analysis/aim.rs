@@ -175,7 +175,17 @@ pub fn solve_aim(
     }
     let Some((mut hi, mut hi_shot)) = above else {
         // Even the best elevation falls short.
-        let (elevation, _) = closest.unwrap_or((0.0, f64::INFINITY));
+        // Even the best elevation falls short: the closest launch is the longest one, found
+        // by golden-section search around the best scanned elevation.
+        let (scanned, _) = closest.unwrap_or((0.0, f64::INFINITY));
+        let range_at = |elevation: f64| -> Result<f64, SimError> {
+            let shot = shooter.shoot(elevation, azimuth0)?;
+            Ok(match shot.landing_m {
+                Some(_) => shooter.range_along(&shot, d),
+                None => f64::NEG_INFINITY,
+            })
+        };
+        let elevation = golden_max(range_at, scanned - SCAN_STEP_DEG, scanned + SCAN_STEP_DEG)?;
         let shot = shooter.shoot(elevation, azimuth0)?;
         return Ok(AimSolution {
             aim: aim_of(shot, elevation, azimuth0, target_m, 0),
@@ -278,4 +288,33 @@ pub fn solve_aim(
         aim: best,
         unreachable,
     })
+}
+
+/// The argument of the maximum of `f` on [lo, hi] by golden-section search (to 1e-6),
+/// assuming one peak there.
+fn golden_max(
+    mut f: impl FnMut(f64) -> Result<f64, SimError>,
+    mut lo: f64,
+    mut hi: f64,
+) -> Result<f64, SimError> {
+    const INVERSE_PHI: f64 = 0.618_033_988_749_894_8;
+    let mut a = hi - INVERSE_PHI * (hi - lo);
+    let mut b = lo + INVERSE_PHI * (hi - lo);
+    let (mut fa, mut fb) = (f(a)?, f(b)?);
+    while hi - lo > 1e-6 {
+        if fa < fb {
+            lo = a;
+            a = b;
+            fa = fb;
+            b = lo + INVERSE_PHI * (hi - lo);
+            fb = f(b)?;
+        } else {
+            hi = b;
+            b = a;
+            fb = fa;
+            a = hi - INVERSE_PHI * (hi - lo);
+            fa = f(a)?;
+        }
+    }
+    Ok(0.5 * (lo + hi))
 }
