@@ -48,6 +48,9 @@ pub enum Unreachable {
     BeyondReach,
     /// Every path long enough to reach the target hits the net first.
     NetInTheWay,
+    /// The seed model finds contact on its step grid without interpolation, so its landing
+    /// point jumps by a few centimetres as the aim turns: the target fell in such a gap.
+    StepGrid,
 }
 
 impl Unreachable {
@@ -56,6 +59,9 @@ impl Unreachable {
         match self {
             Unreachable::BeyondReach => "the target is beyond reach at this speed and spin",
             Unreachable::NetInTheWay => "every path to the target hits the net",
+            Unreachable::StepGrid => {
+                "the seed model finds contact on its 1 ms step grid, so its landings jump by a few cm and none lands exactly there"
+            }
         }
     }
 }
@@ -279,8 +285,12 @@ pub fn solve_aim(
         }
     }
     best.iterations = iterations;
+    // How far the seed model's landing can jump between two aims: a step of travel.
+    let step_jump_m = model.dt_s * angles.speed_mps;
     let unreachable = (best.miss_m > tolerance_m).then_some(if blocked_by_net {
         Unreachable::NetInTheWay
+    } else if model.stepping == crate::physics::Stepping::Seed && best.miss_m < step_jump_m {
+        Unreachable::StepGrid
     } else {
         Unreachable::BeyondReach
     });

@@ -14,7 +14,7 @@
 use glam::{DVec2, DVec3};
 use serde::Serialize;
 
-use super::aim::solve_aim;
+use super::aim::{solve_aim, Unreachable};
 use super::bisect;
 use crate::physics::{
     simulate_batch, BoxSide, Call, CallResult, Launch, LaunchAngles, Miss, Model, ServeSpec,
@@ -387,7 +387,8 @@ fn covering_grid(
     let mut azimuths = Vec::new();
     for target in far {
         let solution = solve_aim(position_m, angles, model, target, 1e-3)?;
-        if solution.unreachable.is_some() {
+        // Near enough bounds the grid: the seed model's landings jump by a few centimetres.
+        if !matches!(solution.unreachable, None | Some(Unreachable::StepGrid)) {
             return Ok(None);
         }
         let a = solution.aim;

@@ -12,6 +12,7 @@ use spinlab::analysis::window::{
     GRID_RANGE,
 };
 use spinlab::charts::window_map;
+use spinlab::physics::Stepping;
 use spinlab::snapshot::png::write_rgba_png_atomic;
 
 /// Flags of `spinlab service-window`.
@@ -100,7 +101,13 @@ pub fn run(args: &ServiceWindowArgs) -> anyhow::Result<()> {
             serde_json::to_string_pretty(&summary(&serve.name, &window, compute_ms, threads))?
         );
     } else {
-        print_readable(&serve.name, &window, compute_ms, threads);
+        print_readable(
+            &serve.name,
+            &window,
+            serve.model.stepping,
+            compute_ms,
+            threads,
+        );
         if let Some(out) = &args.out {
             println!("  heatmap written to {}", out.display());
         }
@@ -150,7 +157,13 @@ fn summary<'a>(
     }
 }
 
-fn print_readable(name: &str, window: &ServiceWindow, compute_ms: f64, threads: usize) {
+fn print_readable(
+    name: &str,
+    window: &ServiceWindow,
+    stepping: Stepping,
+    compute_ms: f64,
+    threads: usize,
+) {
     let map = &window.map;
     let g = map.grid;
     let [inside, long, wide, net] = map.counts();
@@ -201,8 +214,12 @@ fn print_readable(name: &str, window: &ServiceWindow, compute_ms: f64, threads: 
             window.aim_outcome.name()
         ),
     }
+    let method = match stepping {
+        Stepping::EventLocated => "events located inside the step",
+        Stepping::Seed => "the seed model's own stepping: contact on the step grid",
+    };
     println!(
-        "  computed    in {compute_ms:.0} ms on {threads} thread(s), RK4 step {:.0} ms, events located inside the step",
+        "  computed    in {compute_ms:.0} ms on {threads} thread(s), RK4 step {:.0} ms, {method}",
         window.sweep_dt_s * 1e3
     );
 }
