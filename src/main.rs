@@ -43,7 +43,21 @@ fn main() {
         Err(error) => exit_on_parse_error(error),
     };
     if let Err(error) = cli::run(cli) {
-        eprintln!("spinlab: {error:#}");
+        eprintln!("spinlab: {}", one_line(&error));
         std::process::exit(if cli::is_usage_error(&error) { 2 } else { 1 });
     }
+}
+
+/// The error and its causes in one line, each cause once: error types that already print
+/// their cause (`"{path}:{line}: {source}"`) are not followed by it again.
+fn one_line(error: &anyhow::Error) -> String {
+    let mut message = error.to_string();
+    for cause in error.chain().skip(1) {
+        let text = cause.to_string();
+        if !message.contains(&text) {
+            message.push_str(": ");
+            message.push_str(&text);
+        }
+    }
+    message.replace('\n', " ")
 }

@@ -181,3 +181,34 @@ fn bench_json_has_the_throughput_keys() {
     assert!(d["serves_per_s_seed"].as_f64().unwrap() > 0.0);
     assert!(d["machine"].as_str().unwrap().contains("cores"));
 }
+
+/// A cause is printed once: an error that already quotes its cause (a file's line, a missing
+/// file) is not followed by the cause again.
+#[test]
+fn an_error_names_its_cause_once() {
+    let dir = std::env::temp_dir().join(format!("spinlab-once-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("fast.toml");
+    std::fs::write(&file, "speed_kmh = 900\n").unwrap();
+    let missing = dir.join("missing.toml");
+    for (args, text) in [
+        (
+            vec!["simulate", "--speed-kmh", "500"],
+            "500 is out of range",
+        ),
+        (
+            vec!["simulate", "--serve", file.to_str().unwrap()],
+            "900 is out of range",
+        ),
+        (
+            vec!["simulate", "--serve", missing.to_str().unwrap()],
+            "No such file",
+        ),
+    ] {
+        let out = spinlab(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.matches(text).count(), 1, "{args:?}: {stderr}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

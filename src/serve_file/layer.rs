@@ -9,7 +9,7 @@ use crate::physics::air::{density_from_weather, Air};
 use crate::physics::bounce::BounceModel;
 use crate::physics::error::check_range;
 use crate::physics::surface::SURFACE_PRESETS;
-use crate::physics::units::{kmh_to_mps, mph_to_mps, rpm_to_rad_s};
+use crate::physics::units::{kmh_to_mps, mph_to_mps, rad_s_to_rpm, rpm_to_rad_s};
 use crate::physics::{InputError, Launch, LaunchAngles, Model, ServeSpec, Surface};
 
 /// Serve settings; every field optional, so layers can override one another.
@@ -255,6 +255,22 @@ impl ServeLayer {
             || self.azimuth_deg.is_some()
     }
 
+    /// The speed and angles this layer gives (missing ones 0), for a launch frame.
+    fn angles_or_default(&self) -> LaunchAngles {
+        LaunchAngles {
+            speed_mps: self
+                .speed_mps
+                .or(self.speed_kmh.map(kmh_to_mps))
+                .or(self.speed_mph.map(mph_to_mps))
+                .unwrap_or(1.0),
+            elevation_rad: self.elevation_deg.unwrap_or(0.0).to_radians(),
+            azimuth_rad: self.azimuth_deg.unwrap_or(0.0).to_radians(),
+            topspin_rad_s: 0.0,
+            sidespin_rad_s: 0.0,
+            gyro_rad_s: 0.0,
+        }
+    }
+
     fn has_frame_spin(&self) -> bool {
         self.topspin_rpm.is_some() || self.sidespin_rpm.is_some() || self.gyro_rpm.is_some()
     }
@@ -264,6 +280,41 @@ impl ServeLayer {
     /// velocity below (likewise spin vectors and launch-frame spins).
     pub fn overridden_by(&self, upper: &ServeLayer) -> ServeLayer {
         let mut out = self.clone();
+        // A raw launch below and a speed, an angle or a launch-frame spin above: restate the
+        // raw launch in the launch frame of its own direction first, so the upper layer
+        // changes what it names and keeps the rest (`--preset seed-topspin --elevation-deg
+        // -7` keeps the seed serve's speed, azimuth and spin).
+        let restate_velocity = self.velocity_mps.is_some()
+            && !self.has_speed_or_angles()
+            && upper.velocity_mps.is_none()
+            && upper.has_speed_or_angles();
+        let restate_spin = self.spin_rad_s.is_some()
+            && !self.has_frame_spin()
+            && upper.spin_rad_s.is_none()
+            && upper.has_frame_spin();
+        if restate_velocity || restate_spin {
+            let velocity = self
+                .velocity_mps
+                .map(DVec3::from)
+                .unwrap_or_else(|| self.angles_or_default().vectors().0);
+            let angles = Launch::Vectors {
+                velocity_mps: velocity,
+                spin_rad_s: self.spin_rad_s.map(DVec3::from).unwrap_or_default(),
+            }
+            .angles();
+            if restate_velocity {
+                out.velocity_mps = None;
+                out.speed_mps = Some(angles.speed_mps);
+                out.elevation_deg = Some(angles.elevation_rad.to_degrees());
+                out.azimuth_deg = Some(angles.azimuth_rad.to_degrees());
+            }
+            if restate_spin {
+                out.spin_rad_s = None;
+                out.topspin_rpm = Some(rad_s_to_rpm(angles.topspin_rad_s));
+                out.sidespin_rpm = Some(rad_s_to_rpm(angles.sidespin_rad_s));
+                out.gyro_rpm = Some(rad_s_to_rpm(angles.gyro_rad_s));
+            }
+        }
         if upper.velocity_mps.is_some() {
             (
                 out.speed_kmh,
@@ -327,8 +378,17 @@ impl ServeLayer {
                     (None, Some(v)) => DVec3::from(v).length(),
                     (None, None) => return Err(missing("speed_kmh")),
                 },
-                elevation_rad: self.elevation_deg.unwrap_or(0.0).to_radians(),
-                azimuth_rad: self.azimuth_deg.unwrap_or(0.0).to_radians(),
+                // With a raw velocity, launch-frame spins are about its own direction.
+                elevation_rad: match (self.elevation_deg, self.velocity_mps) {
+                    (Some(e), _) => e.to_radians(),
+                    (None, Some(v)) => own_frame(v).elevation_rad,
+                    (None, None) => 0.0,
+                },
+                azimuth_rad: match (self.azimuth_deg, self.velocity_mps) {
+                    (Some(a), _) => a.to_radians(),
+                    (None, Some(v)) => own_frame(v).azimuth_rad,
+                    (None, None) => 0.0,
+                },
                 topspin_rad_s: rpm_to_rad_s(self.topspin_rpm.unwrap_or(0.0)),
                 sidespin_rad_s: rpm_to_rad_s(self.sidespin_rpm.unwrap_or(0.0)),
                 gyro_rad_s: rpm_to_rad_s(self.gyro_rpm.unwrap_or(0.0)),
@@ -364,6 +424,15 @@ impl ServeLayer {
             model,
         })
     }
+}
+
+/// The launch frame of a raw velocity: its speed, elevation and azimuth.
+fn own_frame(velocity_mps: [f64; 3]) -> LaunchAngles {
+    Launch::Vectors {
+        velocity_mps: DVec3::from(velocity_mps),
+        spin_rad_s: DVec3::ZERO,
+    }
+    .angles()
 }
 
 impl ModelLayer {
@@ -573,5 +642,46 @@ mod tests {
             serve.spec.initial_velocity_and_spin().0,
             DVec3::new(0.0, 40.0, -2.0)
         );
+    }
+
+    /// An angle above a raw launch changes that angle only: speed, azimuth and the spin
+    /// vector stay (to rounding, 1e-12 relative).
+    #[test]
+    fn an_angle_above_a_raw_launch_keeps_its_speed_azimuth_and_spin() {
+        let base = ServeLayer {
+            position_m: Some([0.5, 1.0, 2.7]),
+            velocity_mps: Some([-4.0, 44.5, -3.9]),
+            spin_rad_s: Some([-314.0, 0.0, 0.0]),
+            ..Default::default()
+        };
+        let upper = ServeLayer {
+            elevation_deg: Some(-7.0),
+            ..Default::default()
+        };
+        let serve = base.overridden_by(&upper).resolve().unwrap();
+        let (v, w) = serve.spec.initial_velocity_and_spin();
+        let v0 = DVec3::new(-4.0, 44.5, -3.9);
+        assert!((v.length() - v0.length()).abs() < 1e-12 * v0.length());
+        assert!((v.z.atan2(v.truncate().length()).to_degrees() + 7.0).abs() < 1e-9);
+        assert!((v.x.atan2(v.y) - v0.x.atan2(v0.y)).abs() < 1e-12);
+        assert!((w - DVec3::new(-314.0, 0.0, 0.0)).length() < 1e-9, "{w}");
+    }
+
+    /// Launch-frame spins given with a raw velocity are about that velocity's direction:
+    /// pure topspin spins about z × d, perpendicular to the flight.
+    #[test]
+    fn frame_spins_with_a_raw_velocity_use_its_own_direction() {
+        let layer = ServeLayer {
+            position_m: Some([0.5, 1.0, 2.7]),
+            velocity_mps: Some([-4.0, 44.5, -3.9]),
+            topspin_rpm: Some(3000.0),
+            ..Default::default()
+        };
+        let (v, w) = layer.resolve().unwrap().spec.initial_velocity_and_spin();
+        assert!(
+            w.dot(v.truncate().extend(0.0)).abs() < 1e-9,
+            "{w} along {v}"
+        );
+        assert!((w.length() - rpm_to_rad_s(3000.0)).abs() < 1e-9);
     }
 }

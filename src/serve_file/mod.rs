@@ -42,7 +42,7 @@ use crate::physics::{InputError, Model, ServeSpec};
 #[derive(Debug, Error)]
 pub enum ServeFileError {
     /// A value out of range or inconsistent.
-    #[error("{0}")]
+    #[error(transparent)]
     Input(#[from] InputError),
     /// A file that is not valid TOML for a serve, or has an unknown field.
     #[error("{path}: {message}")]
