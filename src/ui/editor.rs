@@ -66,6 +66,7 @@ pub fn editor_ui(ui: &mut Ui, app: &mut SpinLabUi) {
                 launch_sliders(ui, serve, units);
                 ui.separator();
                 model_choices(ui, serve);
+                file_only_fields(ui, serve);
             }
             ui.separator();
             conditions_ui(ui, state);
@@ -81,6 +82,7 @@ fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
                 colour_srgb: serve.colour_srgb,
                 visible: serve.visible,
                 conditions: serve.conditions.clone(),
+                origin: serve.origin.clone(),
                 ..p
             } != *serve
         });
@@ -293,13 +295,30 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         return;
     };
     let conditions = &mut serve.conditions;
+    let shown = match conditions.custom_surface {
+        Some(_) => format!("custom, drawn as {}", conditions.surface),
+        None => conditions.surface.clone(),
+    };
     ComboBox::from_label("Surface")
-        .selected_text(&conditions.surface)
+        .selected_text(shown)
         .show_ui(ui, |ui| {
             for name in SURFACE_PRESETS {
-                ui.selectable_value(&mut conditions.surface, name.to_string(), name);
+                let picked = conditions.custom_surface.is_none() && conditions.surface == name;
+                if ui.selectable_label(picked, name).clicked() {
+                    conditions.surface = name.to_string();
+                    conditions.custom_surface = None;
+                }
             }
         });
+    if let Some([mu, e_y, e_x]) = conditions.custom_surface {
+        ui.label(
+            RichText::new(format!(
+                "Custom surface from the set file: μ {mu:.3}, e_y {e_y:.3}, e_x {e_x:.3} \
+                 (picking a surface replaces it)"
+            ))
+            .small(),
+        );
+    }
     let weather_before = (conditions.temperature_c, conditions.altitude_m);
     slider(
         ui,
@@ -330,8 +349,9 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
     } else {
         ui.horizontal_wrapped(|ui| {
             ui.label(format!(
-                "Air density {:.3} kg/m³ (50 % humidity)",
-                conditions.air_density_kg_m3()
+                "Air density {:.3} kg/m³ ({:.0} % humidity)",
+                conditions.air_density_kg_m3(),
+                conditions.humidity_percent
             ));
             if ui.small_button("standard").clicked() {
                 conditions.standard_air = true;
@@ -359,4 +379,34 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
             .small()
             .weak(),
     );
+    if conditions.wind_up_mps != 0.0 {
+        ui.label(
+            RichText::new(format!(
+                "Vertical wind from the set file: {:+.2} m/s (kept)",
+                conditions.wind_up_mps
+            ))
+            .small(),
+        );
+    }
+}
+
+/// What a loaded serve's file sets that the editor has no control for: shown, kept on save.
+fn file_only_fields(ui: &mut Ui, serve: &ServeEdit) {
+    let Some(origin) = &serve.origin else {
+        return;
+    };
+    let mut kept = Vec::new();
+    if let Some(dt_ms) = origin.layer.model.as_ref().and_then(|m| m.dt_ms) {
+        kept.push(format!("step {dt_ms} ms"));
+    }
+    if let Some(description) = &origin.layer.description {
+        kept.push(format!("\"{description}\""));
+    }
+    if !kept.is_empty() {
+        ui.label(
+            RichText::new(format!("From the set file (kept): {}", kept.join(", ")))
+                .small()
+                .weak(),
+        );
+    }
 }

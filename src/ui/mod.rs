@@ -11,6 +11,7 @@ pub mod camera_rig;
 pub mod compare_table;
 pub mod editor;
 pub mod export_panel;
+pub mod loaded_serve;
 pub mod plots;
 pub mod readouts;
 pub mod serve_edit;

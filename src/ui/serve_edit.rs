@@ -1,7 +1,9 @@
 //! What the sliders edit: one serve of the set ([`ServeEdit`]: its launch, its model, its
 //! court and air ([`Conditions`]), its colour and visibility), in named units, turned into
 //! the physics' [`NamedServe`] only when the set is sent to the simulation, and into a
-//! serve-set file's [`SetServe`] when the set is saved.
+//! serve-set file's [`SetServe`] when the set is saved. A serve loaded from a file keeps
+//! that file's fields ([`LoadedServe`]), so saving loses nothing and the window simulates
+//! what the command line would.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -12,8 +14,10 @@ use crate::physics::bounce::BounceModel;
 use crate::physics::units::{rad_s_to_rpm, rpm_to_rad_s};
 use crate::physics::{Launch, LaunchAngles, Model, ServeSpec, Stepping, Surface};
 use crate::render::palette;
-use crate::serve_file::{presets, ModelLayer, NamedServe, ServeFileError, ServeLayer};
+use crate::serve_file::{presets, resolve, ModelLayer, NamedServe, ServeFileError, ServeLayer};
 use crate::serve_set::SetServe;
+
+pub use super::loaded_serve::LoadedServe;
 
 /// One serve as the editor shows it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,6 +57,9 @@ pub struct ServeEdit {
     pub colour_srgb: u32,
     /// Shown in the view, the plots and the comparison.
     pub visible: bool,
+    /// The file this serve was loaded from, if any: its fields are written back on save
+    /// (changed only where the editor changed them) and it is simulated from them.
+    pub origin: Option<Box<LoadedServe>>,
 }
 
 impl Default for ServeEdit {
@@ -90,6 +97,7 @@ impl ServeEdit {
             conditions: Conditions::default(),
             colour_srgb: palette::trail_colour_srgb(0),
             visible: true,
+            origin: None,
         }
     }
 
@@ -128,29 +136,74 @@ impl ServeEdit {
             conditions: Conditions::of_model(&serve.model),
             colour_srgb: palette::trail_colour_srgb(0),
             visible: true,
+            origin: None,
         }
     }
 
-    /// A serve-set entry as the editor shows it: what the editor has no control for (a
-    /// custom surface's μ and e, the step, the humidity, a vertical wind) takes the
-    /// editor's defaults.
+    /// A serve-set entry as the editor shows it, keeping the file's own fields (see
+    /// [`LoadedServe`]): what the editor has no control for (a custom surface's μ and e, the
+    /// step, the humidity, a vertical wind, the description) is saved back and simulated.
     pub fn from_set_serve(serve: &SetServe) -> Result<Self, ServeFileError> {
         let named = serve.resolve()?;
         let mut edit = Self::from_named_serve(&named);
         let model = serve.layer.model.clone().unwrap_or_default();
-        if model.temperature_c.is_some() || model.altitude_m.is_some() {
-            edit.conditions.standard_air = false;
-            edit.conditions.density_override_kg_m3 = None;
-            edit.conditions.temperature_c = model.temperature_c.unwrap_or(20.0);
-            edit.conditions.altitude_m = model.altitude_m.unwrap_or(0.0);
+        let c = &mut edit.conditions;
+        let weather = model.temperature_c.is_some()
+            || model.altitude_m.is_some()
+            || model.humidity_percent.is_some();
+        if weather && model.air_density_kg_m3.is_none() {
+            c.standard_air = false;
+            c.density_override_kg_m3 = None;
+            c.temperature_c = model.temperature_c.unwrap_or(20.0);
+            c.altitude_m = model.altitude_m.unwrap_or(0.0);
+            c.humidity_percent = model.humidity_percent.unwrap_or(HUMIDITY * 100.0);
+        }
+        if model.mu.is_some() || model.e_y.is_some() || model.e_x.is_some() {
+            // The court is drawn as the surface the custom values modify.
+            let surface = &named.model.surface;
+            c.custom_surface = Some([surface.mu, surface.e_y, surface.e_x]);
+            let base = SetServe {
+                layer: ServeLayer {
+                    model: Some(ModelLayer {
+                        mu: None,
+                        e_y: None,
+                        e_x: None,
+                        ..model.clone()
+                    }),
+                    ..serve.layer.clone()
+                },
+                ..serve.clone()
+            };
+            c.surface = base
+                .resolve()
+                .map_or_else(|_| "hard".into(), |b| b.model.surface.name);
         }
         edit.colour_srgb = serve.colour_srgb;
         edit.visible = serve.visible;
+        edit.origin = Some(Box::new(LoadedServe {
+            layer: serve.layer.clone(),
+            as_loaded: edit.clone(),
+        }));
         Ok(edit)
     }
 
-    /// This serve as a serve-set entry (what [`Self::from_set_serve`] reads back equal).
+    /// This serve as a serve-set entry: a loaded serve's file fields with the editor's
+    /// changes, else the editor's own values (what [`Self::from_set_serve`] reads back).
     pub fn to_set_serve(&self) -> SetServe {
+        let own = self.own_layer();
+        SetServe {
+            layer: match &self.origin {
+                Some(origin) => origin.layer_with_edits(&own),
+                None => own,
+            },
+            colour_srgb: self.colour_srgb,
+            visible: self.visible,
+        }
+    }
+
+    /// The editor's values as a serve file's layer, in the editor's own form (speed in m/s,
+    /// angles and launch-frame spins, every model field it shows).
+    pub fn own_layer(&self) -> ServeLayer {
         let c = &self.conditions;
         let wind = c.wind_vector_mps();
         let (temperature_c, altitude_m, humidity_percent, air_density_kg_m3) =
@@ -160,10 +213,11 @@ impl ServeEdit {
                 (false, None) => (
                     Some(c.temperature_c),
                     Some(c.altitude_m),
-                    Some(HUMIDITY * 100.0),
+                    Some(c.humidity_percent),
                     None,
                 ),
             };
+        let custom = c.custom_surface;
         let model = ModelLayer {
             model: Some(
                 if self.seed_stepping {
@@ -176,34 +230,42 @@ impl ServeEdit {
             aero: Some(self.aero.name().into()),
             bounce: Some(self.bounce.name().into()),
             surface: Some(c.surface.clone()),
+            mu: custom.map(|s| s[0]),
+            e_y: custom.map(|s| s[1]),
+            e_x: custom.map(|s| s[2]),
             cd: self.drag_coefficient,
             air_density_kg_m3,
             temperature_c,
             altitude_m,
             humidity_percent,
-            wind_mps: (c.wind_speed_mps > 0.0).then(|| wind.to_array()),
+            wind_mps: (wind != DVec3::ZERO).then(|| wind.to_array()),
             ..ModelLayer::default()
         };
-        SetServe {
-            layer: ServeLayer {
-                name: Some(self.name.clone()),
-                position_m: Some([self.lateral_m, self.forward_m, self.contact_height_m]),
-                speed_mps: Some(self.speed_mps),
-                elevation_deg: Some(self.elevation_deg),
-                azimuth_deg: Some(self.azimuth_deg),
-                topspin_rpm: Some(self.topspin_rpm),
-                sidespin_rpm: Some(self.sidespin_rpm),
-                gyro_rpm: Some(self.gyro_rpm),
-                model: Some(model),
-                ..ServeLayer::default()
-            },
-            colour_srgb: self.colour_srgb,
-            visible: self.visible,
+        ServeLayer {
+            name: Some(self.name.clone()),
+            position_m: Some([self.lateral_m, self.forward_m, self.contact_height_m]),
+            speed_mps: Some(self.speed_mps),
+            elevation_deg: Some(self.elevation_deg),
+            azimuth_deg: Some(self.azimuth_deg),
+            topspin_rpm: Some(self.topspin_rpm),
+            sidespin_rpm: Some(self.sidespin_rpm),
+            gyro_rpm: Some(self.gyro_rpm),
+            model: Some(model),
+            ..ServeLayer::default()
         }
     }
 
-    /// This serve under its own conditions, ready to simulate.
+    /// This serve under its own conditions, ready to simulate: a loaded serve resolved from
+    /// its file's fields with the editor's changes, as `spinlab simulate --serve` resolves.
     pub fn to_named(&self) -> NamedServe {
+        if let Some(origin) = &self.origin {
+            let layer = origin.layer_with_edits(&self.own_layer());
+            // The sliders keep values in the files' ranges; should one not be, the editor's
+            // own form still simulates.
+            if let Ok(serve) = resolve(std::slice::from_ref(&layer)) {
+                return serve;
+            }
+        }
         self.to_named_serve(&self.conditions)
     }
 
@@ -234,7 +296,10 @@ impl ServeEdit {
         model.aero = self.aero;
         model.bounce = self.bounce;
         model.drag_coefficient = self.drag_coefficient;
-        model.surface = Surface::from_name(&conditions.surface).unwrap_or_default();
+        model.surface = match conditions.custom_surface {
+            Some([mu, e_y, e_x]) => Surface::custom(mu, e_y, e_x),
+            None => Surface::from_name(&conditions.surface).unwrap_or_default(),
+        };
         model.air.density_kg_m3 = conditions.air_density_kg_m3();
         model.air.wind_mps = conditions.wind_vector_mps();
         NamedServe {
@@ -286,6 +351,13 @@ pub struct Conditions {
     /// A fixed density from a serve-set file (kg/m³), used when the air is not standard;
     /// cleared when temperature or altitude is moved.
     pub density_override_kg_m3: Option<f64>,
+    /// A custom surface from a serve-set file: sliding friction μ, normal and tangential
+    /// restitution (e_y, e_x), replacing `surface`'s; cleared when a surface is picked.
+    pub custom_surface: Option<[f64; 3]>,
+    /// Relative humidity for the density from the weather (%; 50 unless a file says).
+    pub humidity_percent: f64,
+    /// The wind's vertical part (m/s, up positive; only a file sets it).
+    pub wind_up_mps: f64,
 }
 
 impl Default for Conditions {
@@ -298,16 +370,20 @@ impl Default for Conditions {
             wind_speed_mps: 0.0,
             wind_toward_deg: 0.0,
             density_override_kg_m3: None,
+            custom_surface: None,
+            humidity_percent: HUMIDITY * 100.0,
+            wind_up_mps: 0.0,
         }
     }
 }
 
-/// The relative humidity assumed for the air (the density depends on it only weakly).
+/// The relative humidity assumed for the air unless a file gives one (a fraction; the density
+/// depends on it only weakly).
 pub const HUMIDITY: f64 = 0.5;
 
 impl Conditions {
-    /// The court and air of a resolved model (a custom surface shows as `hard`; the air as
-    /// standard, or as a fixed density when it differs).
+    /// The court and air of a resolved model (a custom surface is kept as its values, drawn
+    /// as `hard`; the air as standard, or as a fixed density when it differs).
     pub fn of_model(model: &Model) -> Self {
         let standard = crate::physics::air::DEFAULT_DENSITY_KG_M3;
         let density = model.air.density_kg_m3;
@@ -328,12 +404,16 @@ impl Conditions {
             } else {
                 0.0
             },
+            wind_up_mps: wind.z,
+            custom_surface: (!crate::physics::surface::SURFACE_PRESETS
+                .contains(&model.surface.name.as_str()))
+            .then_some([model.surface.mu, model.surface.e_y, model.surface.e_x]),
             ..Self::default()
         }
     }
 
-    /// The models' standard air density, or the density from temperature and altitude at
-    /// 50 % humidity (kg/m³; the standard one if the values are out of the weather formula's
+    /// The models' standard air density, or the density from temperature, altitude and
+    /// humidity (kg/m³; the standard one if the values are out of the weather formula's
     /// range).
     pub fn air_density_kg_m3(&self) -> f64 {
         let standard = crate::physics::air::DEFAULT_DENSITY_KG_M3;
@@ -343,13 +423,20 @@ impl Conditions {
         if let Some(density) = self.density_override_kg_m3 {
             return density;
         }
-        density_from_weather(self.temperature_c, self.altitude_m, HUMIDITY).unwrap_or(standard)
+        density_from_weather(
+            self.temperature_c,
+            self.altitude_m,
+            self.humidity_percent / 100.0,
+        )
+        .unwrap_or(standard)
     }
 
-    /// The wind as a world-frame vector (m/s, horizontal).
+    /// The wind as a world-frame vector (m/s): the horizontal speed and direction, and the
+    /// vertical part a file may give.
     pub fn wind_vector_mps(&self) -> DVec3 {
         let toward = self.wind_toward_deg.to_radians();
         DVec3::new(toward.sin(), toward.cos(), 0.0) * self.wind_speed_mps
+            + DVec3::Z * self.wind_up_mps
     }
 }
 

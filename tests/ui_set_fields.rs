@@ -1,0 +1,246 @@
+//! A serve set loaded and saved in the window keeps every field the user wrote, including
+//! those the editor has no control for, and the window simulates a loaded serve exactly as
+//! the command line resolves the same file. Driven through the window's own Load and Save
+//! buttons (egui_kittest).
+
+use egui::accesskit::Role;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+
+use spinlab::physics;
+use spinlab::serve_file::{read_layer, resolve, ModelLayer, ServeLayer};
+use spinlab::serve_set::{load, save, ServeSet, SetServe};
+use spinlab::ui::{SpinLabUi, UiState, ViewImage};
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("spinlab-uiset-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Four serves that between them set every field of a `[[serve]]` table and its
+/// `[serve.model]` to a value that is not the default (and not round in binary).
+fn every_field_set() -> ServeSet {
+    let angles = SetServe {
+        layer: ServeLayer {
+            name: Some("kick on clay".into()),
+            description: Some("every angle field".into()),
+            position_m: Some([0.51, 0.3, 2.843]),
+            speed_kmh: Some(151.3),
+            elevation_deg: Some(-3.298),
+            azimuth_deg: Some(-9.005),
+            topspin_rpm: Some(2801.7),
+            sidespin_rpm: Some(-123.4),
+            gyro_rpm: Some(2200.1),
+            model: Some(ModelLayer {
+                model: Some("validated".into()),
+                aero: Some("stepanek1988".into()),
+                bounce: Some("cross".into()),
+                surface: Some("clay".into()),
+                mu: Some(0.61),
+                cd: Some(0.579),
+                dt_ms: Some(0.5),
+                temperature_c: Some(31.5),
+                altitude_m: Some(1609.3),
+                humidity_percent: Some(35.0),
+                wind_mps: Some([0.5, -3.1, 0.7]),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0xE69F00,
+        visible: true,
+    };
+    let vectors = SetServe {
+        layer: ServeLayer {
+            name: Some("raw vectors".into()),
+            description: Some("seed model, custom surface".into()),
+            velocity_mps: Some([-2.1, 49.7, -3.3]),
+            spin_rad_s: Some([-180.5, 12.25, 40.125]),
+            model: Some(ModelLayer {
+                model: Some("seed".into()),
+                aero: Some("seed".into()),
+                bounce: Some("seed".into()),
+                mu: Some(0.71),
+                e_y: Some(0.83),
+                e_x: Some(0.05),
+                dt_ms: Some(2.5),
+                air_density_kg_m3: Some(1.1875),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0x56B4E9,
+        visible: false,
+    };
+    let other_speeds = SetServe {
+        layer: ServeLayer {
+            name: Some("mph".into()),
+            speed_mph: Some(118.7),
+            model: Some(ModelLayer {
+                humidity_percent: Some(90.0),
+                wind_mps: Some([0.0, 0.0, -1.25]),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0x0072B2,
+        visible: true,
+    };
+    let metres_per_second = SetServe {
+        layer: ServeLayer {
+            speed_mps: Some(47.25),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0xCC79A7,
+        visible: true,
+    };
+    ServeSet {
+        serves: vec![angles, vectors, other_speeds, metres_per_second],
+    }
+}
+
+fn harness() -> Harness<'static, SpinLabUi> {
+    let mut state = UiState::default();
+    state.playback.playing = false;
+    Harness::builder()
+        .with_size(egui::vec2(1280.0, 900.0))
+        .build_ui_state(
+            |ui, app: &mut SpinLabUi| {
+                app.ui(ui, ViewImage::default());
+            },
+            SpinLabUi::new(state),
+        )
+}
+
+/// Clicks the set file row's button `label` with `path` in its field.
+fn click_set_button(
+    harness: &mut Harness<'static, SpinLabUi>,
+    label: &str,
+    path: &std::path::Path,
+) {
+    harness.state_mut().state.export.set_path = path.display().to_string();
+    harness.run_steps(1);
+    harness.get_by_label(label).click();
+    harness.run_steps(2);
+}
+
+/// Compares two sets serve by serve and field by field, naming the first difference.
+fn assert_same_fields(saved: &ServeSet, original: &ServeSet) {
+    assert_eq!(saved.serves.len(), original.serves.len());
+    for (i, (a, b)) in saved.serves.iter().zip(&original.serves).enumerate() {
+        assert_eq!(a.colour_srgb, b.colour_srgb, "serve {}: colour", i + 1);
+        assert_eq!(a.visible, b.visible, "serve {}: visible", i + 1);
+        let (mut la, mut lb) = (a.layer.clone(), b.layer.clone());
+        assert_eq!(
+            la.model.take(),
+            lb.model.take(),
+            "serve {}: [serve.model]",
+            i + 1
+        );
+        assert_eq!(la, lb, "serve {}: serve fields", i + 1);
+    }
+    // And the whole, exactly.
+    assert_eq!(saved, original);
+}
+
+#[test]
+fn a_set_loaded_and_saved_in_the_window_keeps_every_field() {
+    let dir = temp_dir("keep");
+    let original = every_field_set();
+    let input = dir.join("in.toml");
+    save(&input, &original).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    click_set_button(&mut harness, "Load", &input);
+    assert_eq!(harness.state().state.serves.len(), 4);
+    // Show every serve's editor once (the custom surface, the step and the vertical wind
+    // are drawn as notes), then save from the window.
+    for i in 0..4 {
+        harness.state_mut().state.selected = i;
+        harness.run_steps(2);
+    }
+    let output = dir.join("out.toml");
+    click_set_button(&mut harness, "Save", &output);
+    let notice = harness.state().notice.clone().unwrap_or_default();
+    assert!(notice.starts_with("saved 4 serves"), "{notice}");
+    assert_same_fields(&load(&output).unwrap(), &original);
+}
+
+#[test]
+fn an_edited_field_takes_its_new_value_and_every_other_field_is_kept() {
+    let dir = temp_dir("edit");
+    let original = every_field_set();
+    let input = dir.join("in.toml");
+    save(&input, &original).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    click_set_button(&mut harness, "Load", &input);
+    // The first serve (speed in km/h in its file) gets 160 km/h from the speed slider.
+    harness.state_mut().state.selected = 0;
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "Speed")
+        .set_value_accesskit(160.0);
+    harness.run_steps(2);
+    let output = dir.join("out.toml");
+    click_set_button(&mut harness, "Save", &output);
+    let saved = load(&output).unwrap();
+    let speed_kmh = saved.serves[0].layer.speed_kmh.expect("still in km/h");
+    // 160 km/h through m/s and back: within 1e-9 km/h.
+    assert!((speed_kmh - 160.0).abs() < 1e-9, "{speed_kmh}");
+    let mut expected = original.clone();
+    expected.serves[0].layer.speed_kmh = saved.serves[0].layer.speed_kmh;
+    assert_same_fields(&saved, &expected);
+}
+
+#[test]
+fn the_window_simulates_a_loaded_serve_as_the_command_line_resolves_its_file() {
+    let dir = temp_dir("cli");
+    let original = every_field_set();
+    let input = dir.join("in.toml");
+    save(&input, &original).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    click_set_button(&mut harness, "Load", &input);
+    let window = harness.state().state.named_serves();
+    for (i, serve) in original.serves.iter().enumerate() {
+        // `spinlab snapshot --set` (with no flags) and `spinlab simulate --serve FILE`.
+        let set_cli = resolve(&[serve.layer.clone(), ServeLayer::default()]).unwrap();
+        let file = dir.join(format!("serve-{i}.toml"));
+        std::fs::write(&file, toml::to_string(&serve.layer).unwrap()).unwrap();
+        let serve_cli = resolve(&[read_layer(&file).unwrap()]).unwrap();
+        assert_eq!(window[i], set_cli, "serve {}", i + 1);
+        assert_eq!(window[i], serve_cli, "serve {}", i + 1);
+    }
+    // The fields the editor has no control for are the ones that matter here: the first
+    // serve steps at 0.5 ms, the second on a custom surface with μ 0.71 at 2.5 ms, the
+    // third in a 1.25 m/s down-draught at 90 % humidity.
+    assert!((window[0].model.dt_s - 0.5e-3).abs() < 1e-15);
+    assert!((window[0].model.air.wind_mps.z - 0.7).abs() < 1e-12);
+    assert!((window[1].model.surface.mu - 0.71).abs() < 1e-12);
+    assert!((window[1].model.dt_s - 2.5e-3).abs() < 1e-15);
+    assert!((window[2].model.air.wind_mps.z + 1.25).abs() < 1e-12);
+    // The same trajectory, to the last bit, as `spinlab simulate --serve` prints.
+    let binary = env!("CARGO_BIN_EXE_spinlab");
+    let out = std::process::Command::new(binary)
+        .args(["simulate", "--json", "--serve"])
+        .arg(dir.join("serve-0.toml"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cli_landing = &json["bounces"][0]["position_m"];
+    let ours = physics::simulate(&window[0].spec, &window[0].model).unwrap();
+    let landing = ours.bounces[0].position_m;
+    for (axis, value) in [landing.x, landing.y].into_iter().enumerate() {
+        let cli = cli_landing[axis].as_f64().unwrap();
+        // JSON prints the shortest round-trip form of the f64: equal to 1e-12 m.
+        assert!((cli - value).abs() < 1e-12, "axis {axis}: {cli} vs {value}");
+    }
+}
