@@ -20,12 +20,12 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
 use winit::window::{Window, WindowId};
 
-use crate::render::{Gpu, Pane, Renderer, Scene, SceneServe, SurfaceLook};
+use crate::render::{Gpu, Pane, Renderer, Scene};
 use crate::settings;
 use crate::sim::analysis::AnalysisThread;
 use crate::sim::SimThread;
-use crate::snapshot::{encode_egui_pass, window_screenshot, EguiFrame, Snapshotter};
-use crate::ui::window_panel::{landing_cloud, AnalysisRequest};
+use crate::snapshot::{encode_egui_pass, window_scene, window_screenshot, EguiFrame, Snapshotter};
+use crate::ui::window_panel::AnalysisRequest;
 use crate::ui::{SpinLabUi, UiState, ViewImage};
 
 pub use frame_stats::{FrameTimes, FRAME_STATS_ENV};
@@ -364,6 +364,7 @@ impl Running {
         let raw_input = self.egui_state.take_egui_input(&self.window);
         let image = ViewImage {
             texture: Some(self.view.texture_id),
+            drawn_beneath: false,
         };
         let ui = &mut self.ui;
         let mut request = None;
@@ -429,7 +430,7 @@ impl Running {
             let scenes: Vec<Scene<'_>> = request
                 .panes
                 .iter()
-                .map(|pane| scene(&self.ui, &pane.serves, request.time_s))
+                .map(|pane| window_scene(&self.ui, &pane.serves, request.time_s))
                 .collect();
             let moving = self.ui.state.playback.playing
                 || self.ui.rig.goal.is_some()
@@ -551,49 +552,6 @@ impl Running {
         });
     }
 }
-
-/// The scene of the newest result for serves `shown` at playback time `time_s`: on the
-/// selected serve's court when it is shown, else the first shown serve's.
-fn scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scene<'a> {
-    let serves = ui
-        .trajectories()
-        .into_iter()
-        .filter(|(i, _)| shown.contains(i))
-        .map(|(i, trajectory)| SceneServe {
-            trajectory,
-            colour_srgb: ui.state.serves[i].colour_srgb,
-            ball_radius_m: ui
-                .results
-                .as_ref()
-                .and_then(|r| r.serves.get(i))
-                .map_or(0.0335, |s| s.ball_radius_m as f32),
-        })
-        .collect();
-    let court = if shown.contains(&ui.state.selected) {
-        Some(ui.state.selected)
-    } else {
-        shown.first().copied()
-    };
-    let surface = court
-        .and_then(|i| ui.state.serves.get(i))
-        .map_or(SurfaceLook::Hard, |s| {
-            SurfaceLook::of_surface_name(&s.conditions.surface)
-        });
-    let mut scene = Scene::new(surface, serves, Some(time_s));
-    // The service window's landing cloud, in the panes that show the selected serve.
-    if ui.state.window_panel.open
-        && ui.state.window_panel.show_cloud
-        && shown.contains(&ui.state.selected)
-    {
-        if let Some((window, _, _)) = ui.service_window() {
-            scene.landing_cloud = landing_cloud(window, CLOUD_MAX_DOTS);
-        }
-    }
-    scene
-}
-
-/// The most landing-cloud dots drawn (every k-th launch of the map beyond that).
-const CLOUD_MAX_DOTS: usize = 6000;
 
 /// Opens an adapter that can present to `window`: the primary backends (Vulkan here) first,
 /// then GL, unless `WGPU_BACKEND` chooses.

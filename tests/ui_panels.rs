@@ -389,3 +389,110 @@ fn the_screenshot_has_the_requested_size_whatever_the_window_size() {
     // Two files, numbered; no temporary left.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
 }
+
+/// Mean RGB of the `size`×`size` block at (x, y).
+fn mean_rgb(picture: &spinlab::snapshot::Picture, x: u32, y: u32, size: u32) -> [f64; 3] {
+    let mut sum = [0.0; 3];
+    for j in y..y + size {
+        for i in x..x + size {
+            let rgb = picture.rgb_at(i, j).expect("inside the picture");
+            for c in 0..3 {
+                sum[c] += f64::from(rgb[c]);
+            }
+        }
+    }
+    sum.map(|s| s / f64::from(size * size))
+}
+
+#[test]
+fn the_screenshot_with_the_panels_draws_the_windows_own_ui_around_the_view() {
+    let dir = std::env::temp_dir().join(format!("spinlab-ui-panels-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    let mut snapshotter = spinlab::snapshot::Snapshotter::new().expect("a CPU adapter");
+    let mut state = UiState::default();
+    state.playback.playing = false;
+    state
+        .serves
+        .push(spinlab::ui::ServeEdit::from_preset("kick").unwrap());
+    state.serves[1].colour_srgb = 0x56B4E9;
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(900.0, 560.0))
+        .build_ui_state(
+            |ui, app: &mut SpinLabUi| {
+                app.ui(ui, ViewImage::default());
+            },
+            SpinLabUi::new(state),
+        );
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    let shot = [1600, 900];
+    let app = harness.state();
+    let mut pictures = Vec::new();
+    for with_panels in [false, true] {
+        let request = spinlab::ui::ScreenshotRequest {
+            path: dir.join(format!("panels-{with_panels}.png")),
+            size_px: shot,
+            with_panels,
+        };
+        let picture =
+            spinlab::snapshot::window_screenshot(&mut snapshotter, app, &request).unwrap();
+        let png = image::open(&request.path).unwrap();
+        assert_eq!([png.width(), png.height()], shot);
+        pictures.push(picture);
+    }
+    let (alone, panels) = (&pictures[0], &pictures[1]);
+    assert_eq!(panels.size_px, shot);
+    // The view sits right of the editor and left of the readouts as wide as the window has
+    // them (1 px per point at 900 lines; ± 6 px for the panels' separators), below the top
+    // bar, with room for the comparison, plots and timeline beneath it.
+    let layout = &app.state.layout;
+    let [vx, vy, vw, vh] = panels.viewport_px;
+    assert!(
+        (f64::from(vx) - f64::from(layout.editor_width)).abs() <= 6.0,
+        "view at x = {vx}, editor {} wide",
+        layout.editor_width
+    );
+    let right = f64::from(vx + vw);
+    assert!(
+        (right - (1600.0 - f64::from(layout.readouts_width))).abs() <= 6.0,
+        "view ends at {right}, readouts {} wide",
+        layout.readouts_width
+    );
+    assert!(vy > 15 && vy < 80, "view at y = {vy}");
+    assert!(vy + vh < 900 - 150, "view ends at y = {}", vy + vh);
+    // The readouts' background below the last readout: egui's dark panel grey (27 ± 8 in
+    // each channel), where the 3D-only picture has court or surround.
+    let readouts = mean_rgb(panels, 1500, 800, 8);
+    assert!(
+        readouts.iter().all(|c| (c - 27.0).abs() < 8.0),
+        "readouts background {readouts:?}"
+    );
+    let beneath = mean_rgb(alone, 1500, 800, 8);
+    assert!(
+        beneath.iter().map(|c| (c - 27.0).abs()).fold(0.0, f64::max) > 20.0,
+        "the 3D-only picture there {beneath:?}"
+    );
+    // The top bar's text ("SpinLab", "Speed in", ...): bright glyph pixels on the panel grey.
+    let bright = (0..400)
+        .flat_map(|x| (0..vy).map(move |y| (x, y)))
+        .filter(|&(x, y)| panels.rgb_at(x, y).unwrap().iter().all(|&c| c > 150))
+        .count();
+    assert!(bright > 60, "{bright} bright text pixels in the top bar");
+    // The 3D view is in its place: the receiver's ad-court service box (−2, 16 m) seen through
+    // the picture's own camera is the hard court's blue (#3A5F8A lit: blue over red by 30+).
+    let court = panels
+        .pixel_of(glam::Vec3::new(-2.0, 16.0, 0.0))
+        .expect("the court is in front of the camera");
+    assert!(
+        court.x > vx as f32 && court.x < (vx + vw) as f32,
+        "court at {court}"
+    );
+    let [r, _, b] = mean_rgb(panels, court.x as u32 - 2, court.y as u32 - 2, 4);
+    assert!(b > r + 30.0, "court at {court}: {r} red, {b} blue");
+    // And the sky above the court, at the view's top right (clear of the legend): a
+    // blue-grey brighter than the panels (about 74, 81, 96).
+    let [r, g, b] = mean_rgb(panels, vx + vw - 40, vy + 6, 8);
+    assert!(b > r + 10.0 && r > 50.0, "sky {r} {g} {b}");
+}

@@ -9,6 +9,8 @@
 pub mod bench;
 mod overlay;
 pub mod png;
+mod window_scene;
+pub mod window_ui;
 
 use glam::Vec3;
 
@@ -23,6 +25,7 @@ use crate::serve_file::NamedServe;
 pub use crate::render::layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
 pub use overlay::{encode_egui_pass, EguiFrame, ServeRow};
 pub use png::write_png_atomic;
+pub use window_scene::window_scene;
 
 /// What can go wrong making a snapshot.
 #[derive(Debug, thiserror::Error)]
@@ -262,6 +265,9 @@ pub struct Snapshotter {
     gpu: Gpu,
     renderer: Renderer,
     overlay: Option<overlay::Overlay>,
+    /// Paints the window's own UI in screenshots with the panels (its own renderer: each
+    /// screenshot's fresh egui context numbers its textures from the start again).
+    window_ui: Option<egui_wgpu::Renderer>,
 }
 
 impl Snapshotter {
@@ -274,6 +280,7 @@ impl Snapshotter {
             gpu,
             renderer,
             overlay: None,
+            window_ui: None,
         })
     }
 
@@ -498,16 +505,32 @@ pub fn snapshot_frames(
     Ok(count)
 }
 
-/// The window's view as a screenshot: the visible serves as last simulated, in their colours,
-/// laid out as the window shows them (overlay or split) with the window's cameras at its
-/// playback time, drawn off-screen at `request.size_px` whatever the window's size, with a
-/// legend, and the serve panel if asked. Writes the PNG atomically.
+/// The window's view as a screenshot, drawn off-screen at `request.size_px` whatever the
+/// window's size, written atomically: with the panels, the whole window's UI laid out at
+/// that size ([`window_ui::render_window`]); else the 3D view alone ([`render_view`]).
 pub fn window_screenshot(
     snapshotter: &mut Snapshotter,
     ui: &crate::ui::SpinLabUi,
     request: &crate::ui::ScreenshotRequest,
 ) -> Result<Picture, SnapshotError> {
-    check_size_nonzero(request.size_px)?;
+    let picture = if request.with_panels {
+        window_ui::render_window(snapshotter, ui, request.size_px)?
+    } else {
+        render_view(snapshotter, ui, request.size_px)?
+    };
+    write_png_atomic(&request.path, &picture)?;
+    Ok(picture)
+}
+
+/// The window's 3D view alone: the visible serves as last simulated, in their colours, laid
+/// out as the window shows them (overlay or split) with the window's cameras at its playback
+/// time, with a legend per pane, at `size_px`.
+pub fn render_view(
+    snapshotter: &mut Snapshotter,
+    ui: &crate::ui::SpinLabUi,
+    size_px: [u32; 2],
+) -> Result<Picture, SnapshotError> {
+    check_size_nonzero(size_px)?;
     let groups = ui.state.pane_groups();
     let shown: Vec<usize> = groups.iter().flatten().copied().collect();
     let serves: Vec<SimulatedServe> = shown
@@ -532,14 +555,12 @@ pub fn window_screenshot(
         .collect();
     let cameras: Vec<Camera> = (0..groups.len()).map(|i| ui.pane_camera(i)).collect();
     let options = SnapshotOptions {
-        size_px: request.size_px,
+        size_px,
         view: ViewChoice::Camera(ui.rig.camera()),
         time_s: Some(ui.state.playback.time_s),
-        ui: request.with_panels,
+        ui: false,
         layout: ui.state.compare.layout,
         legend: true,
     };
-    let picture = snapshotter.render_with_cameras(&serves, &options, &cameras)?;
-    write_png_atomic(&request.path, &picture)?;
-    Ok(picture)
+    snapshotter.render_with_cameras(&serves, &options, &cameras)
 }

@@ -23,7 +23,8 @@ pub const MIN_SCREENSHOT_PX: u32 = 16;
 pub struct ExportSettings {
     /// Screenshot size (px).
     pub size_px: [u32; 2],
-    /// Draw the serve panel beside the 3D view in the screenshot.
+    /// Draw the window's panels (serve list and editor, readouts, comparison, plots,
+    /// timeline) around the 3D view in the screenshot, laid out at its size.
     pub with_panels: bool,
     /// Where screenshots and exports go.
     pub directory: String,
@@ -52,7 +53,7 @@ pub struct ScreenshotRequest {
     pub path: PathBuf,
     /// Its size (px), within [`MAX_SCREENSHOT_PX`].
     pub size_px: [u32; 2],
-    /// With the serve panel.
+    /// With the window's panels, laid out at `size_px`.
     pub with_panels: bool,
 }
 
@@ -130,7 +131,7 @@ fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             }
         }
     });
-    ui.checkbox(&mut export.with_panels, "With the serve panel");
+    ui.checkbox(&mut export.with_panels, "With the window's panels");
     ui.horizontal(|ui| {
         ui.label("Folder");
         ui.text_edit_singleline(&mut export.directory);

@@ -205,6 +205,9 @@ pub struct PaneRequest {
 pub struct ViewImage {
     /// egui's id of the texture; `None` draws a placeholder (tests, first frame).
     pub texture: Option<egui::TextureId>,
+    /// The 3D view is drawn beneath the UI, in the view's own rectangle of the same target
+    /// (an off-screen screenshot with the panels): draw neither texture nor placeholder.
+    pub drawn_beneath: bool,
 }
 
 /// What the app must draw into the view texture this frame.
@@ -212,6 +215,8 @@ pub struct ViewImage {
 pub struct ViewRequest {
     /// The view's size (px).
     pub size_px: [u32; 2],
+    /// The view's top left corner in the whole window (px).
+    pub origin_px: [u32; 2],
     /// The camera (the first pane's).
     pub camera: Camera,
     /// Playback time (s).
@@ -534,6 +539,28 @@ impl SpinLabUi {
             );
         }
         points
+    }
+
+    /// A copy of this UI to draw the window off-screen (a screenshot with the panels): the
+    /// same serves, results, cameras, panels and service-window map, paused at the playback
+    /// time, without the dialogs (export, shortcuts) and the notice line.
+    pub fn screenshot_copy(&self) -> SpinLabUi {
+        let mut state = self.state.clone();
+        state.playback.playing = false;
+        let mut copy = SpinLabUi::new(state);
+        fn still(rig: &CameraRig) -> CameraRig {
+            CameraRig {
+                goal: None,
+                ..rig.clone()
+            }
+        }
+        copy.rig = still(&self.rig);
+        copy.pane_rigs = self.pane_rigs.iter().map(still).collect();
+        copy.results = self.results.clone();
+        copy.analysis.window = self.analysis.window.clone();
+        copy.aim_mode = self.aim_mode;
+        copy.last_sent = self.last_sent.clone();
+        copy
     }
 
     /// What the view asked for in the last frame.

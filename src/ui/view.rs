@@ -52,6 +52,7 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
 
     let painter = ui.painter_at(rect);
     match image.texture {
+        _ if image.drawn_beneath => {}
         Some(texture) => {
             painter.image(
                 texture,
@@ -116,6 +117,10 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
     }
     ViewRequest {
         size_px,
+        origin_px: [
+            (rect.min.x * ppp).round().max(0.0) as u32,
+            (rect.min.y * ppp).round().max(0.0) as u32,
+        ],
         camera: panes.first().map_or(app.rig.camera(), |p| p.camera),
         time_s,
         panes,

@@ -1,0 +1,50 @@
+//! The scene of the window's 3D view, shared by the window's frames and its screenshots:
+//! the newest simulation result of the serves a pane shows, in their colours, on the court of
+//! the selected serve, with the service window's landing cloud.
+
+use crate::render::{Scene, SceneServe, SurfaceLook};
+use crate::ui::window_panel::landing_cloud;
+use crate::ui::SpinLabUi;
+
+/// The scene of the newest result for serves `shown` at playback time `time_s`: on the
+/// selected serve's court when it is shown, else the first shown serve's.
+pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scene<'a> {
+    let serves = ui
+        .trajectories()
+        .into_iter()
+        .filter(|(i, _)| shown.contains(i))
+        .map(|(i, trajectory)| SceneServe {
+            trajectory,
+            colour_srgb: ui.state.serves[i].colour_srgb,
+            ball_radius_m: ui
+                .results
+                .as_ref()
+                .and_then(|r| r.serves.get(i))
+                .map_or(0.0335, |s| s.ball_radius_m as f32),
+        })
+        .collect();
+    let court = if shown.contains(&ui.state.selected) {
+        Some(ui.state.selected)
+    } else {
+        shown.first().copied()
+    };
+    let surface = court
+        .and_then(|i| ui.state.serves.get(i))
+        .map_or(SurfaceLook::Hard, |s| {
+            SurfaceLook::of_surface_name(&s.conditions.surface)
+        });
+    let mut scene = Scene::new(surface, serves, Some(time_s));
+    // The service window's landing cloud, in the panes that show the selected serve.
+    if ui.state.window_panel.open
+        && ui.state.window_panel.show_cloud
+        && shown.contains(&ui.state.selected)
+    {
+        if let Some((window, _, _)) = ui.service_window() {
+            scene.landing_cloud = landing_cloud(window, CLOUD_MAX_DOTS);
+        }
+    }
+    scene
+}
+
+/// The most landing-cloud dots drawn (every k-th launch of the map beyond that).
+const CLOUD_MAX_DOTS: usize = 6000;
