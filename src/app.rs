@@ -24,7 +24,8 @@ use crate::render::{Gpu, Pane, Renderer, Scene};
 use crate::settings;
 use crate::sim::analysis::AnalysisThread;
 use crate::sim::SimThread;
-use crate::snapshot::{encode_egui_pass, window_scene, window_screenshot, EguiFrame, Snapshotter};
+use crate::snapshot::shot_thread::ScreenshotThread;
+use crate::snapshot::{encode_egui_pass, window_scene, EguiFrame};
 use crate::ui::window_panel::AnalysisRequest;
 use crate::ui::{SpinLabUi, UiState, ViewImage};
 
@@ -72,6 +73,8 @@ pub enum AppError {
 pub enum UserEvent {
     /// The simulation thread published a result.
     SimFinished,
+    /// The screenshot thread wrote a picture (or failed to).
+    ScreenshotDone,
 }
 
 /// Opens the window and runs until it is closed.
@@ -135,7 +138,7 @@ impl ApplicationHandler<UserEvent> for App {
 
     fn user_event(&mut self, _event_loop: &ActiveEventLoop, event: UserEvent) {
         match event {
-            UserEvent::SimFinished => {
+            UserEvent::SimFinished | UserEvent::ScreenshotDone => {
                 if let Some(running) = &self.running {
                     running.window.request_redraw();
                 }
@@ -219,8 +222,8 @@ struct Running {
     next_repaint: Option<Instant>,
     /// egui texture changes not yet applied (kept over frames the surface could not draw).
     pending_textures: egui::TexturesDelta,
-    /// Renders screenshots off-screen at the size the user picked (opened at the first).
-    shooter: Option<Snapshotter>,
+    /// Renders and writes screenshots off the UI thread, at the size the user picked.
+    screenshots: ScreenshotThread,
 }
 
 impl Running {
@@ -289,6 +292,11 @@ impl Running {
             Some(gpu.max_texture_side_px() as usize),
         );
         let analysis_proxy = proxy.clone();
+        let shot_proxy = proxy.clone();
+        let screenshots = ScreenshotThread::spawn(move || {
+            let _ = shot_proxy.send_event(UserEvent::ScreenshotDone);
+        })
+        .map_err(crate::sim::SpawnError::from)?;
         let sim = SimThread::spawn(move || {
             // The loop is gone only while the program exits.
             let _ = proxy.send_event(UserEvent::SimFinished);
@@ -319,7 +327,7 @@ impl Running {
             last_save: Instant::now(),
             next_repaint: None,
             pending_textures: egui::TexturesDelta::default(),
-            shooter: None,
+            screenshots,
         })
     }
 
@@ -360,6 +368,16 @@ impl Running {
         }
         for result in self.analysis.poll() {
             self.ui.set_analysis(result);
+        }
+        for done in self.screenshots.poll() {
+            self.ui.notice = Some(match done.result {
+                Ok([w, h]) => format!(
+                    "screenshot {w}×{h} saved to {} ({:.0} ms)",
+                    done.request.path.display(),
+                    done.elapsed_ms
+                ),
+                Err(e) => format!("screenshot not saved: {e}"),
+            });
         }
         let raw_input = self.egui_state.take_egui_input(&self.window);
         let image = ViewImage {
@@ -532,24 +550,22 @@ impl Running {
 }
 
 impl Running {
-    /// Renders the requested screenshot off-screen and says where it went (or why not).
+    /// Hands the requested screenshot to the screenshot thread with a copy of the UI (the
+    /// frame goes on; the notice says "saving…" until the thread reports).
     fn take_screenshot(&mut self, shot: &crate::ui::ScreenshotRequest) {
         let started = Instant::now();
-        let shooter = match self.shooter.as_mut() {
-            Some(shooter) => Ok(shooter),
-            None => Snapshotter::new().map(|s| self.shooter.insert(s)),
-        };
-        let result = shooter.and_then(|shooter| window_screenshot(shooter, &self.ui, shot));
-        self.ui.notice = Some(match result {
-            Ok(picture) => format!(
-                "screenshot {}×{} saved to {} ({:.0} ms)",
-                picture.size_px[0],
-                picture.size_px[1],
-                shot.path.display(),
-                started.elapsed().as_secs_f64() * 1e3
-            ),
-            Err(e) => format!("screenshot not saved: {e}"),
-        });
+        self.screenshots
+            .request(self.ui.screenshot_copy(), shot.clone());
+        log::info!(
+            "screenshot handed off in {:.2} ms",
+            started.elapsed().as_secs_f64() * 1e3
+        );
+        self.ui.notice = Some(format!(
+            "saving screenshot {}×{} to {}…",
+            shot.size_px[0],
+            shot.size_px[1],
+            shot.path.display()
+        ));
     }
 }
 

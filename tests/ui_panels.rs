@@ -496,3 +496,52 @@ fn the_screenshot_with_the_panels_draws_the_windows_own_ui_around_the_view() {
     let [r, g, b] = mean_rgb(panels, vx + vw - 40, vy + 6, 8);
     assert!(b > r + 10.0 && r > 50.0, "sky {r} {g} {b}");
 }
+
+#[test]
+fn screenshots_are_written_off_the_ui_thread_each_to_its_own_file() {
+    use spinlab::snapshot::shot_thread::ScreenshotThread;
+    let dir = std::env::temp_dir().join(format!("spinlab-ui-thread-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    let mut shots = ScreenshotThread::spawn(|| {}).unwrap();
+    let mut harness = harness();
+    harness.state_mut().state.export.directory = dir.display().to_string();
+    harness.state_mut().state.export.size_px = [1920, 1080];
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    // Two presses of S before either file exists: two names, two files.
+    let mut handed_off_ms = Vec::new();
+    for with_panels in [true, false] {
+        harness.state_mut().state.export.with_panels = with_panels;
+        harness.key_press(egui::Key::S);
+        harness.run_steps(1);
+        let request = harness.state_mut().screenshot_request.take().unwrap();
+        let started = std::time::Instant::now();
+        let copy = harness.state().screenshot_copy();
+        shots.request(copy, request);
+        handed_off_ms.push(started.elapsed().as_secs_f64() * 1e3);
+    }
+    eprintln!("screenshot hand-off on the UI thread: {handed_off_ms:?} ms");
+    assert_eq!(shots.pending(), 2);
+    // What the UI thread does per screenshot is copy its state and send it: well under a
+    // frame (16 ms; 0.001–7 ms measured here, the most for the first while the thread starts
+    // its device), where rendering, reading back and
+    // encoding a 1920×1080 screenshot took 105–280 ms on this machine's CPU adapter.
+    for ms in &handed_off_ms {
+        assert!(*ms < 16.0, "the UI thread spent {ms} ms on a screenshot");
+    }
+    let mut written = Vec::new();
+    for _ in 0..2 {
+        let done = shots
+            .wait(Duration::from_secs(60))
+            .expect("a screenshot within 60 s");
+        assert_eq!(done.result.as_ref().ok(), Some(&[1920, 1080]), "{done:?}");
+        let png = image::open(&done.request.path).unwrap();
+        assert_eq!([png.width(), png.height()], [1920, 1080]);
+        written.push(done.request.path);
+    }
+    assert_ne!(written[0], written[1]);
+    assert_eq!(shots.pending(), 0);
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+}

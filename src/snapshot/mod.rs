@@ -9,6 +9,7 @@
 pub mod bench;
 mod overlay;
 pub mod png;
+pub mod shot_thread;
 mod window_scene;
 pub mod window_ui;
 

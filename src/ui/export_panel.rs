@@ -59,9 +59,19 @@ pub struct ScreenshotRequest {
 
 /// `directory/stem-001.ext`, the first number not taken.
 pub fn next_free_path(directory: &Path, stem: &str, extension: &str) -> PathBuf {
+    next_free_path_except(directory, stem, extension, &[])
+}
+
+/// [`next_free_path`], also passing over `reserved` (files asked for, not yet written).
+pub fn next_free_path_except(
+    directory: &Path,
+    stem: &str,
+    extension: &str,
+    reserved: &[PathBuf],
+) -> PathBuf {
     (1..10_000)
         .map(|n| directory.join(format!("{stem}-{n:03}.{extension}")))
-        .find(|p| !p.exists())
+        .find(|p| !p.exists() && !reserved.contains(p))
         .unwrap_or_else(|| directory.join(format!("{stem}.{extension}")))
 }
 
@@ -74,8 +84,16 @@ impl SpinLabUi {
             export.size_px[1].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[1]),
         ];
         let directory = PathBuf::from(export.directory.trim());
+        // Screenshots are written on another thread: one asked for a moment ago may not
+        // exist yet, so its name stays reserved.
+        let path = next_free_path_except(&directory, "spinlab-shot", "png", &self.shot_paths);
+        const REMEMBERED: usize = 64;
+        if self.shot_paths.len() >= REMEMBERED {
+            self.shot_paths.remove(0);
+        }
+        self.shot_paths.push(path.clone());
         self.screenshot_request = Some(ScreenshotRequest {
-            path: next_free_path(&directory, "spinlab-shot", "png"),
+            path,
             size_px,
             with_panels: export.with_panels,
         });

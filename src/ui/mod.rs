@@ -256,6 +256,8 @@ pub struct SpinLabUi {
     last_sent: Option<Vec<NamedServe>>,
     /// What the view asked for last frame.
     last_view: Option<ViewRequest>,
+    /// Screenshot files asked for (newest last), whose names are not given out again.
+    shot_paths: Vec<std::path::PathBuf>,
 }
 
 impl SpinLabUi {
@@ -277,6 +279,7 @@ impl SpinLabUi {
             aim_mode: false,
             last_sent: None,
             last_view: None,
+            shot_paths: Vec::new(),
         }
     }
 
