@@ -244,3 +244,23 @@ fn the_window_simulates_a_loaded_serve_as_the_command_line_resolves_its_file() {
         assert!((cli - value).abs() < 1e-12, "axis {axis}: {cli} vs {value}");
     }
 }
+
+#[test]
+fn a_loaded_serve_keeps_its_file_fields_across_a_restart_of_the_window() {
+    let dir = temp_dir("restart");
+    let input = dir.join("in.toml");
+    save(&input, &every_field_set()).unwrap();
+    let mut harness = harness();
+    harness.run_steps(2);
+    click_set_button(&mut harness, "Load", &input);
+    let state = harness.state().state.clone();
+    let config = dir.join("config");
+    spinlab::settings::save(&config, &state).unwrap();
+    let (restored, notice) = spinlab::settings::load(&config);
+    assert_eq!(notice, None);
+    // The saved window state holds each serve's file fields: the same serves, simulated
+    // the same, after a restart.
+    assert_eq!(restored.serves, state.serves);
+    assert_eq!(restored.named_serves(), state.named_serves());
+    assert!(restored.serves.iter().all(|s| s.origin.is_some()));
+}
