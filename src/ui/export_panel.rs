@@ -23,7 +23,8 @@ pub const MIN_SCREENSHOT_PX: u32 = 16;
 pub struct ExportSettings {
     /// Screenshot size (px).
     pub size_px: [u32; 2],
-    /// Draw the serve panel beside the 3D view in the screenshot.
+    /// Draw the window's panels (serve list and editor, readouts, comparison, plots,
+    /// timeline) around the 3D view in the screenshot, laid out at its size.
     pub with_panels: bool,
     /// Where screenshots and exports go.
     pub directory: String,
@@ -52,15 +53,25 @@ pub struct ScreenshotRequest {
     pub path: PathBuf,
     /// Its size (px), within [`MAX_SCREENSHOT_PX`].
     pub size_px: [u32; 2],
-    /// With the serve panel.
+    /// With the window's panels, laid out at `size_px`.
     pub with_panels: bool,
 }
 
 /// `directory/stem-001.ext`, the first number not taken.
 pub fn next_free_path(directory: &Path, stem: &str, extension: &str) -> PathBuf {
+    next_free_path_except(directory, stem, extension, &[])
+}
+
+/// [`next_free_path`], also passing over `reserved` (files asked for, not yet written).
+pub fn next_free_path_except(
+    directory: &Path,
+    stem: &str,
+    extension: &str,
+    reserved: &[PathBuf],
+) -> PathBuf {
     (1..10_000)
         .map(|n| directory.join(format!("{stem}-{n:03}.{extension}")))
-        .find(|p| !p.exists())
+        .find(|p| !p.exists() && !reserved.contains(p))
         .unwrap_or_else(|| directory.join(format!("{stem}.{extension}")))
 }
 
@@ -73,8 +84,16 @@ impl SpinLabUi {
             export.size_px[1].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[1]),
         ];
         let directory = PathBuf::from(export.directory.trim());
+        // Screenshots are written on another thread: one asked for a moment ago may not
+        // exist yet, so its name stays reserved.
+        let path = next_free_path_except(&directory, "spinlab-shot", "png", &self.shot_paths);
+        const REMEMBERED: usize = 64;
+        if self.shot_paths.len() >= REMEMBERED {
+            self.shot_paths.remove(0);
+        }
+        self.shot_paths.push(path.clone());
         self.screenshot_request = Some(ScreenshotRequest {
-            path: next_free_path(&directory, "spinlab-shot", "png"),
+            path,
             size_px,
             with_panels: export.with_panels,
         });
@@ -130,7 +149,7 @@ fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             }
         }
     });
-    ui.checkbox(&mut export.with_panels, "With the serve panel");
+    ui.checkbox(&mut export.with_panels, "With the window's panels");
     ui.horizontal(|ui| {
         ui.label("Folder");
         ui.text_edit_singleline(&mut export.directory);
