@@ -53,53 +53,36 @@ pub enum Next {
     Done,
 }
 
-enum AnyRun<'a> {
-    Flight(FlightRun<'a>),
-    Seed(SeedRun<'a>),
+/// A run type's constructor, so that the drivers below are compiled once per run type (the
+/// per-step calls then inline into the lane loop).
+trait Start<'a>: Run + Sized {
+    fn start(
+        spec: &ServeSpec,
+        model: &'a Model,
+        params: &'a AeroParams,
+        options: &SimOptions,
+    ) -> Self;
 }
 
-impl Run for AnyRun<'_> {
-    fn pending(&mut self) -> Result<Option<(State, f64)>, SimError> {
-        match self {
-            AnyRun::Flight(r) => r.pending(),
-            AnyRun::Seed(r) => r.pending(),
-        }
-    }
-    fn accept(&mut self, next: State) -> Result<(), SimError> {
-        match self {
-            AnyRun::Flight(r) => r.accept(next),
-            AnyRun::Seed(r) => r.accept(next),
-        }
-    }
-    fn phase(&self) -> u8 {
-        match self {
-            AnyRun::Flight(r) => r.phase(),
-            AnyRun::Seed(r) => r.phase(),
-        }
-    }
-    fn advance(&mut self, next: State) -> Result<Next, SimError> {
-        match self {
-            AnyRun::Flight(r) => r.advance(next),
-            AnyRun::Seed(r) => r.advance(next),
-        }
-    }
-    fn into_trajectory(self) -> Option<Trajectory> {
-        match self {
-            AnyRun::Flight(r) => r.into_trajectory(),
-            AnyRun::Seed(r) => r.into_trajectory(),
-        }
+impl<'a> Start<'a> for FlightRun<'a> {
+    fn start(
+        spec: &ServeSpec,
+        model: &'a Model,
+        params: &'a AeroParams,
+        options: &SimOptions,
+    ) -> Self {
+        FlightRun::new(spec, model, params, options)
     }
 }
 
-fn start<'a>(
-    spec: &ServeSpec,
-    model: &'a Model,
-    params: &'a AeroParams,
-    options: &SimOptions,
-) -> AnyRun<'a> {
-    match model.stepping {
-        Stepping::EventLocated => AnyRun::Flight(FlightRun::new(spec, model, params, options)),
-        Stepping::Seed => AnyRun::Seed(SeedRun::new(spec, model, params, options)),
+impl<'a> Start<'a> for SeedRun<'a> {
+    fn start(
+        spec: &ServeSpec,
+        model: &'a Model,
+        params: &'a AeroParams,
+        options: &SimOptions,
+    ) -> Self {
+        SeedRun::new(spec, model, params, options)
     }
 }
 
@@ -150,10 +133,16 @@ pub fn run_one(
     options: &SimOptions,
 ) -> Result<Trajectory, SimError> {
     let params = model.aero_params();
-    let mut run = start(spec, model, &params, options);
+    match model.stepping {
+        Stepping::EventLocated => drive_one(FlightRun::start(spec, model, &params, options), &params),
+        Stepping::Seed => drive_one(SeedRun::start(spec, model, &params, options), &params),
+    }
+}
+
+fn drive_one<R: Run>(mut run: R, params: &AeroParams) -> Result<Trajectory, SimError> {
     let mut pending = run.pending()?;
     while let Some((state, h)) = pending {
-        let [next] = rk4_lanes(&params, &[state], &[h]);
+        let [next] = rk4_lanes(params, &[state], &[h]);
         pending = match run.advance(next)? {
             Next::Step(h) => Some((next, h)),
             Next::Jump(state, h) => Some((state, h)),
@@ -176,13 +165,25 @@ pub fn run_batch(
         return specs.iter().map(|_| Err(e.clone().into())).collect();
     }
     let params = model.aero_params();
+    match model.stepping {
+        Stepping::EventLocated => drive_batch::<FlightRun>(specs, model, &params, options),
+        Stepping::Seed => drive_batch::<SeedRun>(specs, model, &params, options),
+    }
+}
+
+fn drive_batch<'a, R: Start<'a>>(
+    specs: &[ServeSpec],
+    model: &'a Model,
+    params: &'a AeroParams,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
     let mut failures: Vec<Option<SimError>> = specs
         .iter()
         .map(|s| s.check().err().map(SimError::from))
         .collect();
-    let mut runs: Vec<AnyRun> = specs
+    let mut runs: Vec<R> = specs
         .iter()
-        .map(|s| start(s, model, &params, options))
+        .map(|s| R::start(s, model, params, options))
         .collect();
     // Each lane holds the index of the run it steps (runs stay where they are); the lanes'
     // states stay in structure-of-arrays form from step to step.
@@ -214,7 +215,7 @@ pub fn run_batch(
             break;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        states = step_lanes(&params, &states, &hs);
+        states = step_lanes(params, &states, &hs);
         for k in 0..LANES {
             let Some(i) = lanes[k] else { continue };
             match runs[i].advance(states.get(k)) {

@@ -27,6 +27,10 @@ use super::SimOptions;
 const SEED_RADIUS_M: f64 = 0.0335;
 /// The seed stored at most this many states per phase.
 const SEED_MAX_STATES_PER_PHASE: usize = 5000;
+/// Flight time the sample buffer is reserved for (s). The seed bounce keeps more speed than
+/// Cross's, so a serve flies about 2.2 s to the second bounce (the validated model's 1.2 s
+/// would make the buffer grow, and copy, once per serve).
+const SEED_EXPECTED_FLIGHT_S: f64 = 2.4;
 
 /// K(u) = sqrt(5(0.2u)²/(2R²)): the seed's spin change per unit speed (9.43963·|u| per s).
 fn k_of(u: f64) -> f64 {
@@ -130,7 +134,7 @@ impl<'a> SeedRun<'a> {
             out: Some(Builder::new(
                 &state,
                 options.record_steps,
-                (1.2 / model.dt_s) as usize,
+                (SEED_EXPECTED_FLIGHT_S / model.dt_s) as usize,
             )),
             result: None,
         }
@@ -140,6 +144,7 @@ impl<'a> SeedRun<'a> {
         self.n as f64 * self.model.dt_s
     }
 
+    #[cold]
     fn finish(&mut self, reason: EndReason) {
         let t = self.t();
         if let Some(out) = self.out.take() {
@@ -149,6 +154,7 @@ impl<'a> SeedRun<'a> {
 }
 
 impl Run for SeedRun<'_> {
+    #[inline(never)]
     fn pending(&mut self) -> Result<Option<(State, f64)>, SimError> {
         loop {
             let t = self.t();
@@ -190,6 +196,7 @@ impl Run for SeedRun<'_> {
         }
     }
 
+    #[inline(always)]
     fn accept(&mut self, next: State) -> Result<(), SimError> {
         self.state = next;
         self.n += 1;
@@ -223,7 +230,7 @@ impl Run for SeedRun<'_> {
 
     /// [`Run::advance`] with the common case (still flying, not at the net) answered without
     /// the bounce and end handling of `pending`.
-    #[inline]
+    #[inline(always)]
     fn advance(&mut self, next: State) -> Result<Next, SimError> {
         self.accept(next)?;
         if self.out.is_some() && self.flying() && !at_seed_net(&self.state) {

@@ -1,0 +1,45 @@
+//! A fixed amount of batch work, for profiling with `perf stat` / `perf record` (ignored by
+//! default): `cargo test --release --test batch_work -- --ignored --nocapture`, with
+//! `SPINLAB_WORK_MODEL=seed|validated` and `SPINLAB_WORK_BATCHES=N`
+//! (batches of the 64 serves
+//! `spinlab bench` times).
+
+use std::time::Instant;
+
+use spinlab::physics::{simulate_batch, Model, SimOptions};
+use spinlab::serve_file::presets;
+
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+#[test]
+#[ignore = "profiling workload, not a check"]
+fn fixed_batch_work() {
+    let model = match std::env::var("SPINLAB_WORK_MODEL").as_deref() {
+        Ok("validated") => Model::validated(),
+        _ => Model::seed(),
+    };
+    let batches: usize = std::env::var("SPINLAB_WORK_BATCHES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(200);
+    let flat = presets::serve("flat").expect("shipped preset");
+    let set = spinlab::bench::variations(&flat.spec, 64);
+    let options = SimOptions {
+        // SPINLAB_WORK_EVENTS_ONLY=1: keep only the events (to see what recording costs).
+        record_steps: std::env::var_os("SPINLAB_WORK_EVENTS_ONLY").is_none(),
+        ..SimOptions::default()
+    };
+    std::hint::black_box(simulate_batch(&set, &model, &options));
+    let start = Instant::now();
+    for _ in 0..batches {
+        std::hint::black_box(simulate_batch(std::hint::black_box(&set), &model, &options));
+    }
+    let s = start.elapsed().as_secs_f64();
+    println!(
+        "{:?}: {} serves in {s:.3} s: {:.0} serves/s",
+        model.aero,
+        batches * set.len(),
+        (batches * set.len()) as f64 / s
+    );
+}
