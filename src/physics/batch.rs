@@ -134,7 +134,9 @@ pub fn run_one(
 ) -> Result<Trajectory, SimError> {
     let params = model.aero_params();
     match model.stepping {
-        Stepping::EventLocated => drive_one(FlightRun::start(spec, model, &params, options), &params),
+        Stepping::EventLocated => {
+            drive_one(FlightRun::start(spec, model, &params, options), &params)
+        }
         Stepping::Seed => drive_one(SeedRun::start(spec, model, &params, options), &params),
     }
 }

@@ -53,6 +53,70 @@ fn lanes<const N: usize>(f: impl Fn(usize) -> f64) -> [f64; N] {
 /// Cross 2020's lift cap: C_L = min(0.6·S, 0.35), so the cap applies above S = 0.35/0.6.
 const S_CAP: f64 = 0.35 / 0.6;
 
+/// What the seed's lift needs of the spin alone, per lane: |ω| and R|ω|. The seed's spin does
+/// not decay, so within an RK4 step (and a whole flight phase) these are the same bits at
+/// every force evaluation and can be computed once.
+#[derive(Clone, Copy, Debug)]
+pub struct SeedSpin<const N: usize> {
+    /// |ω| (rad/s).
+    pub w_len: [f64; N],
+    /// R|ω| (m/s).
+    pub r_w: [f64; N],
+}
+
+impl<const N: usize> SeedSpin<N> {
+    /// The terms for spins `w`.
+    #[inline(always)]
+    pub fn of(p: &AeroParams, w: &Lanes3<N>) -> Self {
+        let w_len = lanes::<N>(|i| (w.x[i] * w.x[i] + w.y[i] * w.y[i] + w.z[i] * w.z[i]).sqrt());
+        let r_w = lanes::<N>(|i| p.radius_m * w_len[i]);
+        Self { w_len, r_w }
+    }
+}
+
+/// The seed model's acceleration of every lane (m/s²), and its speed relative to the air
+/// (m/s), for velocities `v`, spins `w` and those spins' [`SeedSpin`] terms.
+///
+/// C_L = 1/(2 + |u|/(R|ω|)) = R|ω|/(2R|ω| + |u|), with the full |ω|, along unit(ω × u): one
+/// division instead of three.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+pub fn seed_accelerations<const N: usize>(
+    p: &AeroParams,
+    v: &Lanes3<N>,
+    w: &Lanes3<N>,
+    spin: &SeedSpin<N>,
+) -> (Lanes3<N>, [f64; N]) {
+    let mut a = Lanes3::ZERO;
+    let mut speeds = [0.0; N];
+    let (k, wind, g) = (p.k_per_m, p.wind_mps, p.gravity_mps2);
+    let cd = p
+        .drag_override
+        .or(p.model.constant_drag())
+        .unwrap_or_default();
+    for i in 0..N {
+        let (ux, uy, uz) = (v.x[i] - wind.x, v.y[i] - wind.y, v.z[i] - wind.z);
+        let (wx, wy, wz) = (w.x[i], w.y[i], w.z[i]);
+        let s2 = ux * ux + uy * uy + uz * uz;
+        let speed = s2.sqrt();
+        let (cx, cy, cz) = (wy * uz - uy * wz, wz * ux - uz * wx, wx * uy - ux * wy);
+        let c2 = cx * cx + cy * cy + cz * cz;
+        let (w_len, r_w) = (spin.w_len[i], spin.r_w[i]);
+        let lifting = k * s2 * r_w / ((2.0 * r_w + speed) * c2.sqrt());
+        let scale = if w_len > 0.0 && c2 > 0.0 {
+            lifting
+        } else {
+            0.0
+        };
+        let drag = k * cd * speed;
+        a.x[i] = scale * cx - drag * ux;
+        a.y[i] = scale * cy - drag * uy;
+        a.z[i] = (scale * cz - drag * uz) - g;
+        speeds[i] = speed;
+    }
+    (a, speeds)
+}
+
 /// Acceleration (m/s²) and spin rate of change (rad/s²) of every lane, for velocities `v`
 /// and spins `w`.
 ///
@@ -153,19 +217,13 @@ pub fn accelerations<const N: usize>(
             }
         }
         AeroModel::Seed => {
+            let speed;
+            (a, speed) = seed_accelerations(p, v, w, &SeedSpin::of(p, w));
             for i in 0..N {
-                let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
-                // C_L = 1/(2 + |u|/(R|ω|)) = R|ω|/(2R|ω| + |u|), with the full |ω|, along
-                // unit(ω × u): one division instead of three.
-                let w_len = (w.x[i] * w.x[i] + w.y[i] * w.y[i] + w.z[i] * w.z[i]).sqrt();
-                let r_w = r * w_len;
-                let lifting = k * s2 * r_w / ((2.0 * r_w + speed) * c2.sqrt());
-                let scale = if w_len > 0.0 && c2 > 0.0 {
-                    lifting
-                } else {
-                    0.0
-                };
-                lane_store!(i, cd, scale, (ux, uy, uz), (cx, cy, cz), speed);
+                let spin_down = -decay * speed[i];
+                dw.x[i] = spin_down * w.x[i];
+                dw.y[i] = spin_down * w.y[i];
+                dw.z[i] = spin_down * w.z[i];
             }
         }
         AeroModel::Stepanek1988 => {

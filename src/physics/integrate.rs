@@ -3,8 +3,8 @@
 
 use glam::DVec3;
 
-use super::aero::AeroParams;
-use super::forces::{accelerations, Lanes3};
+use super::aero::{AeroModel, AeroParams};
+use super::forces::{accelerations, seed_accelerations, Lanes3, SeedSpin};
 
 /// The integrated state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -86,6 +86,104 @@ pub fn rk4_soa<const N: usize>(
     s: &LaneStates<N>,
     h: &[f64; N],
 ) -> LaneStates<N> {
+    if params.model == AeroModel::Seed && params.spin_decay_per_m.to_bits() == 0 {
+        if let Some(next) = rk4_seed_soa(params, s, h) {
+            return next;
+        }
+    }
+    rk4_general_soa(params, s, h)
+}
+
+/// `y + h/6·(k1 + 2k2 + 2k3 + k4)` per lane, component by component.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+fn rk4_combine<const N: usize>(
+    sixth: &[f64; N],
+    y: &Lanes3<N>,
+    [k1, k2, k3, k4]: [&Lanes3<N>; 4],
+) -> Lanes3<N> {
+    let mut out = Lanes3::<N>::ZERO;
+    for i in 0..N {
+        out.x[i] = y.x[i] + sixth[i] * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
+        out.y[i] = y.y[i] + sixth[i] * (k1.y[i] + 2.0 * k2.y[i] + 2.0 * k3.y[i] + k4.y[i]);
+        out.z[i] = y.z[i] + sixth[i] * (k1.z[i] + 2.0 * k2.z[i] + 2.0 * k3.z[i] + k4.z[i]);
+    }
+    out
+}
+
+/// [`rk4_general_soa`] for the seed model (no spin decay, `spin_decay_per_m` = +0.0), with
+/// the same bits and less work; `None` where a lane's step is not finite, for the caller to
+/// take the general path.
+///
+/// With k_s = +0.0 every dω/dt is (−0.0·|u|)·ω = ±0.0 while |u| and ω are finite, so the RK4
+/// stages see the spin unchanged except for the sign of a zero component. Component by
+/// component, for h > 0: ω₁ = ω; ω₂ = ω + h/2·dω₁ = ω + 0.0 (x + 0.0 is x, except that −0.0
+/// becomes +0.0); ω₃ = ω + h/2·dω₂ = ω (dω₂ = −0.0·ω₂ = −0.0); ω₄ = ω + h·dω₃ = ω + 0.0; and
+/// the step ends at ω + h/6·(dω₁ + 2dω₂ + 2dω₃ + dω₄) = ω + 0.0 (for ω = −0.0 the sum is
+/// ((+0 − 0) + 0) − 0 = +0). Those stage spins are passed as they are, so the forces see the
+/// same bits; |ω| (which squares away a zero's sign) is computed once per step instead of
+/// four times. A lane whose end velocity is not finite may have had an infinite or NaN speed
+/// at some stage (where dω/dt is NaN, not ±0.0): that, a spin that is not finite, or a step
+/// that is not positive and finite gives `None`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+fn rk4_seed_soa<const N: usize>(
+    params: &AeroParams,
+    s: &LaneStates<N>,
+    h: &[f64; N],
+) -> Option<LaneStates<N>> {
+    let (p, v, w) = (&s.p, &s.v, &s.w);
+    let mut half = [0.0; N];
+    let mut sixth = [0.0; N];
+    for i in 0..N {
+        half[i] = 0.5 * h[i];
+        sixth[i] = h[i] / 6.0;
+    }
+    let mut w_plus_zero = Lanes3::<N>::ZERO;
+    for i in 0..N {
+        w_plus_zero.x[i] = w.x[i] + 0.0;
+        w_plus_zero.y[i] = w.y[i] + 0.0;
+        w_plus_zero.z[i] = w.z[i] + 0.0;
+    }
+    let spin = SeedSpin::of(params, w);
+    let (a1, _) = seed_accelerations(params, v, w, &spin);
+    let v2 = v.plus_scaled(&half, &a1);
+    let (a2, _) = seed_accelerations(params, &v2, &w_plus_zero, &spin);
+    let v3 = v.plus_scaled(&half, &a2);
+    let (a3, _) = seed_accelerations(params, &v3, w, &spin);
+    let v4 = v.plus_scaled(h, &a3);
+    let (a4, _) = seed_accelerations(params, &v4, &w_plus_zero, &spin);
+    let next_v = rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]);
+    let mut bad = 0.0;
+    for i in 0..N {
+        let ok = next_v.x[i].is_finite()
+            && next_v.y[i].is_finite()
+            && next_v.z[i].is_finite()
+            && w.x[i].is_finite()
+            && w.y[i].is_finite()
+            && w.z[i].is_finite()
+            && h[i] > 0.0
+            && h[i].is_finite();
+        bad += if ok { 0.0 } else { 1.0 };
+    }
+    if bad != 0.0 {
+        return None;
+    }
+    Some(LaneStates {
+        p: rk4_combine(&sixth, p, [v, &v2, &v3, &v4]),
+        v: next_v,
+        w: w_plus_zero,
+    })
+}
+
+/// [`rk4_soa`] for any force law.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+fn rk4_general_soa<const N: usize>(
+    params: &AeroParams,
+    s: &LaneStates<N>,
+    h: &[f64; N],
+) -> LaneStates<N> {
     let (p, v, w) = (&s.p, &s.v, &s.w);
     let mut half = [0.0; N];
     let mut sixth = [0.0; N];
@@ -100,21 +198,10 @@ pub fn rk4_soa<const N: usize>(
     let (a3, dw3) = accelerations(params, &v3, &w.plus_scaled(&half, &dw2));
     let v4 = v.plus_scaled(h, &a3);
     let (a4, dw4) = accelerations(params, &v4, &w.plus_scaled(h, &dw3));
-    // y + h/6·(k1 + 2k2 + 2k3 + k4), component by component.
-    let combine =
-        |y: &Lanes3<N>, k1: &Lanes3<N>, k2: &Lanes3<N>, k3: &Lanes3<N>, k4: &Lanes3<N>| {
-            let mut out = Lanes3::<N>::ZERO;
-            for i in 0..N {
-                out.x[i] = y.x[i] + sixth[i] * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
-                out.y[i] = y.y[i] + sixth[i] * (k1.y[i] + 2.0 * k2.y[i] + 2.0 * k3.y[i] + k4.y[i]);
-                out.z[i] = y.z[i] + sixth[i] * (k1.z[i] + 2.0 * k2.z[i] + 2.0 * k3.z[i] + k4.z[i]);
-            }
-            out
-        };
     LaneStates {
-        p: combine(p, v, &v2, &v3, &v4),
-        v: combine(v, &a1, &a2, &a3, &a4),
-        w: combine(w, &dw1, &dw2, &dw3, &dw4),
+        p: rk4_combine(&sixth, p, [v, &v2, &v3, &v4]),
+        v: rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]),
+        w: rk4_combine(&sixth, w, [&dw1, &dw2, &dw3, &dw4]),
     }
 }
 
@@ -252,4 +339,87 @@ pub fn apex_height(s0: &State, s1: &State, h: f64) -> Option<f64> {
         }
     }
     Some(hermite(s0.p, s0.v, s1.p, s1.v, h, 0.5 * (lo + hi)).0.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::model::Model;
+
+    /// States with every kind of spin component the seed shortcut reasons about: ±0.0, none at
+    /// all, along the velocity, large and small.
+    fn seed_lanes() -> LaneStates<16> {
+        let mut lanes = LaneStates::<16>::ZERO;
+        for i in 0..16 {
+            let f = i as f64;
+            let w = match i % 8 {
+                0 => DVec3::new(-0.0, 0.0, -0.0),
+                1 => DVec3::new(-250.0, -0.0, 0.0),
+                2 => DVec3::new(0.0, -0.0, 40.0 + f),
+                3 => DVec3::new(-300.0, 120.0, -0.0),
+                4 => DVec3::new(0.0, 45.0, 0.0),
+                5 => DVec3::new(1e-300, -0.0, -2e-310),
+                6 => DVec3::new(-600.0 - f, 80.0, 300.0),
+                _ => DVec3::new(-0.0, -0.0, -0.0),
+            };
+            let v = DVec3::new(
+                0.3 * f - 2.0,
+                40.0 + f,
+                if i % 3 == 0 { 0.0 } else { -3.0 + f },
+            );
+            let state = State {
+                p: DVec3::new(-0.0, 0.1 * f, 2.8),
+                v,
+                w,
+            };
+            lanes.set(i, &state);
+        }
+        lanes
+    }
+
+    fn bits(s: &LaneStates<16>) -> Vec<u64> {
+        [s.p, s.v, s.w]
+            .iter()
+            .flat_map(|l| [l.x, l.y, l.z])
+            .flatten()
+            .map(f64::to_bits)
+            .collect()
+    }
+
+    #[test]
+    fn the_seed_shortcut_gives_the_general_steps_bits() {
+        let params = Model::seed().aero_params();
+        let mut hs = [1e-3; 16];
+        hs[3] = 4e-3;
+        hs[9] = 1e-6;
+        let mut shortcut = seed_lanes();
+        let mut general = shortcut;
+        for step in 0..3000 {
+            let next = rk4_seed_soa(&params, &shortcut, &hs).expect("finite lanes");
+            general = rk4_general_soa(&params, &general, &hs);
+            assert_eq!(bits(&next), bits(&general), "step {step}");
+            shortcut = next;
+        }
+    }
+
+    #[test]
+    fn the_seed_shortcut_leaves_lanes_it_cannot_vouch_for() {
+        let params = Model::seed().aero_params();
+        let hs = [1e-3; 16];
+        let mut lanes = seed_lanes();
+        lanes.v.y[5] = f64::INFINITY;
+        assert!(rk4_seed_soa(&params, &lanes, &hs).is_none());
+        let mut lanes = seed_lanes();
+        lanes.w.z[2] = f64::NAN;
+        assert!(rk4_seed_soa(&params, &lanes, &hs).is_none());
+        let mut zero_step = hs;
+        zero_step[0] = 0.0;
+        assert!(rk4_seed_soa(&params, &seed_lanes(), &zero_step).is_none());
+        // rk4_soa then takes the general path.
+        let lanes = seed_lanes();
+        assert_eq!(
+            bits(&rk4_soa(&params, &lanes, &zero_step)),
+            bits(&rk4_general_soa(&params, &lanes, &zero_step))
+        );
+    }
 }
