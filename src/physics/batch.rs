@@ -8,7 +8,7 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::flight::FlightRun;
-use super::integrate::{rk4_lanes, rk4_soa, LaneStates, State};
+use super::integrate::{rk4_lanes, rk4_soa_in_place, LaneStates, State};
 use super::model::{Model, Stepping};
 use super::seed::SeedRun;
 use super::spec::ServeSpec;
@@ -88,11 +88,7 @@ impl<'a> Start<'a> for SeedRun<'a> {
 
 /// One RK4 step of every lane, in 256-bit vector registers where the processor has them.
 /// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
-fn step_lanes(
-    params: &AeroParams,
-    states: &LaneStates<LANES>,
-    hs: &[f64; LANES],
-) -> LaneStates<LANES> {
+fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor has just been checked for AVX-512F.
@@ -103,27 +99,19 @@ fn step_lanes(
         // SAFETY: the processor has just been checked for AVX2.
         return unsafe { step_lanes_avx2(params, states, hs) };
     }
-    rk4_soa(params, states, hs)
+    rk4_soa_in_place(params, states, hs);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn step_lanes_avx512(
-    params: &AeroParams,
-    states: &LaneStates<LANES>,
-    hs: &[f64; LANES],
-) -> LaneStates<LANES> {
-    rk4_soa(params, states, hs)
+fn step_lanes_avx512(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
+    rk4_soa_in_place(params, states, hs);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn step_lanes_avx2(
-    params: &AeroParams,
-    states: &LaneStates<LANES>,
-    hs: &[f64; LANES],
-) -> LaneStates<LANES> {
-    rk4_soa(params, states, hs)
+fn step_lanes_avx2(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
+    rk4_soa_in_place(params, states, hs);
 }
 
 /// Simulates one serve (inputs checked by the caller).
@@ -217,7 +205,7 @@ fn drive_batch<'a, R: Start<'a>>(
             break;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        states = step_lanes(params, &states, &hs);
+        step_lanes(params, &mut states, &hs);
         for k in 0..LANES {
             let Some(i) = lanes[k] else { continue };
             match runs[i].advance(states.get(k)) {

@@ -86,12 +86,21 @@ pub fn rk4_soa<const N: usize>(
     s: &LaneStates<N>,
     h: &[f64; N],
 ) -> LaneStates<N> {
-    if params.model == AeroModel::Seed && params.spin_decay_per_m.to_bits() == 0 {
-        if let Some(next) = rk4_seed_soa(params, s, h) {
-            return next;
-        }
+    let mut next = *s;
+    rk4_soa_in_place(params, &mut next, h);
+    next
+}
+
+/// [`rk4_soa`], replacing the states with their steps' results (no copy of the lanes).
+#[inline(always)]
+pub fn rk4_soa_in_place<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
+    if params.model == AeroModel::Seed
+        && params.spin_decay_per_m.to_bits() == 0
+        && rk4_seed_soa(params, s, h)
+    {
+        return;
     }
-    rk4_general_soa(params, s, h)
+    rk4_general_soa(params, s, h);
 }
 
 /// `y + h/6·(k1 + 2k2 + 2k3 + k4)` per lane, component by component.
@@ -112,8 +121,8 @@ fn rk4_combine<const N: usize>(
 }
 
 /// [`rk4_general_soa`] for the seed model (no spin decay, `spin_decay_per_m` = +0.0), with
-/// the same bits and less work; `None` where a lane's step is not finite, for the caller to
-/// take the general path.
+/// the same bits and less work, in place; `false` (and the states untouched) where a lane's
+/// step is not finite, for the caller to take the general path.
 ///
 /// With k_s = +0.0 every dω/dt is (−0.0·|u|)·ω = ±0.0 while |u| and ω are finite, so the RK4
 /// stages see the spin unchanged except for the sign of a zero component. Component by
@@ -124,14 +133,10 @@ fn rk4_combine<const N: usize>(
 /// same bits; |ω| (which squares away a zero's sign) is computed once per step instead of
 /// four times. A lane whose end velocity is not finite may have had an infinite or NaN speed
 /// at some stage (where dω/dt is NaN, not ±0.0): that, a spin that is not finite, or a step
-/// that is not positive and finite gives `None`.
+/// that is not positive and finite gives `false`.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-fn rk4_seed_soa<const N: usize>(
-    params: &AeroParams,
-    s: &LaneStates<N>,
-    h: &[f64; N],
-) -> Option<LaneStates<N>> {
+fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) -> bool {
     let (p, v, w) = (&s.p, &s.v, &s.w);
     let mut half = [0.0; N];
     let mut sixth = [0.0; N];
@@ -154,36 +159,33 @@ fn rk4_seed_soa<const N: usize>(
     let v4 = v.plus_scaled(h, &a3);
     let (a4, _) = seed_accelerations(params, &v4, &w_plus_zero, &spin);
     let next_v = rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]);
-    let mut bad = 0.0;
+    // x − x is 0.0 for a finite x and NaN otherwise: the sum is 0.0 when every lane is fine
+    // (whole-array arithmetic, no branch per lane).
+    let mut not_finite = [0.0; N];
     for i in 0..N {
-        let ok = next_v.x[i].is_finite()
-            && next_v.y[i].is_finite()
-            && next_v.z[i].is_finite()
-            && w.x[i].is_finite()
-            && w.y[i].is_finite()
-            && w.z[i].is_finite()
-            && h[i] > 0.0
-            && h[i].is_finite();
-        bad += if ok { 0.0 } else { 1.0 };
+        let step_ok = if h[i] > 0.0 { 0.0 } else { f64::NAN };
+        not_finite[i] = (next_v.x[i] - next_v.x[i])
+            + (next_v.y[i] - next_v.y[i])
+            + (next_v.z[i] - next_v.z[i])
+            + (w.x[i] - w.x[i])
+            + (w.y[i] - w.y[i])
+            + (w.z[i] - w.z[i])
+            + (h[i] - h[i])
+            + step_ok;
     }
-    if bad != 0.0 {
-        return None;
+    if not_finite.iter().sum::<f64>() != 0.0 {
+        return false;
     }
-    Some(LaneStates {
-        p: rk4_combine(&sixth, p, [v, &v2, &v3, &v4]),
-        v: next_v,
-        w: w_plus_zero,
-    })
+    s.p = rk4_combine(&sixth, p, [v, &v2, &v3, &v4]);
+    s.v = next_v;
+    s.w = w_plus_zero;
+    true
 }
 
 /// [`rk4_soa`] for any force law.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-fn rk4_general_soa<const N: usize>(
-    params: &AeroParams,
-    s: &LaneStates<N>,
-    h: &[f64; N],
-) -> LaneStates<N> {
+fn rk4_general_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
     let (p, v, w) = (&s.p, &s.v, &s.w);
     let mut half = [0.0; N];
     let mut sixth = [0.0; N];
@@ -198,11 +200,12 @@ fn rk4_general_soa<const N: usize>(
     let (a3, dw3) = accelerations(params, &v3, &w.plus_scaled(&half, &dw2));
     let v4 = v.plus_scaled(h, &a3);
     let (a4, dw4) = accelerations(params, &v4, &w.plus_scaled(h, &dw3));
-    LaneStates {
+    let next = LaneStates {
         p: rk4_combine(&sixth, p, [v, &v2, &v3, &v4]),
         v: rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]),
         w: rk4_combine(&sixth, w, [&dw1, &dw2, &dw3, &dw4]),
-    }
+    };
+    *s = next;
 }
 
 /// [`rk4_soa`] on states given one by one.
@@ -395,10 +398,9 @@ mod tests {
         let mut shortcut = seed_lanes();
         let mut general = shortcut;
         for step in 0..3000 {
-            let next = rk4_seed_soa(&params, &shortcut, &hs).expect("finite lanes");
-            general = rk4_general_soa(&params, &general, &hs);
-            assert_eq!(bits(&next), bits(&general), "step {step}");
-            shortcut = next;
+            assert!(rk4_seed_soa(&params, &mut shortcut, &hs), "finite lanes");
+            rk4_general_soa(&params, &mut general, &hs);
+            assert_eq!(bits(&shortcut), bits(&general), "step {step}");
         }
     }
 
@@ -406,20 +408,29 @@ mod tests {
     fn the_seed_shortcut_leaves_lanes_it_cannot_vouch_for() {
         let params = Model::seed().aero_params();
         let hs = [1e-3; 16];
+        let untouched = |lanes: &LaneStates<16>, hs: &[f64; 16]| {
+            let mut stepped = *lanes;
+            !rk4_seed_soa(&params, &mut stepped, hs) && bits(&stepped) == bits(lanes)
+        };
         let mut lanes = seed_lanes();
         lanes.v.y[5] = f64::INFINITY;
-        assert!(rk4_seed_soa(&params, &lanes, &hs).is_none());
+        assert!(untouched(&lanes, &hs));
         let mut lanes = seed_lanes();
         lanes.w.z[2] = f64::NAN;
-        assert!(rk4_seed_soa(&params, &lanes, &hs).is_none());
+        assert!(untouched(&lanes, &hs));
+        for bad_step in [0.0, -1e-3, f64::INFINITY, f64::NAN] {
+            let mut steps = hs;
+            steps[7] = bad_step;
+            assert!(untouched(&seed_lanes(), &steps));
+        }
+        // rk4_soa then takes the general path.
         let mut zero_step = hs;
         zero_step[0] = 0.0;
-        assert!(rk4_seed_soa(&params, &seed_lanes(), &zero_step).is_none());
-        // rk4_soa then takes the general path.
-        let lanes = seed_lanes();
+        let mut general = seed_lanes();
+        rk4_general_soa(&params, &mut general, &zero_step);
         assert_eq!(
-            bits(&rk4_soa(&params, &lanes, &zero_step)),
-            bits(&rk4_general_soa(&params, &lanes, &zero_step))
+            bits(&rk4_soa(&params, &seed_lanes(), &zero_step)),
+            bits(&general)
         );
     }
 }

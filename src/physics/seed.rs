@@ -144,6 +144,22 @@ impl<'a> SeedRun<'a> {
         self.n as f64 * self.model.dt_s
     }
 
+    /// [`Run::advance`] in full: accept the step, then step on or handle what it reached.
+    #[inline(never)]
+    fn advance_slow(&mut self, next: State) -> Result<Next, SimError> {
+        self.accept(next)?;
+        if self.out.is_some() && self.flying() && !at_seed_net(&self.state) {
+            self.before_y_m = self.state.p.y;
+            return Ok(Next::Step(self.model.dt_s));
+        }
+        let phase = self.phase;
+        Ok(match self.pending()? {
+            None => Next::Done,
+            Some((_, h)) if self.phase == phase => Next::Step(h),
+            Some((state, h)) => Next::Jump(state, h),
+        })
+    }
+
     #[cold]
     fn finish(&mut self, reason: EndReason) {
         let t = self.t();
@@ -196,7 +212,7 @@ impl Run for SeedRun<'_> {
         }
     }
 
-    #[inline(always)]
+    #[inline]
     fn accept(&mut self, next: State) -> Result<(), SimError> {
         self.state = next;
         self.n += 1;
@@ -228,21 +244,32 @@ impl Run for SeedRun<'_> {
         self.phase
     }
 
-    /// [`Run::advance`] with the common case (still flying, not at the net) answered without
-    /// the bounce and end handling of `pending`.
+    /// [`Run::advance`] with the common case (within the time cap, still flying, not at the
+    /// seed net, not crossing the net plane) answered without the bounce and end handling of
+    /// `pending`. That case leaves `self.state` behind (the lanes hold the state): only
+    /// `accept` and `pending` read it, and every other case goes through `accept` first.
     #[inline(always)]
     fn advance(&mut self, next: State) -> Result<Next, SimError> {
-        self.accept(next)?;
-        if self.out.is_some() && self.flying() && !at_seed_net(&self.state) {
-            self.before_y_m = self.state.p.y;
-            return Ok(Next::Step(self.model.dt_s));
+        let n = self.n + 1;
+        let states_in_phase = self.states_in_phase + 1;
+        let t = n as f64 * self.model.dt_s;
+        let before_y = self.before_y_m;
+        if let Some(out) = self.out.as_mut() {
+            let common = t <= self.options.time_cap_s
+                && next.p.z > 0.0
+                && states_in_phase < SEED_MAX_STATES_PER_PHASE
+                && !at_seed_net(&next)
+                && !(out.net.is_none() && before_y < NET_Y_M && next.p.y >= NET_Y_M);
+            if common {
+                // What `accept` and then the flying case of `pending` do here, in that order.
+                self.n = n;
+                self.states_in_phase = states_in_phase;
+                out.step(t, &next, self.phase);
+                self.before_y_m = next.p.y;
+                return Ok(Next::Step(self.model.dt_s));
+            }
         }
-        let phase = self.phase;
-        Ok(match self.pending()? {
-            None => Next::Done,
-            Some((_, h)) if self.phase == phase => Next::Step(h),
-            Some((state, h)) => Next::Jump(state, h),
-        })
+        self.advance_slow(next)
     }
 
     fn into_trajectory(self) -> Option<Trajectory> {
