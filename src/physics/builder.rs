@@ -10,17 +10,21 @@ use super::integrate::State;
 use super::trajectory::{Bounce, End, EndReason, NetCrossing, NetOutcome, Sample, Trajectory};
 
 /// Accumulates a trajectory while a loop steps.
+///
+/// What [`Builder::step`] touches comes first (the seed batch keeps it near its run's own
+/// per-step fields).
+#[repr(C)]
 pub struct Builder {
     samples: Vec<Sample>,
+    /// Highest centre so far (m).
+    pub peak_height_m: f64,
+    /// Highest centre after the first bounce (m).
+    pub peak_after_bounce_m: Option<f64>,
     record_steps: bool,
     /// See [`Trajectory::net`].
     pub net: Option<NetCrossing>,
     /// See [`Trajectory::bounces`].
     pub bounces: Vec<Bounce>,
-    /// Highest centre so far (m).
-    pub peak_height_m: f64,
-    /// Highest centre after the first bounce (m).
-    pub peak_after_bounce_m: Option<f64>,
     box_side: BoxSide,
 }
 

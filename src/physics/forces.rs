@@ -62,6 +62,8 @@ pub struct SeedSpin<const N: usize> {
     pub w_len: [f64; N],
     /// R|ω| (m/s).
     pub r_w: [f64; N],
+    /// 2R|ω| (m/s).
+    pub two_r_w: [f64; N],
 }
 
 impl<const N: usize> SeedSpin<N> {
@@ -70,18 +72,26 @@ impl<const N: usize> SeedSpin<N> {
     pub fn of(p: &AeroParams, w: &Lanes3<N>) -> Self {
         let w_len = lanes::<N>(|i| (w.x[i] * w.x[i] + w.y[i] * w.y[i] + w.z[i] * w.z[i]).sqrt());
         let r_w = lanes::<N>(|i| p.radius_m * w_len[i]);
-        Self { w_len, r_w }
+        let two_r_w = lanes::<N>(|i| 2.0 * r_w[i]);
+        Self {
+            w_len,
+            r_w,
+            two_r_w,
+        }
     }
 }
 
 /// The seed model's acceleration of every lane (m/s²), and its speed relative to the air
 /// (m/s), for velocities `v`, spins `w` and those spins' [`SeedSpin`] terms.
 ///
+/// `WINDLESS` skips subtracting the wind, for a caller that has checked that every wind
+/// component is +0.0 (x − (+0.0) is x, bit for bit, for every x).
+///
 /// C_L = 1/(2 + |u|/(R|ω|)) = R|ω|/(2R|ω| + |u|), with the full |ω|, along unit(ω × u): one
 /// division instead of three.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub fn seed_accelerations<const N: usize>(
+pub fn seed_accelerations<const N: usize, const WINDLESS: bool>(
     p: &AeroParams,
     v: &Lanes3<N>,
     w: &Lanes3<N>,
@@ -95,14 +105,18 @@ pub fn seed_accelerations<const N: usize>(
         .or(p.model.constant_drag())
         .unwrap_or_default();
     for i in 0..N {
-        let (ux, uy, uz) = (v.x[i] - wind.x, v.y[i] - wind.y, v.z[i] - wind.z);
+        let (ux, uy, uz) = if WINDLESS {
+            (v.x[i], v.y[i], v.z[i])
+        } else {
+            (v.x[i] - wind.x, v.y[i] - wind.y, v.z[i] - wind.z)
+        };
         let (wx, wy, wz) = (w.x[i], w.y[i], w.z[i]);
         let s2 = ux * ux + uy * uy + uz * uz;
         let speed = s2.sqrt();
         let (cx, cy, cz) = (wy * uz - uy * wz, wz * ux - uz * wx, wx * uy - ux * wy);
         let c2 = cx * cx + cy * cy + cz * cz;
         let (w_len, r_w) = (spin.w_len[i], spin.r_w[i]);
-        let lifting = k * s2 * r_w / ((2.0 * r_w + speed) * c2.sqrt());
+        let lifting = k * s2 * r_w / ((spin.two_r_w[i] + speed) * c2.sqrt());
         let scale = if w_len > 0.0 && c2 > 0.0 {
             lifting
         } else {
@@ -218,7 +232,7 @@ pub fn accelerations<const N: usize>(
         }
         AeroModel::Seed => {
             let speed;
-            (a, speed) = seed_accelerations(p, v, w, &SeedSpin::of(p, w));
+            (a, speed) = seed_accelerations::<N, false>(p, v, w, &SeedSpin::of(p, w));
             for i in 0..N {
                 let spin_down = -decay * speed[i];
                 dw.x[i] = spin_down * w.x[i];

@@ -131,7 +131,7 @@ fn rk4_combine<const N: usize>(
 /// the step ends at ω + h/6·(dω₁ + 2dω₂ + 2dω₃ + dω₄) = ω + 0.0 (for ω = −0.0 the sum is
 /// ((+0 − 0) + 0) − 0 = +0). Those stage spins are passed as they are, so the forces see the
 /// same bits; |ω| (which squares away a zero's sign) is computed once per step instead of
-/// four times. A lane whose end velocity is not finite may have had an infinite or NaN speed
+/// four times, and a wind of +0.0 is not subtracted. A lane whose end velocity is not finite may have had an infinite or NaN speed
 /// at some stage (where dω/dt is NaN, not ±0.0): that, a spin that is not finite, or a step
 /// that is not positive and finite gives `false`.
 #[inline(always)]
@@ -151,13 +151,24 @@ fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &
         w_plus_zero.z[i] = w.z[i] + 0.0;
     }
     let spin = SeedSpin::of(params, w);
-    let (a1, _) = seed_accelerations(params, v, w, &spin);
-    let v2 = v.plus_scaled(&half, &a1);
-    let (a2, _) = seed_accelerations(params, &v2, &w_plus_zero, &spin);
-    let v3 = v.plus_scaled(&half, &a2);
-    let (a3, _) = seed_accelerations(params, &v3, w, &spin);
-    let v4 = v.plus_scaled(h, &a3);
-    let (a4, _) = seed_accelerations(params, &v4, &w_plus_zero, &spin);
+    let windless = params.wind_mps.to_array().map(f64::to_bits) == [0; 3];
+    let (a1, a2, a3, a4, v2, v3, v4);
+    macro_rules! stages {
+        ($windless:literal) => {{
+            (a1, _) = seed_accelerations::<N, $windless>(params, v, w, &spin);
+            v2 = v.plus_scaled(&half, &a1);
+            (a2, _) = seed_accelerations::<N, $windless>(params, &v2, &w_plus_zero, &spin);
+            v3 = v.plus_scaled(&half, &a2);
+            (a3, _) = seed_accelerations::<N, $windless>(params, &v3, w, &spin);
+            v4 = v.plus_scaled(h, &a3);
+            (a4, _) = seed_accelerations::<N, $windless>(params, &v4, &w_plus_zero, &spin);
+        }};
+    }
+    if windless {
+        stages!(true);
+    } else {
+        stages!(false);
+    }
     let next_v = rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]);
     // x − x is 0.0 for a finite x and NaN otherwise: the sum is 0.0 when every lane is fine
     // (whole-array arithmetic, no branch per lane).
@@ -391,16 +402,22 @@ mod tests {
 
     #[test]
     fn the_seed_shortcut_gives_the_general_steps_bits() {
-        let params = Model::seed().aero_params();
+        let calm = Model::seed().aero_params();
+        let windy = AeroParams {
+            wind_mps: DVec3::new(1.5, -2.0, 0.0),
+            ..calm
+        };
         let mut hs = [1e-3; 16];
         hs[3] = 4e-3;
         hs[9] = 1e-6;
-        let mut shortcut = seed_lanes();
-        let mut general = shortcut;
-        for step in 0..3000 {
-            assert!(rk4_seed_soa(&params, &mut shortcut, &hs), "finite lanes");
-            rk4_general_soa(&params, &mut general, &hs);
-            assert_eq!(bits(&shortcut), bits(&general), "step {step}");
+        for params in [calm, windy] {
+            let mut shortcut = seed_lanes();
+            let mut general = shortcut;
+            for step in 0..3000 {
+                assert!(rk4_seed_soa(&params, &mut shortcut, &hs), "finite lanes");
+                rk4_general_soa(&params, &mut general, &hs);
+                assert_eq!(bits(&shortcut), bits(&general), "step {step}");
+            }
         }
     }
 

@@ -89,15 +89,24 @@ pub fn seed_bounce(
 }
 
 /// One serve being stepped by the seed loop.
+///
+/// Laid out for the batch's fast path: what every step reads and writes comes first, in the
+/// run's first cache lines (a batch visits a different run each lane, between streams of
+/// sample writes that push them out of the nearest cache).
+#[repr(C, align(64))]
 pub struct SeedRun<'a> {
+    /// Steps taken (a whole number, exact as an f64: t = n·dt needs no conversion).
+    n: f64,
+    states_in_phase: usize,
+    /// `model.dt_s`, `options.time_cap_s`, here so the fast path reads no other memory.
+    dt_s: f64,
+    time_cap_s: f64,
+    before_y_m: f64,
+    phase: u8,
+    out: Option<Builder>,
     model: &'a Model,
     options: SimOptions,
     state: State,
-    n: u64,
-    phase: u8,
-    states_in_phase: usize,
-    before_y_m: f64,
-    out: Option<Builder>,
     result: Option<Trajectory>,
 }
 
@@ -124,10 +133,12 @@ impl<'a> SeedRun<'a> {
     ) -> Self {
         let state = State::at_launch(spec);
         Self {
+            dt_s: model.dt_s,
+            time_cap_s: options.time_cap_s,
             model,
             options: *options,
             state,
-            n: 0,
+            n: 0.0,
             phase: 1,
             states_in_phase: 1,
             before_y_m: state.p.y,
@@ -141,7 +152,7 @@ impl<'a> SeedRun<'a> {
     }
 
     fn t(&self) -> f64 {
-        self.n as f64 * self.model.dt_s
+        self.n * self.model.dt_s
     }
 
     /// [`Run::advance`] in full: accept the step, then step on or handle what it reached.
@@ -215,7 +226,7 @@ impl Run for SeedRun<'_> {
     #[inline]
     fn accept(&mut self, next: State) -> Result<(), SimError> {
         self.state = next;
-        self.n += 1;
+        self.n += 1.0;
         self.states_in_phase += 1;
         let t = self.t();
         if t > self.options.time_cap_s {
@@ -250,12 +261,12 @@ impl Run for SeedRun<'_> {
     /// `accept` and `pending` read it, and every other case goes through `accept` first.
     #[inline(always)]
     fn advance(&mut self, next: State) -> Result<Next, SimError> {
-        let n = self.n + 1;
+        let n = self.n + 1.0;
         let states_in_phase = self.states_in_phase + 1;
-        let t = n as f64 * self.model.dt_s;
+        let t = n * self.dt_s;
         let before_y = self.before_y_m;
         if let Some(out) = self.out.as_mut() {
-            let common = t <= self.options.time_cap_s
+            let common = t <= self.time_cap_s
                 && next.p.z > 0.0
                 && states_in_phase < SEED_MAX_STATES_PER_PHASE
                 && !at_seed_net(&next)
@@ -266,7 +277,7 @@ impl Run for SeedRun<'_> {
                 self.states_in_phase = states_in_phase;
                 out.step(t, &next, self.phase);
                 self.before_y_m = next.p.y;
-                return Ok(Next::Step(self.model.dt_s));
+                return Ok(Next::Step(self.dt_s));
             }
         }
         self.advance_slow(next)
