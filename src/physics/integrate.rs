@@ -170,18 +170,18 @@ fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &
         stages!(false);
     }
     let next_v = rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]);
-    // x − x is 0.0 for a finite x and NaN otherwise: the sum is 0.0 when every lane is fine
+    // x·0.0 is ±0.0 for a finite x and NaN otherwise: the sum is ±0.0 when every lane is fine
     // (whole-array arithmetic, no branch per lane).
     let mut not_finite = [0.0; N];
     for i in 0..N {
         let step_ok = if h[i] > 0.0 { 0.0 } else { f64::NAN };
-        not_finite[i] = (next_v.x[i] - next_v.x[i])
-            + (next_v.y[i] - next_v.y[i])
-            + (next_v.z[i] - next_v.z[i])
-            + (w.x[i] - w.x[i])
-            + (w.y[i] - w.y[i])
-            + (w.z[i] - w.z[i])
-            + (h[i] - h[i])
+        not_finite[i] = next_v.x[i] * 0.0
+            + next_v.y[i] * 0.0
+            + next_v.z[i] * 0.0
+            + w.x[i] * 0.0
+            + w.y[i] * 0.0
+            + w.z[i] * 0.0
+            + h[i] * 0.0
             + step_ok;
     }
     if not_finite.iter().sum::<f64>() != 0.0 {
