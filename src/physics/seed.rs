@@ -27,6 +27,10 @@ use super::SimOptions;
 const SEED_RADIUS_M: f64 = 0.0335;
 /// The seed stored at most this many states per phase.
 const SEED_MAX_STATES_PER_PHASE: usize = 5000;
+/// Flight time the sample buffer is reserved for (s). The seed bounce keeps more speed than
+/// Cross's, so a serve flies about 2.2 s to the second bounce (the validated model's 1.2 s
+/// would make the buffer grow, and copy, once per serve).
+const SEED_EXPECTED_FLIGHT_S: f64 = 2.4;
 
 /// K(u) = sqrt(5(0.2u)²/(2R²)): the seed's spin change per unit speed (9.43963·|u| per s).
 fn k_of(u: f64) -> f64 {
@@ -85,15 +89,24 @@ pub fn seed_bounce(
 }
 
 /// One serve being stepped by the seed loop.
+///
+/// Laid out for the batch's fast path: what every step reads and writes comes first, in the
+/// run's first cache lines (a batch visits a different run each lane, between streams of
+/// sample writes that push them out of the nearest cache).
+#[repr(C, align(64))]
 pub struct SeedRun<'a> {
+    /// Steps taken (a whole number, exact as an f64: t = n·dt needs no conversion).
+    n: f64,
+    states_in_phase: usize,
+    /// `model.dt_s`, `options.time_cap_s`, here so the fast path reads no other memory.
+    dt_s: f64,
+    time_cap_s: f64,
+    before_y_m: f64,
+    phase: u8,
+    out: Option<Builder>,
     model: &'a Model,
     options: SimOptions,
     state: State,
-    n: u64,
-    phase: u8,
-    states_in_phase: usize,
-    before_y_m: f64,
-    out: Option<Builder>,
     result: Option<Trajectory>,
 }
 
@@ -120,26 +133,45 @@ impl<'a> SeedRun<'a> {
     ) -> Self {
         let state = State::at_launch(spec);
         Self {
+            dt_s: model.dt_s,
+            time_cap_s: options.time_cap_s,
             model,
             options: *options,
             state,
-            n: 0,
+            n: 0.0,
             phase: 1,
             states_in_phase: 1,
             before_y_m: state.p.y,
             out: Some(Builder::new(
                 &state,
                 options.record_steps,
-                (1.2 / model.dt_s) as usize,
+                (SEED_EXPECTED_FLIGHT_S / model.dt_s) as usize,
             )),
             result: None,
         }
     }
 
     fn t(&self) -> f64 {
-        self.n as f64 * self.model.dt_s
+        self.n * self.model.dt_s
     }
 
+    /// [`Run::advance`] in full: accept the step, then step on or handle what it reached.
+    #[inline(never)]
+    fn advance_slow(&mut self, next: State) -> Result<Next, SimError> {
+        self.accept(next)?;
+        if self.out.is_some() && self.flying() && !at_seed_net(&self.state) {
+            self.before_y_m = self.state.p.y;
+            return Ok(Next::Step(self.model.dt_s));
+        }
+        let phase = self.phase;
+        Ok(match self.pending()? {
+            None => Next::Done,
+            Some((_, h)) if self.phase == phase => Next::Step(h),
+            Some((state, h)) => Next::Jump(state, h),
+        })
+    }
+
+    #[cold]
     fn finish(&mut self, reason: EndReason) {
         let t = self.t();
         if let Some(out) = self.out.take() {
@@ -149,6 +181,7 @@ impl<'a> SeedRun<'a> {
 }
 
 impl Run for SeedRun<'_> {
+    #[inline(never)]
     fn pending(&mut self) -> Result<Option<(State, f64)>, SimError> {
         loop {
             let t = self.t();
@@ -190,9 +223,10 @@ impl Run for SeedRun<'_> {
         }
     }
 
+    #[inline]
     fn accept(&mut self, next: State) -> Result<(), SimError> {
         self.state = next;
-        self.n += 1;
+        self.n += 1.0;
         self.states_in_phase += 1;
         let t = self.t();
         if t > self.options.time_cap_s {
@@ -221,21 +255,32 @@ impl Run for SeedRun<'_> {
         self.phase
     }
 
-    /// [`Run::advance`] with the common case (still flying, not at the net) answered without
-    /// the bounce and end handling of `pending`.
-    #[inline]
+    /// [`Run::advance`] with the common case (within the time cap, still flying, not at the
+    /// seed net, not crossing the net plane) answered without the bounce and end handling of
+    /// `pending`. That case leaves `self.state` behind (the lanes hold the state): only
+    /// `accept` and `pending` read it, and every other case goes through `accept` first.
+    #[inline(always)]
     fn advance(&mut self, next: State) -> Result<Next, SimError> {
-        self.accept(next)?;
-        if self.out.is_some() && self.flying() && !at_seed_net(&self.state) {
-            self.before_y_m = self.state.p.y;
-            return Ok(Next::Step(self.model.dt_s));
+        let n = self.n + 1.0;
+        let states_in_phase = self.states_in_phase + 1;
+        let t = n * self.dt_s;
+        let before_y = self.before_y_m;
+        if let Some(out) = self.out.as_mut() {
+            let common = t <= self.time_cap_s
+                && next.p.z > 0.0
+                && states_in_phase < SEED_MAX_STATES_PER_PHASE
+                && !at_seed_net(&next)
+                && !(out.net.is_none() && before_y < NET_Y_M && next.p.y >= NET_Y_M);
+            if common {
+                // What `accept` and then the flying case of `pending` do here, in that order.
+                self.n = n;
+                self.states_in_phase = states_in_phase;
+                out.step(t, &next, self.phase);
+                self.before_y_m = next.p.y;
+                return Ok(Next::Step(self.dt_s));
+            }
         }
-        let phase = self.phase;
-        Ok(match self.pending()? {
-            None => Next::Done,
-            Some((_, h)) if self.phase == phase => Next::Step(h),
-            Some((state, h)) => Next::Jump(state, h),
-        })
+        self.advance_slow(next)
     }
 
     fn into_trajectory(self) -> Option<Trajectory> {
