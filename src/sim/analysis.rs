@@ -154,7 +154,25 @@ impl Drop for AnalysisThread {
     }
 }
 
+/// How much lower than the window's threads the analysis runs (a nice value, 0–19): a map
+/// takes what the frames leave of the cores instead of halving their share.
+const NICE: i32 = 10;
+
+/// Lowers this thread's scheduling priority (and that of the threads it starts, which
+/// inherit it). Linux only; elsewhere, and if the call fails, the thread runs as it is.
+fn lower_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: gettid and setpriority take no pointers; a failure only leaves the priority.
+    unsafe {
+        let tid = libc::syscall(libc::SYS_gettid) as libc::id_t;
+        if libc::setpriority(libc::PRIO_PROCESS, tid, NICE) != 0 {
+            log::warn!("could not lower the analysis thread's priority");
+        }
+    }
+}
+
 fn run(commands: &Receiver<Command>, results: &Sender<AnalysisResult>, notify: &dyn Fn()) {
+    lower_priority();
     let threads = default_threads().saturating_sub(1).max(1);
     while let Ok(first) = commands.recv() {
         // Latest wins, per kind.
