@@ -187,3 +187,12 @@ fn the_flat_serve_window_has_the_expected_shape() {
     let cell = w.map.grid.cell_area_deg2();
     assert!((w.map.area_deg2() / cell - w.map.counts()[0] as f64).abs() < 1e-9);
 }
+
+#[test]
+fn a_grid_too_small_for_a_map_is_refused_not_a_panic() {
+    let flat = presets::serve("flat").unwrap();
+    for n in [0, 1, 2] {
+        let err = service_window(&flat.spec, &flat.model, n, 2).unwrap_err();
+        assert!(err.to_string().starts_with("grid:"), "{err}");
+    }
+}

@@ -263,6 +263,20 @@ pub struct ServiceWindow {
     pub sweep_dt_s: f64,
 }
 
+/// Refuses a grid size outside [`GRID_RANGE`] (a map needs at least three launches a side).
+fn check_grid(n: usize) -> Result<(), SimError> {
+    let (lo, hi) = GRID_RANGE;
+    if (lo..=hi).contains(&n) {
+        Ok(())
+    } else {
+        Err(SimError::Input(crate::physics::InputError::new(
+            "grid",
+            n.to_string(),
+            format!("{lo} to {hi} launches per side"),
+        )))
+    }
+}
+
 /// The model the sweep flies: the validated stepping with the sweep's step, or the seed's own.
 pub fn sweep_model(model: &Model) -> Model {
     match model.stepping {
@@ -304,6 +318,7 @@ pub fn compute_map(
     grid: WindowGrid,
     threads: usize,
 ) -> Result<WindowMap, SimError> {
+    check_grid(grid.n)?;
     let n = grid.n;
     let spec_of = |i: usize| {
         spec_at(
@@ -454,6 +469,7 @@ pub fn service_window(
 ) -> Result<ServiceWindow, SimError> {
     spec.check()?;
     model.check()?;
+    check_grid(n)?;
     let fast = sweep_model(model);
     let angles = spec.launch.angles();
     let aim_deg = (
