@@ -70,6 +70,20 @@ awk -v b="$blue" -v g="$green" 'BEGIN { exit !(b > 0.05 && g > 0.02) }' \
 
 # Close cleanly: Ctrl+Q saves the state and exits 0.
 xdotool windowactivate --sync "$window" 2>/dev/null || xdotool windowfocus --sync "$window" || true
+
+# W opens the service-window panel: its map (computed on the analysis thread) is mostly the
+# "in" colour of the heatmap, #009E73, which the screen had little of before.
+in_before=$(share '#009E73')
+xdotool mousemove --window "$window" 640 400
+xdotool key --window "$window" w
+sleep 4
+import -display ":$display" -window root "$out/shot-window.png"
+in_after=$("$convert" "$out/shot-window.png" -fuzz 6% -fill black -opaque white \
+    -fill white -opaque '#009E73' -fill black +opaque white -format '%[fx:mean]' info:)
+echo "smoke: heatmap green covers $in_before of the screen before W, $in_after after"
+awk -v a="$in_before" -v b="$in_after" 'BEGIN { exit !(b - a > 0.01) }' \
+    || { echo "smoke: no service-window map after W ($out/shot-window.png)" >&2; exit 1; }
+
 xdotool key --window "$window" ctrl+q
 status=
 for _ in $(seq 200); do
