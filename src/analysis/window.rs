@@ -153,6 +153,19 @@ impl WindowGrid {
         self.azimuth.at(column, self.n)
     }
 
+    /// The row and column of the grid point nearest to (elevation, azimuth), clamped to the
+    /// grid.
+    pub fn nearest_cell(&self, elevation_deg: f64, azimuth_deg: f64) -> (usize, usize) {
+        let index = |angle: f64, range: &AngleRange| {
+            let f = (angle - range.min_deg) / range.span_deg() * (self.n - 1) as f64;
+            (f.round().max(0.0) as usize).min(self.n - 1)
+        };
+        (
+            index(elevation_deg, &self.elevation),
+            index(azimuth_deg, &self.azimuth),
+        )
+    }
+
     /// The angular area one cell stands for (square degrees).
     pub fn cell_area_deg2(&self) -> f64 {
         let cells = (self.n - 1) as f64;
@@ -563,4 +576,28 @@ fn edge_distance(
         }
     }
     Ok((inside, fault))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_nearest_cell_rounds_and_clamps() {
+        let grid = WindowGrid {
+            elevation: AngleRange {
+                min_deg: -8.0,
+                max_deg: -6.0,
+            },
+            azimuth: AngleRange {
+                min_deg: -10.0,
+                max_deg: 0.0,
+            },
+            n: 11,
+        };
+        // Elevation step 0.2°, azimuth step 1°.
+        assert_eq!(grid.nearest_cell(-7.01, -4.4), (5, 6));
+        assert_eq!(grid.nearest_cell(-9.0, 3.0), (0, 10));
+        assert_eq!(grid.elevation_deg(5), -7.0);
+    }
 }

@@ -8,21 +8,26 @@ use spinlab::serve_file::{
     presets, read_layer, resolve, ModelLayer, NamedServe, Naming, ServeFileError, ServeLayer,
 };
 
-/// Parses "X,Y,Z" into three numbers.
-fn vec3(text: &str) -> Result<[f64; 3], String> {
+/// Parses `N` comma-separated numbers ("X,Y,Z"); `form` names them in the error ("X,Y,Z").
+pub fn numbers<const N: usize>(text: &str, form: &str) -> Result<[f64; N], String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
+    if parts.len() != N {
         return Err(format!(
-            "'{text}' is not three comma-separated numbers (X,Y,Z)"
+            "'{text}' is not {N} comma-separated numbers ({form})"
         ));
     }
-    let mut out = [0.0; 3];
+    let mut out = [0.0; N];
     for (o, p) in out.iter_mut().zip(&parts) {
         *o = p
             .parse::<f64>()
             .map_err(|_| format!("'{p}' is not a number"))?;
     }
     Ok(out)
+}
+
+/// Parses "X,Y,Z" into three numbers.
+fn vec3(text: &str) -> Result<[f64; 3], String> {
+    numbers::<3>(text, "X,Y,Z")
 }
 
 /// Which serve: a preset, a file, or flags (flags override the preset and the file).

@@ -17,15 +17,7 @@ const TARGET_Y_RANGE_M: (f64, f64) = (0.0, 40.0);
 
 /// Parses "X,Y" into two numbers.
 fn vec2(text: &str) -> Result<[f64; 2], String> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    let [x, y] = parts.as_slice() else {
-        return Err(format!("'{text}' is not two comma-separated numbers (X,Y)"));
-    };
-    let number = |p: &str| {
-        p.parse::<f64>()
-            .map_err(|_| format!("'{p}' is not a number"))
-    };
-    Ok([number(x)?, number(y)?])
+    super::serve_args::numbers::<2>(text, "X,Y")
 }
 
 /// Flags of `spinlab solve`.

@@ -138,12 +138,7 @@ fn rk4_combine<const N: usize>(
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
 fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) -> bool {
     let (p, v, w) = (&s.p, &s.v, &s.w);
-    let mut half = [0.0; N];
-    let mut sixth = [0.0; N];
-    for i in 0..N {
-        half[i] = 0.5 * h[i];
-        sixth[i] = h[i] / 6.0;
-    }
+    let (half, sixth) = stage_fractions(h);
     let mut w_plus_zero = Lanes3::<N>::ZERO;
     for i in 0..N {
         w_plus_zero.x[i] = w.x[i] + 0.0;
@@ -193,17 +188,18 @@ fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &
     true
 }
 
+/// h/2 and h/6 of every lane's step, as both RK4 steps weight their stages.
+#[inline(always)]
+fn stage_fractions<const N: usize>(h: &[f64; N]) -> ([f64; N], [f64; N]) {
+    (h.map(|h| 0.5 * h), h.map(|h| h / 6.0))
+}
+
 /// [`rk4_soa`] for any force law.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
 fn rk4_general_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
     let (p, v, w) = (&s.p, &s.v, &s.w);
-    let mut half = [0.0; N];
-    let mut sixth = [0.0; N];
-    for i in 0..N {
-        half[i] = 0.5 * h[i];
-        sixth[i] = h[i] / 6.0;
-    }
+    let (half, sixth) = stage_fractions(h);
     let (a1, dw1) = accelerations(params, v, w);
     let v2 = v.plus_scaled(&half, &a1);
     let (a2, dw2) = accelerations(params, &v2, &w.plus_scaled(&half, &dw1));

@@ -324,17 +324,14 @@ impl SpinLabUi {
                 }
             }
             AnalysisResult::Aim(a) => match self.analysis.take_aim(&a) {
-                Some(Ok((index, elevation_deg, azimuth_deg)))
-                    if index < self.state.serves.len() =>
-                {
-                    self.push_undo();
-                    let serve = &mut self.state.serves[index];
-                    serve.elevation_deg = elevation_deg;
-                    serve.azimuth_deg = azimuth_deg;
-                    self.notice = Some(format!(
+                Some(Ok((index, elevation_deg, azimuth_deg))) => {
+                    if self.set_aim(index, elevation_deg, azimuth_deg) {
+                        let serve = &self.state.serves[index];
+                        self.notice = Some(format!(
                         "aimed {} at ({:.2}, {:.2}) m: elevation {elevation_deg:+.2}°, azimuth {azimuth_deg:+.2}° (Ctrl+Z undoes)",
                         serve.name, a.target_m.x, a.target_m.y
                     ));
+                    }
                 }
                 Some(Err(message)) => self.notice = Some(message),
                 _ => {}
@@ -368,17 +365,21 @@ impl SpinLabUi {
         if !self.state.window_panel.open {
             return;
         }
-        if let Some(serve) = self.state.serves.get(self.state.selected) {
-            let named = serve.to_named();
+        let selected = self
+            .state
+            .serves
+            .get(self.state.selected)
+            .map(ServeEdit::to_named);
+        if let Some(named) = &selected {
             self.analysis
-                .want_window(&named, self.state.window_panel.grid);
+                .want_window(named, self.state.window_panel.grid);
         }
         let mut open = true;
         let mut state = self.state.window_panel.clone();
         let mut action = None;
-        let shown = self
-            .service_window()
-            .map(|(w, g, stale)| (w.clone(), g, stale));
+        // The result's Arc, not the map: no copy of 40,000 cells per frame.
+        let shown = self.analysis.window.clone();
+        let stale = selected.as_ref().is_some_and(|s| self.analysis.is_stale(s));
         // First shown at the top right of the 3D view, clear of the notice line and the
         // serve's legend.
         let top_right = egui::pos2(
@@ -392,12 +393,10 @@ impl SpinLabUi {
             .default_pos(top_right)
             .show(ctx, |ui| {
                 ui.label("Launch angles that land in the box (click to aim there)");
-                action = self.analysis.panel.show(
-                    ui,
-                    &mut state,
-                    shown.as_ref().map(|(w, g, _)| (w, *g)),
-                    shown.as_ref().is_some_and(|(_, _, stale)| *stale),
-                );
+                let window = shown
+                    .as_ref()
+                    .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
+                action = self.analysis.panel.show(ui, &mut state, window, stale);
                 ui.checkbox(
                     &mut self.aim_mode,
                     "click the court to aim (or Ctrl + click)",
@@ -413,13 +412,20 @@ impl SpinLabUi {
             azimuth_deg,
         }) = action
         {
-            let index = self.state.selected;
-            if index < self.state.serves.len() {
-                self.push_undo();
-                self.state.serves[index].elevation_deg = elevation_deg;
-                self.state.serves[index].azimuth_deg = azimuth_deg;
-            }
+            self.set_aim(self.state.selected, elevation_deg, azimuth_deg);
         }
+    }
+
+    /// Aims serve `index` (undoably); false if there is no such serve.
+    fn set_aim(&mut self, index: usize, elevation_deg: f64, azimuth_deg: f64) -> bool {
+        if index >= self.state.serves.len() {
+            return false;
+        }
+        self.push_undo();
+        let serve = &mut self.state.serves[index];
+        serve.elevation_deg = elevation_deg;
+        serve.azimuth_deg = azimuth_deg;
+        true
     }
 
     /// The trajectory of serve `index`, if it has been simulated.

@@ -140,14 +140,7 @@ impl WindowPanel {
         let mut action = None;
         if let Some(p) = response.hover_pos() {
             let (el, az) = to_angles(p);
-            let column = (((az - grid.azimuth.min_deg) / grid.azimuth.span_deg()
-                * (cells - 1.0) as f64)
-                .round() as usize)
-                .min(grid.n - 1);
-            let row = (((el - grid.elevation.min_deg) / grid.elevation.span_deg()
-                * (cells - 1.0) as f64)
-                .round() as usize)
-                .min(grid.n - 1);
+            let (row, column) = grid.nearest_cell(el, az);
             let cell = map.cell(row, column);
             let text = match (cell.landing_m, cell.margin_mm) {
                 (Some(l), Some(m)) => format!(

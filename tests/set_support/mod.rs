@@ -1,0 +1,96 @@
+//! Helpers shared by the serve-set tests: a scratch directory and a set that sets every field.
+#![allow(dead_code)]
+
+use spinlab::serve_file::{ModelLayer, ServeLayer};
+use spinlab::serve_set::{ServeSet, SetServe};
+
+/// A fresh, empty scratch directory for test `name` of suite `suite`.
+pub fn temp_dir(suite: &str, name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("spinlab-{suite}-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Four serves that between them set every field of a `[[serve]]` table and its
+/// `[serve.model]` to a value that is not the default (and not round in binary, so a lossy float format
+/// would show; the first name needs escaping).
+pub fn every_field_set() -> ServeSet {
+    let angles = SetServe {
+        layer: ServeLayer {
+            name: Some("kick \"wide\", on clay".into()),
+            description: Some("every angle field".into()),
+            position_m: Some([0.51, 0.3, 2.843]),
+            speed_kmh: Some(151.3),
+            elevation_deg: Some(-3.298),
+            azimuth_deg: Some(-9.005),
+            topspin_rpm: Some(2801.7),
+            sidespin_rpm: Some(-123.4),
+            gyro_rpm: Some(2200.1),
+            model: Some(ModelLayer {
+                model: Some("validated".into()),
+                aero: Some("stepanek1988".into()),
+                bounce: Some("cross".into()),
+                surface: Some("clay".into()),
+                mu: Some(0.61),
+                cd: Some(0.579),
+                dt_ms: Some(0.5),
+                temperature_c: Some(31.5),
+                altitude_m: Some(1609.3),
+                humidity_percent: Some(35.0),
+                wind_mps: Some([0.5, -3.1, 0.7]),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0xE69F00,
+        visible: true,
+    };
+    let vectors = SetServe {
+        layer: ServeLayer {
+            name: Some("raw vectors".into()),
+            description: Some("seed model, custom surface".into()),
+            velocity_mps: Some([-2.1, 49.7, -3.3]),
+            spin_rad_s: Some([-180.5, 12.25, 40.125]),
+            model: Some(ModelLayer {
+                model: Some("seed".into()),
+                aero: Some("seed".into()),
+                bounce: Some("seed".into()),
+                mu: Some(0.71),
+                e_y: Some(0.83),
+                e_x: Some(0.05),
+                dt_ms: Some(2.5),
+                air_density_kg_m3: Some(1.1875),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0x56B4E9,
+        visible: false,
+    };
+    let other_speeds = SetServe {
+        layer: ServeLayer {
+            name: Some("mph".into()),
+            speed_mph: Some(118.7),
+            model: Some(ModelLayer {
+                humidity_percent: Some(90.0),
+                wind_mps: Some([0.0, 0.0, -1.25]),
+                ..ModelLayer::default()
+            }),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0x0072B2,
+        visible: true,
+    };
+    let metres_per_second = SetServe {
+        layer: ServeLayer {
+            speed_mps: Some(47.25),
+            ..ServeLayer::default()
+        },
+        colour_srgb: 0xCC79A7,
+        visible: true,
+    };
+    ServeSet {
+        serves: vec![angles, vectors, other_speeds, metres_per_second],
+    }
+}
