@@ -325,13 +325,7 @@ impl SpinLabUi {
             }
             AnalysisResult::Aim(a) => match self.analysis.take_aim(&a) {
                 Some(Ok((index, elevation_deg, azimuth_deg))) => {
-                    if self.set_aim(index, elevation_deg, azimuth_deg) {
-                        let serve = &self.state.serves[index];
-                        self.notice = Some(format!(
-                        "aimed {} at ({:.2}, {:.2}) m: elevation {elevation_deg:+.2}°, azimuth {azimuth_deg:+.2}° (Ctrl+Z undoes)",
-                        serve.name, a.target_m.x, a.target_m.y
-                    ));
-                    }
+                    self.aimed(index, elevation_deg, azimuth_deg, a.target_m);
                 }
                 Some(Err(message)) => self.notice = Some(message),
                 _ => {}
@@ -413,6 +407,17 @@ impl SpinLabUi {
         }) = action
         {
             self.set_aim(self.state.selected, elevation_deg, azimuth_deg);
+        }
+    }
+
+    /// Applies a solved aim to serve `index` and says so.
+    fn aimed(&mut self, index: usize, elevation_deg: f64, azimuth_deg: f64, target_m: glam::DVec2) {
+        if self.set_aim(index, elevation_deg, azimuth_deg) {
+            let serve = &self.state.serves[index];
+            self.notice = Some(format!(
+                "aimed {} at ({:.2}, {:.2}) m: elevation {elevation_deg:+.2}°, azimuth {azimuth_deg:+.2}° (Ctrl+Z undoes)",
+                serve.name, target_m.x, target_m.y
+            ));
         }
     }
 
