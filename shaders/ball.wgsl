@@ -73,23 +73,37 @@ const SEAM_SAMPLES: i32 = 128;
 // 33.5 mm radius, drawn a little wider so it survives the distance.
 const SEAM_HALF_WIDTH_RAD: f32 = 0.085;
 
-fn seam_point(t: f32) -> vec3<f32> {
+// The cosine of the angle from `p` (a unit vector) to the nearest of SEAM_SAMPLES points
+// evenly spaced in t along the seam. The points are stepped by rotating (cos t, sin t) and
+// (cos 3t, sin 3t) through a fixed angle each sample, so the loop costs a few
+// multiply-adds per point instead of six sines and cosines (on a CPU rasterizer, which runs
+// this for every sample of every ball pixel, the trigonometry cost about 4 ms a frame).
+fn nearest_seam_cos(p: vec3<f32>) -> f32 {
     let c = 2.0 * sqrt(SEAM_A * SEAM_B);
-    return vec3<f32>(
-        SEAM_A * cos(t) + SEAM_B * cos(3.0 * t),
-        SEAM_A * sin(t) - SEAM_B * sin(3.0 * t),
-        c * sin(2.0 * t),
-    );
+    let step = 2.0 * PI / f32(SEAM_SAMPLES);
+    let turn1 = vec2<f32>(cos(step), sin(step));
+    let turn3 = vec2<f32>(cos(3.0 * step), sin(3.0 * step));
+    // (cos t, sin t) and (cos 3t, sin 3t), starting at t = 0.
+    var e1 = vec2<f32>(1.0, 0.0);
+    var e3 = vec2<f32>(1.0, 0.0);
+    var best = -1.0;
+    for (var i = 0; i < SEAM_SAMPLES; i = i + 1) {
+        let seam = vec3<f32>(
+            SEAM_A * e1.x + SEAM_B * e3.x,
+            SEAM_A * e1.y - SEAM_B * e3.y,
+            c * 2.0 * e1.x * e1.y,
+        );
+        best = max(best, dot(p, seam));
+        e1 = vec2<f32>(e1.x * turn1.x - e1.y * turn1.y, e1.y * turn1.x + e1.x * turn1.y);
+        e3 = vec2<f32>(e3.x * turn3.x - e3.y * turn3.y, e3.y * turn3.x + e3.x * turn3.y);
+    }
+    return best;
 }
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let p = normalize(in.ball_position);
-    var best = -1.0;
-    for (var i = 0; i < SEAM_SAMPLES; i = i + 1) {
-        let t = 2.0 * PI * f32(i) / f32(SEAM_SAMPLES);
-        best = max(best, dot(p, seam_point(t)));
-    }
+    let best = nearest_seam_cos(p);
     let angle = acos(clamp(best, -1.0, 1.0));
     let seam = 1.0 - smoothstep(SEAM_HALF_WIDTH_RAD * 0.7, SEAM_HALF_WIDTH_RAD, angle);
     let base = mix(in.felt_colour.rgb, in.seam_colour.rgb, seam);

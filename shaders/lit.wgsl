@@ -1,5 +1,8 @@
 // Lit pipeline: opaque geometry with vertex colours (court, surround, posts, sticks), lit
-// in linear space by a sun plus a sky ambient term.
+// in linear space by a sun plus a sky ambient term. The light is computed per vertex: the
+// court is flat and the posts are thin, so it is the per-pixel result, and the fragment
+// shader, which a CPU rasterizer runs for every sample of most of the screen, only passes
+// the colour on.
 
 struct VertexIn {
     @location(0) position_m: vec3<f32>,
@@ -9,18 +12,8 @@ struct VertexIn {
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) normal: vec3<f32>,
-    @location(1) colour: vec4<f32>,
+    @location(0) colour: vec4<f32>,
 };
-
-@vertex
-fn vs_main(in: VertexIn) -> VertexOut {
-    var out: VertexOut;
-    out.clip = frame.clip_from_world * vec4<f32>(in.position_m, 1.0);
-    out.normal = in.normal;
-    out.colour = in.colour;
-    return out;
-}
 
 // Ambient 0.45 plus 0.6 of the sun's cosine: an upward-facing surface under the default
 // sun (60 degrees high) comes out at its base colour.
@@ -31,7 +24,15 @@ fn lighting(normal: vec3<f32>) -> f32 {
     return 0.3 + 0.15 * sky + 0.6 * sun;
 }
 
+@vertex
+fn vs_main(in: VertexIn) -> VertexOut {
+    var out: VertexOut;
+    out.clip = frame.clip_from_world * vec4<f32>(in.position_m, 1.0);
+    out.colour = vec4<f32>(in.colour.rgb * lighting(in.normal), in.colour.a);
+    return out;
+}
+
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(in.colour.rgb * lighting(in.normal), in.colour.a);
+    return in.colour;
 }

@@ -57,14 +57,21 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
     );
 
     // Surround and court on one grid whose breaks include the doubles lines' outer edges,
-    // so each cell is wholly inside or outside the court.
+    // so each cell is wholly inside or outside the court. Only grass varies across the
+    // ground (stripes, wear), so only grass needs a fine grid; hard and clay courts are a
+    // few large quads (each small triangle costs a CPU rasterizer set-up time, several
+    // milliseconds a frame over thousands of cells with 4× MSAA).
+    let (step_x_m, step_y_m) = match look {
+        SurfaceLook::Grass => (0.75, 0.5),
+        SurfaceLook::Hard | SurfaceLook::Clay => (f32::INFINITY, f32::INFINITY),
+    };
     let xs = breaks(
         surround_min.x,
         surround_max.x,
         &[-half_doubles, half_doubles],
-        0.75,
+        step_x_m,
     );
-    let ys = breaks(surround_min.y, surround_max.y, &[0.0, far], 0.5);
+    let ys = breaks(surround_min.y, surround_max.y, &[0.0, far], step_y_m);
     for (j, y_pair) in ys.windows(2).enumerate() {
         for x_pair in xs.windows(2) {
             let centre = Vec2::new(0.5 * (x_pair[0] + x_pair[1]), 0.5 * (y_pair[0] + y_pair[1]));
@@ -162,7 +169,7 @@ pub fn stands_mesh(look: SurfaceLook, path_y_range_m: Option<(f32, f32)>) -> Mes
 
 /// Sorted grid coordinates from `lo` to `hi` at most `step` apart, including `must`.
 fn breaks(lo: f32, hi: f32, must: &[f32], step: f32) -> Vec<f32> {
-    let n = ((hi - lo) / step).ceil() as usize;
+    let n = (((hi - lo) / step).ceil() as usize).max(1);
     let mut out: Vec<f32> = (0..=n)
         .map(|i| lo + (hi - lo) * i as f32 / n as f32)
         .collect();
