@@ -216,3 +216,70 @@ fn a_batch_gives_the_same_bits_as_serves_run_alone() {
         }
     }
 }
+
+/// Every kind of lane traffic a seed or validated batch sees: more serves than lanes (lanes
+/// are refilled), the seed scenarios, a serve into the net, one that the time cap ends, one
+/// whose input is refused (its lane is skipped), events-only recording and a first-bounce
+/// stop. Each result must be the serve's own result alone, bit for bit (errors included).
+#[test]
+fn a_batch_of_every_kind_of_serve_gives_each_its_result_alone() {
+    let flat = presets::serve("flat").unwrap();
+    let mut set = spinlab::bench::variations(&flat.spec, 3 * spinlab::physics::LANES + 5);
+    for name in [
+        "seed-topspin",
+        "seed-slice",
+        "seed-kick",
+        "seed-test3-topspin",
+        "seed-test3-flat",
+        "seed-test3-backspin",
+    ] {
+        set.insert(set.len() / 2, presets::serve(name).unwrap().spec);
+    }
+    let mut into_net = flat.spec.clone();
+    if let Launch::Angles(a) = &mut into_net.launch {
+        a.elevation_rad = (-12f64).to_radians();
+    }
+    set.insert(7, into_net);
+    let mut refused = flat.spec.clone();
+    if let Launch::Angles(a) = &mut refused.launch {
+        a.speed_mps = f64::NAN;
+    }
+    set.insert(20, refused);
+    let options = [
+        SimOptions::default(),
+        SimOptions {
+            record_steps: false,
+            ..SimOptions::default()
+        },
+        SimOptions {
+            stop_at_bounce: 1,
+            ..SimOptions::default()
+        },
+        SimOptions {
+            time_cap_s: 0.3,
+            ..SimOptions::default()
+        },
+    ];
+    for model in [Model::validated(), Model::seed()] {
+        for options in &options {
+            let batch = spinlab::physics::simulate_batch(&set, &model, options);
+            assert_eq!(batch.len(), set.len());
+            let mut ends = Vec::new();
+            for (spec, result) in set.iter().zip(batch) {
+                let alone = simulate_with(spec, &model, options);
+                if let Ok(t) = &alone {
+                    ends.push(t.end.reason);
+                }
+                assert_eq!(result, alone, "{:?} {options:?}", model.aero);
+            }
+            // The set really holds what it is meant to: a refused serve, a net hit (in
+            // 0.3 s, before the cap), and, capped at 0.3 s, every other serve still flying.
+            assert_eq!(ends.len(), set.len() - 1);
+            assert!(ends.contains(&EndReason::Net), "{ends:?}");
+            if options.time_cap_s < 1.0 {
+                let capped = ends.iter().filter(|r| **r == EndReason::TimeCap).count();
+                assert_eq!(capped, ends.len() - 1, "{ends:?}");
+            }
+        }
+    }
+}

@@ -8,7 +8,11 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::flight::FlightRun;
-use super::integrate::{rk4_lanes, rk4_soa_in_place, LaneStates, State};
+use super::forces::SeedSpin;
+use super::integrate::{
+    rk4_general_soa, rk4_lanes, rk4_seed_soa_with, rk4_soa_in_place, seed_shortcut_applies,
+    LaneStates, StageFractions, State,
+};
 use super::model::{Model, Stepping};
 use super::seed::SeedRun;
 use super::spec::ServeSpec;
@@ -55,7 +59,7 @@ pub enum Next {
 
 /// A run type's constructor, so that the drivers below are compiled once per run type (the
 /// per-step calls then inline into the lane loop).
-trait Start<'a>: Run + Sized {
+pub(super) trait Start<'a>: Run + Sized {
     fn start(
         spec: &ServeSpec,
         model: &'a Model,
@@ -88,7 +92,7 @@ impl<'a> Start<'a> for SeedRun<'a> {
 
 /// One RK4 step of every lane, in 256-bit vector registers where the processor has them.
 /// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
-fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
+pub(super) fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor has just been checked for AVX-512F.
@@ -112,6 +116,65 @@ fn step_lanes_avx512(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[
 #[target_feature(enable = "avx2")]
 fn step_lanes_avx2(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
     rk4_soa_in_place(params, states, hs);
+}
+
+/// [`step_lanes`] for seed runs, with the steps' fractions and the spins' terms kept by the
+/// caller (see [`rk4_seed_soa_with`]).
+pub(super) fn step_seed_lanes(
+    params: &AeroParams,
+    states: &mut LaneStates<LANES>,
+    hs: &[f64; LANES],
+    fractions: &StageFractions<LANES>,
+    spin: &SeedSpin<LANES>,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor has just been checked for AVX-512F.
+        return unsafe { step_seed_lanes_avx512(params, states, hs, fractions, spin) };
+    }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has just been checked for AVX2.
+        return unsafe { step_seed_lanes_avx2(params, states, hs, fractions, spin) };
+    }
+    step_seed_lanes_portable(params, states, hs, fractions, spin);
+}
+
+#[inline(always)]
+fn step_seed_lanes_portable(
+    params: &AeroParams,
+    states: &mut LaneStates<LANES>,
+    hs: &[f64; LANES],
+    fractions: &StageFractions<LANES>,
+    spin: &SeedSpin<LANES>,
+) {
+    if !(seed_shortcut_applies(params) && rk4_seed_soa_with(params, states, hs, fractions, spin)) {
+        rk4_general_soa(params, states, hs);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn step_seed_lanes_avx512(
+    params: &AeroParams,
+    states: &mut LaneStates<LANES>,
+    hs: &[f64; LANES],
+    fractions: &StageFractions<LANES>,
+    spin: &SeedSpin<LANES>,
+) {
+    step_seed_lanes_portable(params, states, hs, fractions, spin);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn step_seed_lanes_avx2(
+    params: &AeroParams,
+    states: &mut LaneStates<LANES>,
+    hs: &[f64; LANES],
+    fractions: &StageFractions<LANES>,
+    spin: &SeedSpin<LANES>,
+) {
+    step_seed_lanes_portable(params, states, hs, fractions, spin);
 }
 
 /// Simulates one serve (inputs checked by the caller).
@@ -157,7 +220,7 @@ pub fn run_batch(
     let params = model.aero_params();
     match model.stepping {
         Stepping::EventLocated => drive_batch::<FlightRun>(specs, model, &params, options),
-        Stepping::Seed => drive_batch::<SeedRun>(specs, model, &params, options),
+        Stepping::Seed => super::seed_batch::drive(specs, model, &params, options),
     }
 }
 
@@ -167,14 +230,7 @@ fn drive_batch<'a, R: Start<'a>>(
     params: &'a AeroParams,
     options: &SimOptions,
 ) -> Vec<Result<Trajectory, SimError>> {
-    let mut failures: Vec<Option<SimError>> = specs
-        .iter()
-        .map(|s| s.check().err().map(SimError::from))
-        .collect();
-    let mut runs: Vec<R> = specs
-        .iter()
-        .map(|s| R::start(s, model, params, options))
-        .collect();
+    let (mut runs, mut failures) = start_runs::<R>(specs, model, params, options);
     // Each lane holds the index of the run it steps (runs stay where they are); the lanes'
     // states stay in structure-of-arrays form from step to step.
     let mut lanes: [Option<usize>; LANES] = [None; LANES];
@@ -222,6 +278,33 @@ fn drive_batch<'a, R: Start<'a>>(
             }
         }
     }
+    results(runs, failures)
+}
+
+/// Every serve's run, and the input error of each serve that cannot start (its run is never
+/// stepped).
+pub(super) fn start_runs<'a, R: Start<'a>>(
+    specs: &[ServeSpec],
+    model: &'a Model,
+    params: &'a AeroParams,
+    options: &SimOptions,
+) -> (Vec<R>, Vec<Option<SimError>>) {
+    let failures = specs
+        .iter()
+        .map(|s| s.check().err().map(SimError::from))
+        .collect();
+    let runs = specs
+        .iter()
+        .map(|s| R::start(s, model, params, options))
+        .collect();
+    (runs, failures)
+}
+
+/// Each serve's trajectory or failure, once every run without a failure has ended.
+pub(super) fn results<R: Run>(
+    runs: Vec<R>,
+    failures: Vec<Option<SimError>>,
+) -> Vec<Result<Trajectory, SimError>> {
     runs.into_iter()
         .zip(failures)
         .map(|(run, failure)| match failure {

@@ -9,43 +9,31 @@ use super::court::{net_cord_height_m, NET_POST_HALF_WIDTH_M, NET_POST_HEIGHT_M, 
 use super::integrate::State;
 use super::trajectory::{Bounce, End, EndReason, NetCrossing, NetOutcome, Sample, Trajectory};
 
-/// Accumulates a trajectory while a loop steps.
+/// What recording a step touches: the samples and the peak heights.
 ///
-/// What [`Builder::step`] touches comes first (the seed batch keeps it near its run's own
-/// per-step fields).
-#[repr(C)]
-pub struct Builder {
+/// A batch can hold a run's record beside its lane while the run takes ordinary steps
+/// ([`Builder::take_record`]), so the step's bookkeeping reads no other memory.
+pub struct Record {
     samples: Vec<Sample>,
     /// Highest centre so far (m).
     pub peak_height_m: f64,
     /// Highest centre after the first bounce (m).
     pub peak_after_bounce_m: Option<f64>,
     record_steps: bool,
-    /// See [`Trajectory::net`].
-    pub net: Option<NetCrossing>,
-    /// See [`Trajectory::bounces`].
-    pub bounces: Vec<Bounce>,
-    box_side: BoxSide,
 }
 
-impl Builder {
-    /// Starts a trajectory at `state`, served from lateral position `state.p.x`.
-    pub fn new(state: &State, record_steps: bool, expected_steps: usize) -> Self {
-        let mut samples = Vec::with_capacity(if record_steps { expected_steps + 8 } else { 8 });
-        samples.push(sample(0.0, state, 1, false));
-        Self {
-            samples,
-            record_steps,
-            net: None,
-            bounces: Vec::with_capacity(2),
-            peak_height_m: state.p.z,
-            peak_after_bounce_m: None,
-            box_side: BoxSide::for_server_x(state.p.x),
-        }
-    }
+impl Record {
+    /// A record that holds nothing (and allocates nothing), to leave in a builder whose
+    /// record is away.
+    pub const EMPTY: Self = Self {
+        samples: Vec::new(),
+        peak_height_m: f64::NEG_INFINITY,
+        peak_after_bounce_m: None,
+        record_steps: false,
+    };
 
     /// Records a state on the step grid (kept only when recording steps).
-    #[inline]
+    #[inline(always)]
     pub fn step(&mut self, t_s: f64, state: &State, phase: u8) {
         self.note_height(state.p.z, phase);
         if self.record_steps {
@@ -60,12 +48,73 @@ impl Builder {
     }
 
     /// Takes a height reached inside a step into the peaks.
-    #[inline]
+    #[inline(always)]
     pub fn note_height(&mut self, z_m: f64, phase: u8) {
         self.peak_height_m = self.peak_height_m.max(z_m);
         if phase == 2 {
             self.peak_after_bounce_m = Some(self.peak_after_bounce_m.map_or(z_m, |p| p.max(z_m)));
         }
+    }
+}
+
+/// Accumulates a trajectory while a loop steps.
+///
+/// What [`Builder::step`] touches comes first (the seed batch keeps it near its run's own
+/// per-step fields).
+#[repr(C)]
+pub struct Builder {
+    record: Record,
+    /// See [`Trajectory::net`].
+    pub net: Option<NetCrossing>,
+    /// See [`Trajectory::bounces`].
+    pub bounces: Vec<Bounce>,
+    box_side: BoxSide,
+}
+
+impl Builder {
+    /// Starts a trajectory at `state`, served from lateral position `state.p.x`.
+    pub fn new(state: &State, record_steps: bool, expected_steps: usize) -> Self {
+        let mut samples = Vec::with_capacity(if record_steps { expected_steps + 8 } else { 8 });
+        samples.push(sample(0.0, state, 1, false));
+        Self {
+            record: Record {
+                samples,
+                record_steps,
+                peak_height_m: state.p.z,
+                peak_after_bounce_m: None,
+            },
+            net: None,
+            bounces: Vec::with_capacity(2),
+            box_side: BoxSide::for_server_x(state.p.x),
+        }
+    }
+
+    /// Records a state on the step grid (kept only when recording steps).
+    #[inline]
+    pub fn step(&mut self, t_s: f64, state: &State, phase: u8) {
+        self.record.step(t_s, state, phase);
+    }
+
+    /// Records an event state (always kept).
+    pub fn event(&mut self, t_s: f64, state: &State, phase: u8) {
+        self.record.event(t_s, state, phase);
+    }
+
+    /// Takes a height reached inside a step into the peaks.
+    #[inline]
+    pub fn note_height(&mut self, z_m: f64, phase: u8) {
+        self.record.note_height(z_m, phase);
+    }
+
+    /// Lends out the record (leaving [`Record::EMPTY`]) until [`Self::put_record`] returns
+    /// it; nothing may be recorded in between.
+    pub fn take_record(&mut self) -> Record {
+        std::mem::replace(&mut self.record, Record::EMPTY)
+    }
+
+    /// Returns a record lent by [`Self::take_record`].
+    pub fn put_record(&mut self, record: Record) {
+        self.record = record;
     }
 
     /// Records a bounce; returns why the trajectory ends if it was the last bounce asked for.
@@ -88,7 +137,7 @@ impl Builder {
             call_no_bounce(self.box_side)
         };
         Trajectory {
-            samples: self.samples,
+            samples: self.record.samples,
             net: self.net,
             bounces: self.bounces,
             end: End {
@@ -96,8 +145,8 @@ impl Builder {
                 t_s,
                 position_m,
             },
-            peak_height_m: self.peak_height_m,
-            peak_after_bounce_m: self.peak_after_bounce_m,
+            peak_height_m: self.record.peak_height_m,
+            peak_after_bounce_m: self.record.peak_after_bounce_m,
             call,
         }
     }

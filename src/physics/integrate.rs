@@ -94,13 +94,17 @@ pub fn rk4_soa<const N: usize>(
 /// [`rk4_soa`], replacing the states with their steps' results (no copy of the lanes).
 #[inline(always)]
 pub fn rk4_soa_in_place<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
-    if params.model == AeroModel::Seed
-        && params.spin_decay_per_m.to_bits() == 0
-        && rk4_seed_soa(params, s, h)
-    {
+    if seed_shortcut_applies(params) && rk4_seed_soa(params, s, h) {
         return;
     }
     rk4_general_soa(params, s, h);
+}
+
+/// Whether [`rk4_seed_soa_with`] may stand in for the general step: the seed's force law
+/// with no spin decay (`spin_decay_per_m` = +0.0).
+#[inline(always)]
+pub fn seed_shortcut_applies(params: &AeroParams) -> bool {
+    params.model == AeroModel::Seed && params.spin_decay_per_m.to_bits() == 0
 }
 
 /// `y + h/6·(k1 + 2k2 + 2k3 + k4)` per lane, component by component.
@@ -137,15 +141,32 @@ fn rk4_combine<const N: usize>(
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
 fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) -> bool {
+    let fractions = StageFractions::of(h);
+    let spin = SeedSpin::of(params, &s.w);
+    rk4_seed_soa_with(params, s, h, &fractions, &spin)
+}
+
+/// [`rk4_seed_soa`] with the steps' [`StageFractions`] and the spins' [`SeedSpin`] terms
+/// given (a seed batch keeps them from step to step: its spins and step lengths rarely
+/// change, and the division and square root behind them are the dearest operations of a
+/// step). They must be those of `h` and `s.w`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+pub fn rk4_seed_soa_with<const N: usize>(
+    params: &AeroParams,
+    s: &mut LaneStates<N>,
+    h: &[f64; N],
+    fractions: &StageFractions<N>,
+    spin: &SeedSpin<N>,
+) -> bool {
     let (p, v, w) = (&s.p, &s.v, &s.w);
-    let (half, sixth) = stage_fractions(h);
+    let (half, sixth) = (fractions.half, fractions.sixth);
     let mut w_plus_zero = Lanes3::<N>::ZERO;
     for i in 0..N {
         w_plus_zero.x[i] = w.x[i] + 0.0;
         w_plus_zero.y[i] = w.y[i] + 0.0;
         w_plus_zero.z[i] = w.z[i] + 0.0;
     }
-    let spin = SeedSpin::of(params, w);
     let windless = params.wind_mps.to_array().map(f64::to_bits) == [0; 3];
     let (a1, a2, a3, a4, v2, v3, v4);
     macro_rules! stages {
@@ -189,17 +210,31 @@ fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &
 }
 
 /// h/2 and h/6 of every lane's step, as both RK4 steps weight their stages.
-#[inline(always)]
-fn stage_fractions<const N: usize>(h: &[f64; N]) -> ([f64; N], [f64; N]) {
-    (h.map(|h| 0.5 * h), h.map(|h| h / 6.0))
+#[derive(Clone, Copy, Debug)]
+pub struct StageFractions<const N: usize> {
+    /// h/2 (s).
+    pub half: [f64; N],
+    /// h/6 (s).
+    pub sixth: [f64; N],
+}
+
+impl<const N: usize> StageFractions<N> {
+    /// The fractions of steps `h`.
+    #[inline(always)]
+    pub fn of(h: &[f64; N]) -> Self {
+        Self {
+            half: h.map(|h| 0.5 * h),
+            sixth: h.map(|h| h / 6.0),
+        }
+    }
 }
 
 /// [`rk4_soa`] for any force law.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-fn rk4_general_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
+pub fn rk4_general_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
     let (p, v, w) = (&s.p, &s.v, &s.w);
-    let (half, sixth) = stage_fractions(h);
+    let StageFractions { half, sixth } = StageFractions::of(h);
     let (a1, dw1) = accelerations(params, v, w);
     let v2 = v.plus_scaled(&half, &a1);
     let (a2, dw2) = accelerations(params, &v2, &w.plus_scaled(&half, &dw1));

@@ -23,6 +23,7 @@ pub mod forces;
 pub mod integrate;
 pub mod model;
 mod seed;
+mod seed_batch;
 pub mod spec;
 pub mod surface;
 pub mod trajectory;

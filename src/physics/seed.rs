@@ -13,7 +13,7 @@ use glam::DVec3;
 use super::aero::AeroParams;
 use super::batch::{Next, Run};
 use super::bounce::bounce_with;
-use super::builder::{classify_net_crossing, Builder};
+use super::builder::{classify_net_crossing, Builder, Record};
 use super::court::NET_Y_M;
 use super::error::SimError;
 use super::integrate::State;
@@ -111,9 +111,68 @@ pub struct SeedRun<'a> {
 }
 
 /// The seed's net: a flat band 11.88 ≤ y ≤ 11.90 m below z = 0.94 m, tested before a step.
-#[inline]
+#[inline(always)]
 fn at_seed_net(state: &State) -> bool {
-    (11.88..=11.90).contains(&state.p.y) && state.p.z <= 0.94
+    in_seed_net(state.p.y, state.p.z)
+}
+
+#[inline(always)]
+fn in_seed_net(y_m: f64, z_m: f64) -> bool {
+    (11.88 <= y_m) & (y_m <= 11.90) & (z_m <= 0.94)
+}
+
+/// Whether a step that ends at time `t_s` at height `z_m` and distance `y_m`, as the
+/// `states_in_phase`-th state of its phase, is an ordinary one that is only recorded: within
+/// the time cap, above the court, with room in the phase, not at the seed net, and not the
+/// first crossing of the net plane (`net_pending`: none recorded yet; `before_y_m`: where the
+/// step began). Everything else goes through [`SeedRun::advance_slow`].
+///
+/// Written without short-circuits, so that a batch can test all its lanes at once.
+#[inline(always)]
+pub(super) fn ordinary_step(
+    t_s: f64,
+    time_cap_s: f64,
+    y_m: f64,
+    z_m: f64,
+    states_in_phase: usize,
+    net_pending: bool,
+    before_y_m: f64,
+) -> bool {
+    let crossing = net_pending & (before_y_m < NET_Y_M) & (y_m >= NET_Y_M);
+    (t_s <= time_cap_s)
+        & (z_m > 0.0)
+        & (states_in_phase < SEED_MAX_STATES_PER_PHASE)
+        & !in_seed_net(y_m, z_m)
+        & !crossing
+}
+
+/// What a run's ordinary steps read and change, lent to a batch lane
+/// ([`SeedRun::lend`]) so that those steps touch nothing else.
+pub(super) struct Lent {
+    /// Steps taken.
+    pub n: f64,
+    /// States recorded in this phase.
+    pub states_in_phase: usize,
+    /// Where the pending step begins (m).
+    pub before_y_m: f64,
+    /// The phase.
+    pub phase: u8,
+    /// No net-plane crossing recorded yet.
+    pub net_pending: bool,
+    /// The samples and peaks.
+    pub record: Record,
+}
+
+impl Lent {
+    /// Takes an ordinary step (see [`ordinary_step`]) that ended in `next` at `t_s`: what
+    /// [`SeedRun::advance`] does for one.
+    #[inline(always)]
+    pub fn ordinary(&mut self, t_s: f64, next: &State) {
+        self.n += 1.0;
+        self.states_in_phase += 1;
+        self.record.step(t_s, next, self.phase);
+        self.before_y_m = next.p.y;
+    }
 }
 
 impl<'a> SeedRun<'a> {
@@ -153,6 +212,30 @@ impl<'a> SeedRun<'a> {
 
     fn t(&self) -> f64 {
         self.n * self.model.dt_s
+    }
+
+    /// Lends what ordinary steps need to a batch lane (`None` once the run has ended). Until
+    /// [`Self::take_back`], the run must not be advanced.
+    pub(super) fn lend(&mut self) -> Option<Lent> {
+        let out = self.out.as_mut()?;
+        Some(Lent {
+            n: self.n,
+            states_in_phase: self.states_in_phase,
+            before_y_m: self.before_y_m,
+            phase: self.phase,
+            net_pending: out.net.is_none(),
+            record: out.take_record(),
+        })
+    }
+
+    /// Takes back what [`Self::lend`] lent, with the lane's ordinary steps in it.
+    pub(super) fn take_back(&mut self, lent: Lent) {
+        self.n = lent.n;
+        self.states_in_phase = lent.states_in_phase;
+        self.before_y_m = lent.before_y_m;
+        if let Some(out) = self.out.as_mut() {
+            out.put_record(lent.record);
+        }
     }
 
     /// [`Run::advance`] in full: accept the step, then step on or handle what it reached.
@@ -266,11 +349,15 @@ impl Run for SeedRun<'_> {
         let t = n * self.dt_s;
         let before_y = self.before_y_m;
         if let Some(out) = self.out.as_mut() {
-            let common = t <= self.time_cap_s
-                && next.p.z > 0.0
-                && states_in_phase < SEED_MAX_STATES_PER_PHASE
-                && !at_seed_net(&next)
-                && !(out.net.is_none() && before_y < NET_Y_M && next.p.y >= NET_Y_M);
+            let common = ordinary_step(
+                t,
+                self.time_cap_s,
+                next.p.y,
+                next.p.z,
+                states_in_phase,
+                out.net.is_none(),
+                before_y,
+            );
             if common {
                 // What `accept` and then the flying case of `pending` do here, in that order.
                 self.n = n;

@@ -1,0 +1,130 @@
+//! The seed model's batch driver: [`LANES`] seed runs stepped side by side, with the
+//! bookkeeping of their ordinary steps done on per-lane arrays.
+//!
+//! A seed serve flies about 2,200 steps, and almost every one is ordinary: still in the
+//! air, not at the net, nothing to locate. The general driver asks each lane's run what to do
+//! after every step, reading that run's fields from wherever it lives; here each lane holds
+//! what an ordinary step reads and writes (step count, phase, the samples and peaks: a
+//! [`Lent`]), the test for an ordinary step runs for all lanes at once, and only the rare
+//! other steps (a bounce, the net, the end) go back to the run. Each serve's arithmetic and
+//! records are exactly those of [`SeedRun`] alone.
+
+use super::aero::AeroParams;
+use super::batch::{results, start_runs, step_seed_lanes, Next, Run, LANES};
+use super::error::SimError;
+use super::forces::SeedSpin;
+use super::integrate::{LaneStates, StageFractions};
+use super::model::Model;
+use super::seed::{ordinary_step, Lent, SeedRun};
+use super::spec::ServeSpec;
+use super::trajectory::Trajectory;
+use super::SimOptions;
+
+/// Simulates every serve under the seed `model`, [`LANES`] at a time on this thread.
+pub(super) fn drive(
+    specs: &[ServeSpec],
+    model: &Model,
+    params: &AeroParams,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
+    let (mut runs, mut failures) = start_runs::<SeedRun>(specs, model, params, options);
+    let (dt_s, time_cap_s) = (model.dt_s, options.time_cap_s);
+    // Lane k steps run `run[k]`, and holds what that run lent it while the run is in flight.
+    let mut run: [Option<usize>; LANES] = [None; LANES];
+    let mut lent: [Option<Lent>; LANES] = std::array::from_fn(|_| None);
+    let mut next_run = 0usize;
+    let mut states = LaneStates::<LANES>::ZERO;
+    let mut hs = [0.0; LANES];
+    // The steps' fractions and the spins' terms, recomputed only after a lane's state or
+    // step changed (a new run, a bounce, any step that was not ordinary).
+    let mut fractions = StageFractions::of(&hs);
+    let mut spin = SeedSpin::of(params, &states.w);
+    let mut changed = true;
+    loop {
+        // Give every idle lane the next run that has a step to take.
+        for k in 0..LANES {
+            while run[k].is_none() && next_run < runs.len() {
+                let i = next_run;
+                next_run += 1;
+                if failures[i].is_some() {
+                    continue;
+                }
+                match runs[i].pending() {
+                    Ok(Some((state, h))) => {
+                        states.set(k, &state);
+                        hs[k] = h;
+                        run[k] = Some(i);
+                        lent[k] = runs[i].lend();
+                        changed = true;
+                    }
+                    Ok(None) => {}
+                    Err(e) => failures[i] = Some(e),
+                }
+            }
+        }
+        if run.iter().all(Option::is_none) {
+            break;
+        }
+        if changed {
+            fractions = StageFractions::of(&hs);
+            spin = SeedSpin::of(params, &states.w);
+            changed = false;
+        }
+        // Idle lanes step whatever state they last held; their results are dropped.
+        step_seed_lanes(params, &mut states, &hs, &fractions, &spin);
+
+        // Which lanes took an ordinary step, all at once (lanes without a loan never do).
+        let mut ordinary = [false; LANES];
+        let mut t_s = [0.0; LANES];
+        for k in 0..LANES {
+            if let Some(l) = &lent[k] {
+                t_s[k] = (l.n + 1.0) * dt_s;
+                ordinary[k] = ordinary_step(
+                    t_s[k],
+                    time_cap_s,
+                    states.p.y[k],
+                    states.p.z[k],
+                    l.states_in_phase + 1,
+                    l.net_pending,
+                    l.before_y_m,
+                );
+            }
+        }
+
+        for k in 0..LANES {
+            let Some(i) = run[k] else { continue };
+            let next = states.get(k);
+            if ordinary[k] {
+                if let Some(l) = lent[k].as_mut() {
+                    l.ordinary(t_s[k], &next);
+                    if hs[k].to_bits() != dt_s.to_bits() {
+                        hs[k] = dt_s;
+                        changed = true;
+                    }
+                    continue;
+                }
+            }
+            // Anything else is the run's own business, with its loan returned first.
+            changed = true;
+            if let Some(l) = lent[k].take() {
+                runs[i].take_back(l);
+            }
+            match runs[i].advance(next) {
+                Ok(Next::Step(h)) => hs[k] = h,
+                Ok(Next::Jump(state, h)) => {
+                    states.set(k, &state);
+                    hs[k] = h;
+                }
+                Ok(Next::Done) => run[k] = None,
+                Err(e) => {
+                    failures[i] = Some(e);
+                    run[k] = None;
+                }
+            }
+            if run[k].is_some() {
+                lent[k] = runs[i].lend();
+            }
+        }
+    }
+    results(runs, failures)
+}
