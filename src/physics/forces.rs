@@ -26,6 +26,32 @@ impl<const N: usize> Lanes3<N> {
         z: [0.0; N],
     };
 
+    /// `self + 2·k` per lane.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+    pub fn plus_twice(&self, k: &Self) -> Self {
+        let mut out = Self::ZERO;
+        for i in 0..N {
+            out.x[i] = self.x[i] + 2.0 * k.x[i];
+            out.y[i] = self.y[i] + 2.0 * k.y[i];
+            out.z[i] = self.z[i] + 2.0 * k.z[i];
+        }
+        out
+    }
+
+    /// `self + k` per lane.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
+    pub fn plus(&self, k: &Self) -> Self {
+        let mut out = Self::ZERO;
+        for i in 0..N {
+            out.x[i] = self.x[i] + k.x[i];
+            out.y[i] = self.y[i] + k.y[i];
+            out.z[i] = self.z[i] + k.z[i];
+        }
+        out
+    }
+
     /// `self + factor[i]·rate` per lane.
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.

@@ -168,16 +168,23 @@ pub fn rk4_seed_soa_with<const N: usize>(
         w_plus_zero.z[i] = w.z[i] + 0.0;
     }
     let windless = params.wind_mps.to_array().map(f64::to_bits) == [0; 3];
-    let (a1, a2, a3, a4, v2, v3, v4);
+    // k1 + 2k2 + 2k3 + k4 of the velocity (the accelerations) and of the position (the
+    // stage velocities), summed as each stage ends, in the order `rk4_combine` adds them
+    // (the same bits), so that no stage's values stay live to the end of the step.
+    let (mut sum_a, mut sum_v);
     macro_rules! stages {
         ($windless:literal) => {{
-            (a1, _) = seed_accelerations::<N, $windless>(params, v, w, &spin);
-            v2 = v.plus_scaled(&half, &a1);
-            (a2, _) = seed_accelerations::<N, $windless>(params, &v2, &w_plus_zero, &spin);
-            v3 = v.plus_scaled(&half, &a2);
-            (a3, _) = seed_accelerations::<N, $windless>(params, &v3, w, &spin);
-            v4 = v.plus_scaled(h, &a3);
-            (a4, _) = seed_accelerations::<N, $windless>(params, &v4, &w_plus_zero, &spin);
+            let (mut a, _) = seed_accelerations::<N, $windless>(params, v, w, &spin);
+            (sum_a, sum_v) = (a, *v);
+            let v2 = v.plus_scaled(&half, &a);
+            (a, _) = seed_accelerations::<N, $windless>(params, &v2, &w_plus_zero, &spin);
+            (sum_a, sum_v) = (sum_a.plus_twice(&a), sum_v.plus_twice(&v2));
+            let v3 = v.plus_scaled(&half, &a);
+            (a, _) = seed_accelerations::<N, $windless>(params, &v3, w, &spin);
+            (sum_a, sum_v) = (sum_a.plus_twice(&a), sum_v.plus_twice(&v3));
+            let v4 = v.plus_scaled(h, &a);
+            (a, _) = seed_accelerations::<N, $windless>(params, &v4, &w_plus_zero, &spin);
+            (sum_a, sum_v) = (sum_a.plus(&a), sum_v.plus(&v4));
         }};
     }
     if windless {
@@ -185,7 +192,7 @@ pub fn rk4_seed_soa_with<const N: usize>(
     } else {
         stages!(false);
     }
-    let next_v = rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]);
+    let next_v = v.plus_scaled(&sixth, &sum_a);
     // x·0.0 is ±0.0 for a finite x and NaN otherwise: the sum is ±0.0 when every lane is fine
     // (whole-array arithmetic, no branch per lane).
     let mut not_finite = [0.0; N];
@@ -203,7 +210,7 @@ pub fn rk4_seed_soa_with<const N: usize>(
     if not_finite.iter().sum::<f64>() != 0.0 {
         return false;
     }
-    s.p = rk4_combine(&sixth, p, [v, &v2, &v3, &v4]);
+    s.p = p.plus_scaled(&sixth, &sum_v);
     s.v = next_v;
     s.w = w_plus_zero;
     true

@@ -118,7 +118,7 @@ fn at_seed_net(state: &State) -> bool {
 
 #[inline(always)]
 fn in_seed_net(y_m: f64, z_m: f64) -> bool {
-    (11.88 <= y_m) & (y_m <= 11.90) & (z_m <= 0.94)
+    (11.88..=11.90).contains(&y_m) & (z_m <= 0.94)
 }
 
 /// Whether a step that ends at time `t_s` at height `z_m` and distance `y_m`, as the
