@@ -24,7 +24,12 @@ pub const SIDE_RUNOFF_M: f32 = 3.66;
 /// Run-off behind each baseline (m; ITF recommends 6.40 m).
 pub const BACK_RUNOFF_M: f32 = 6.40;
 /// Half the size of the stadium floor around the surround (m).
-const APRON_HALF_EXTENT_M: f32 = 80.0;
+pub const APRON_HALF_EXTENT_M: f32 = 80.0;
+
+/// The centre of the stadium floor (m): the middle of the court.
+pub fn apron_centre_m() -> Vec2 {
+    Vec2::new(0.0, itf::FAR_BASELINE_Y_M as f32 * 0.5)
+}
 
 /// The ground: apron, surround and the court inside the doubles lines, with per-vertex
 /// colours for the grass wear.
@@ -38,9 +43,8 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
     // The apron: four rectangles around the surround (never overlapping it, so there is
     // nothing to z-fight at a distance).
     let apron = linear_rgba(palette::APRON_SRGB, 1.0);
-    let centre_y = far * 0.5;
-    let lo = Vec2::new(-APRON_HALF_EXTENT_M, centre_y - APRON_HALF_EXTENT_M);
-    let hi = Vec2::new(APRON_HALF_EXTENT_M, centre_y + APRON_HALF_EXTENT_M);
+    let lo = apron_centre_m() - Vec2::splat(APRON_HALF_EXTENT_M);
+    let hi = apron_centre_m() + Vec2::splat(APRON_HALF_EXTENT_M);
     mesh.push_ground_rect([lo.x, lo.y], [hi.x, surround_min.y], 0.0, apron);
     mesh.push_ground_rect([lo.x, surround_max.y], [hi.x, hi.y], 0.0, apron);
     mesh.push_ground_rect(

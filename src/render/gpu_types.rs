@@ -123,5 +123,8 @@ pub struct SkyUniform {
     pub horizon: [f32; 4],
     /// Below the horizon (beyond the drawn ground).
     pub ground: [f32; 4],
+    /// The drawn ground's square: centre x, centre y, half its side (m), unused. The sky is
+    /// drawn only where a view ray can miss it.
+    pub ground_square_m: [f32; 4],
 }
-const _: () = assert!(std::mem::size_of::<SkyUniform>() == 48);
+const _: () = assert!(std::mem::size_of::<SkyUniform>() == 64);

@@ -10,7 +10,9 @@ use wgpu::util::DeviceExt;
 
 use super::ball::{ball_instances, sphere_mesh};
 use super::camera::Camera;
-use super::court::{ground_mesh, lines_mesh, stands_mesh, STAND_HALF_WIDTH_M};
+use super::court::{
+    apron_centre_m, ground_mesh, lines_mesh, stands_mesh, APRON_HALF_EXTENT_M, STAND_HALF_WIDTH_M,
+};
 use super::device::{create_texture_2d, Gpu, Texture2d};
 use super::gpu_types::{BallInstance, FrameUniform, SkyUniform};
 use super::marks::marks_mesh;
@@ -97,6 +99,12 @@ impl Renderer {
             zenith: linear_rgba(palette::SKY_ZENITH_SRGB, 1.0),
             horizon: linear_rgba(palette::SKY_HORIZON_SRGB, 1.0),
             ground: linear_rgba(palette::APRON_SRGB, 1.0),
+            ground_square_m: [
+                apron_centre_m().x,
+                apron_centre_m().y,
+                APRON_HALF_EXTENT_M,
+                0.0,
+            ],
         };
         let sky_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("sky"),
@@ -343,7 +351,8 @@ impl Renderer {
 
             // The sky after the opaque court, at the far plane: only pixels nothing covered
             // run its fragment shader (a full-screen pass costs ~15 ms at 1280×720 on
-            // llvmpipe).
+            // llvmpipe), and only the part of the screen where a ray can miss the ground is
+            // rasterized at all (see shaders/sky.wgsl; ~4 ms less a frame with 4× MSAA).
             pass.set_pipeline(&self.pipelines.sky);
             pass.draw(0..3, 0..1);
 
