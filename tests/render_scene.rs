@@ -314,3 +314,47 @@ fn a_far_trail_is_at_least_two_pixels_wide() {
         "{covered} px of trail in row {y} around x {x0}"
     );
 }
+
+/// The sky is rasterized only where a ray can miss the drawn ground (shaders/sky.wgsl): from
+/// every named view and from orbit cameras all around, low and high, near and far (and from
+/// under the court, where nothing is cut), no pixel may be left at the pass's clear colour.
+#[test]
+fn sky_and_ground_cover_every_pixel_from_any_camera() {
+    use spinlab::render::OrbitCamera;
+    let mut snapshotter = snapshotter();
+    let serves = serves(&["kick"]);
+    let mut views: Vec<ViewChoice> = [
+        ViewName::Broadcast,
+        ViewName::Side,
+        ViewName::Top,
+        ViewName::Receiver,
+        ViewName::Server,
+    ]
+    .map(ViewChoice::Named)
+    .to_vec();
+    for yaw_deg in [0.0f32, 45.0, 90.0, 150.0, 200.0, 300.0] {
+        for (pitch_deg, distance_m) in [(2.0f32, 8.0f32), (12.0, 30.0), (35.0, 70.0), (-10.0, 20.0)]
+        {
+            let orbit = OrbitCamera {
+                yaw_rad: yaw_deg.to_radians(),
+                pitch_rad: pitch_deg.to_radians(),
+                distance_m,
+                ..OrbitCamera::default()
+            };
+            views.push(ViewChoice::Camera(orbit.camera()));
+        }
+    }
+    for view in views {
+        let options = SnapshotOptions {
+            view,
+            ..broadcast([160, 90])
+        };
+        let (picture, _) = picture(&mut snapshotter, &serves, &options);
+        let black = picture
+            .rgba
+            .chunks_exact(4)
+            .filter(|p| p[0] < 3 && p[1] < 3 && p[2] < 3)
+            .count();
+        assert_eq!(black, 0, "{view:?}: {black} uncovered pixels");
+    }
+}
