@@ -336,13 +336,15 @@ impl Renderer {
             pass.set_bind_group(0, &self.frame_slots[index].1, &[]);
             let prepared = pane.prepared;
 
+            // Nearest first, so that the ground hidden behind the stands and posts fails its
+            // depth test instead of being shaded and then covered.
             pass.set_pipeline(&self.pipelines.lit);
-            if let Some((_, ground)) = self.ground.iter().find(|(l, _)| *l == prepared.surface) {
-                ground.draw(&mut pass);
-            }
             draw(&mut pass, &self.posts);
             if pane.camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
                 draw(&mut pass, &prepared.stands);
+            }
+            if let Some((_, ground)) = self.ground.iter().find(|(l, _)| *l == prepared.surface) {
+                ground.draw(&mut pass);
             }
 
             pass.set_pipeline(&self.pipelines.strip);
