@@ -225,16 +225,16 @@ fn a_batch_gives_the_same_bits_as_serves_run_alone() {
 fn a_batch_of_every_kind_of_serve_gives_each_its_result_alone() {
     let flat = presets::serve("flat").unwrap();
     let mut set = spinlab::bench::variations(&flat.spec, 3 * spinlab::physics::LANES + 5);
-    for name in [
-        "seed-topspin",
-        "seed-slice",
-        "seed-kick",
-        "seed-test3-topspin",
-        "seed-test3-flat",
-        "seed-test3-backspin",
-    ] {
+    let seed_scenarios = presets::names()
+        .into_iter()
+        .filter(|n| n.starts_with("seed-"));
+    for name in seed_scenarios {
         set.insert(set.len() / 2, presets::serve(name).unwrap().spec);
     }
+    assert!(
+        set.len() >= 3 * spinlab::physics::LANES + 5 + 6,
+        "the six seed scenarios"
+    );
     let mut into_net = flat.spec.clone();
     if let Launch::Angles(a) = &mut into_net.launch {
         a.elevation_rad = (-12f64).to_radians();

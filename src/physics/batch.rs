@@ -90,32 +90,42 @@ impl<'a> Start<'a> for SeedRun<'a> {
     }
 }
 
-/// One RK4 step of every lane, in 256-bit vector registers where the processor has them.
-/// IEEE arithmetic gives the same bits either way (no fused multiply-adds are enabled).
-pub(super) fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
+/// Runs `work` compiled for the widest vector unit the processor has: AVX-512F, AVX2, or
+/// the baseline. IEEE arithmetic gives the same bits on each (no fused multiply-adds are
+/// enabled), so only the speed differs. `work` is inlined into the feature-enabled copies.
+#[inline(always)]
+fn on_widest_vectors(work: impl FnOnce()) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor has just been checked for AVX-512F.
-        return unsafe { step_lanes_avx512(params, states, hs) };
+        return unsafe { with_avx512(work) };
     }
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has just been checked for AVX2.
-        return unsafe { step_lanes_avx2(params, states, hs) };
+        return unsafe { with_avx2(work) };
     }
-    rk4_soa_in_place(params, states, hs);
+    work();
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn step_lanes_avx512(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
-    rk4_soa_in_place(params, states, hs);
+fn with_avx512(work: impl FnOnce()) {
+    work();
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn step_lanes_avx2(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
-    rk4_soa_in_place(params, states, hs);
+fn with_avx2(work: impl FnOnce()) {
+    work();
+}
+
+/// One RK4 step of every lane, in the widest vector registers the processor has.
+pub(super) fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
+    on_widest_vectors(
+        #[inline(always)]
+        || rk4_soa_in_place(params, states, hs),
+    );
 }
 
 /// [`step_lanes`] for seed runs, with the steps' fractions and the spins' terms kept by the
@@ -127,54 +137,16 @@ pub(super) fn step_seed_lanes(
     fractions: &StageFractions<LANES>,
     spin: &SeedSpin<LANES>,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor has just been checked for AVX-512F.
-        return unsafe { step_seed_lanes_avx512(params, states, hs, fractions, spin) };
-    }
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the processor has just been checked for AVX2.
-        return unsafe { step_seed_lanes_avx2(params, states, hs, fractions, spin) };
-    }
-    step_seed_lanes_portable(params, states, hs, fractions, spin);
-}
-
-#[inline(always)]
-fn step_seed_lanes_portable(
-    params: &AeroParams,
-    states: &mut LaneStates<LANES>,
-    hs: &[f64; LANES],
-    fractions: &StageFractions<LANES>,
-    spin: &SeedSpin<LANES>,
-) {
-    if !(seed_shortcut_applies(params) && rk4_seed_soa_with(params, states, hs, fractions, spin)) {
-        rk4_general_soa(params, states, hs);
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn step_seed_lanes_avx512(
-    params: &AeroParams,
-    states: &mut LaneStates<LANES>,
-    hs: &[f64; LANES],
-    fractions: &StageFractions<LANES>,
-    spin: &SeedSpin<LANES>,
-) {
-    step_seed_lanes_portable(params, states, hs, fractions, spin);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn step_seed_lanes_avx2(
-    params: &AeroParams,
-    states: &mut LaneStates<LANES>,
-    hs: &[f64; LANES],
-    fractions: &StageFractions<LANES>,
-    spin: &SeedSpin<LANES>,
-) {
-    step_seed_lanes_portable(params, states, hs, fractions, spin);
+    on_widest_vectors(
+        #[inline(always)]
+        || {
+            let shortcut = seed_shortcut_applies(params)
+                && rk4_seed_soa_with(params, states, hs, fractions, spin);
+            if !shortcut {
+                rk4_general_soa(params, states, hs);
+            }
+        },
+    );
 }
 
 /// Simulates one serve (inputs checked by the caller).
@@ -240,20 +212,11 @@ fn drive_batch<'a, R: Start<'a>>(
     loop {
         // Give every idle lane the next run that has a step to take.
         for k in 0..LANES {
-            while lanes[k].is_none() && next_run < runs.len() {
-                let i = next_run;
-                next_run += 1;
-                if failures[i].is_some() {
-                    continue;
-                }
-                match runs[i].pending() {
-                    Ok(Some((state, h))) => {
-                        states.set(k, &state);
-                        hs[k] = h;
-                        lanes[k] = Some(i);
-                    }
-                    Ok(None) => {}
-                    Err(e) => failures[i] = Some(e),
+            if lanes[k].is_none() {
+                if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
+                    states.set(k, &state);
+                    hs[k] = h;
+                    lanes[k] = Some(i);
                 }
             }
         }
@@ -262,23 +225,64 @@ fn drive_batch<'a, R: Start<'a>>(
         }
         // Idle lanes step whatever state they last held; their results are dropped.
         step_lanes(params, &mut states, &hs);
-        for k in 0..LANES {
-            let Some(i) = lanes[k] else { continue };
-            match runs[i].advance(states.get(k)) {
-                Ok(Next::Step(h)) => hs[k] = h,
-                Ok(Next::Jump(state, h)) => {
-                    states.set(k, &state);
-                    hs[k] = h;
-                }
-                Ok(Next::Done) => lanes[k] = None,
-                Err(e) => {
-                    failures[i] = Some(e);
-                    lanes[k] = None;
-                }
+        for (k, lane) in lanes.iter_mut().enumerate() {
+            let Some(i) = *lane else { continue };
+            let said = runs[i].advance(states.get(k));
+            if !lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
+                *lane = None;
             }
         }
     }
     results(runs, failures)
+}
+
+/// The next run from `*next_run` on that has a step to take, with that step's state and
+/// length: what an idle lane takes on. A run that fails to start gets its failure and is
+/// passed over.
+pub(super) fn next_pending<R: Run>(
+    runs: &mut [R],
+    failures: &mut [Option<SimError>],
+    next_run: &mut usize,
+) -> Option<(usize, State, f64)> {
+    while *next_run < runs.len() {
+        let i = *next_run;
+        *next_run += 1;
+        if failures[i].is_some() {
+            continue;
+        }
+        match runs[i].pending() {
+            Ok(Some((state, h))) => return Some((i, state, h)),
+            Ok(None) => {}
+            Err(e) => failures[i] = Some(e),
+        }
+    }
+    None
+}
+
+/// Applies what a run said after lane `k`'s step: the lane steps on from its state or from
+/// a new one (`true`), or it is free again (`false`: the run ended, or failed, its failure
+/// in `failure`).
+#[inline(always)]
+pub(super) fn lane_goes_on(
+    next: Result<Next, SimError>,
+    k: usize,
+    states: &mut LaneStates<LANES>,
+    hs: &mut [f64; LANES],
+    failure: &mut Option<SimError>,
+) -> bool {
+    match next {
+        Ok(Next::Step(h)) => hs[k] = h,
+        Ok(Next::Jump(state, h)) => {
+            states.set(k, &state);
+            hs[k] = h;
+        }
+        Ok(Next::Done) => return false,
+        Err(e) => {
+            *failure = Some(e);
+            return false;
+        }
+    }
+    true
 }
 
 /// Every serve's run, and the input error of each serve that cannot start (its run is never

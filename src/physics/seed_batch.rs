@@ -10,7 +10,7 @@
 //! records are exactly those of [`SeedRun`] alone.
 
 use super::aero::AeroParams;
-use super::batch::{results, start_runs, step_seed_lanes, Next, Run, LANES};
+use super::batch::{lane_goes_on, next_pending, results, start_runs, step_seed_lanes, Run, LANES};
 use super::error::SimError;
 use super::forces::SeedSpin;
 use super::integrate::{LaneStates, StageFractions};
@@ -43,22 +43,13 @@ pub(super) fn drive(
     loop {
         // Give every idle lane the next run that has a step to take.
         for k in 0..LANES {
-            while run[k].is_none() && next_run < runs.len() {
-                let i = next_run;
-                next_run += 1;
-                if failures[i].is_some() {
-                    continue;
-                }
-                match runs[i].pending() {
-                    Ok(Some((state, h))) => {
-                        states.set(k, &state);
-                        hs[k] = h;
-                        run[k] = Some(i);
-                        lent[k] = runs[i].lend();
-                        changed = true;
-                    }
-                    Ok(None) => {}
-                    Err(e) => failures[i] = Some(e),
+            if run[k].is_none() {
+                if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
+                    states.set(k, &state);
+                    hs[k] = h;
+                    run[k] = Some(i);
+                    lent[k] = runs[i].lend();
+                    changed = true;
                 }
             }
         }
@@ -109,20 +100,11 @@ pub(super) fn drive(
             if let Some(l) = lent[k].take() {
                 runs[i].take_back(l);
             }
-            match runs[i].advance(next) {
-                Ok(Next::Step(h)) => hs[k] = h,
-                Ok(Next::Jump(state, h)) => {
-                    states.set(k, &state);
-                    hs[k] = h;
-                }
-                Ok(Next::Done) => run[k] = None,
-                Err(e) => {
-                    failures[i] = Some(e);
-                    run[k] = None;
-                }
-            }
-            if run[k].is_some() {
+            let said = runs[i].advance(next);
+            if lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
                 lent[k] = runs[i].lend();
+            } else {
+                run[k] = None;
             }
         }
     }
