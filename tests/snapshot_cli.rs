@@ -184,3 +184,42 @@ fn a_bad_set_file_exits_2_naming_file_line_and_field() {
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
     assert!(!out.exists());
 }
+
+/// `bench --render --msaa 1` times the frame without MSAA and says so; `--msaa` takes only
+/// 1 or 4, and only with `--render` (exit 2, one line naming the flag).
+#[test]
+fn bench_render_takes_the_msaa_samples_it_names() {
+    let out = spinlab()
+        .args([
+            "bench",
+            "--render",
+            "--msaa",
+            "1",
+            "--json",
+            "--seconds",
+            "0.01",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(d["render_msaa_samples"], 1);
+    assert!(d["render_frame_ms_median"].as_f64().unwrap() > 0.0);
+    for args in [
+        vec!["bench", "--render", "--msaa", "2"],
+        vec!["bench", "--msaa", "4"],
+    ] {
+        let out = spinlab().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.contains("--msaa") || err.contains("--render"),
+            "{args:?}: {err}"
+        );
+    }
+}

@@ -24,6 +24,10 @@ pub struct BenchArgs {
     /// three-serve snapshot.
     #[arg(long)]
     pub render: bool,
+    /// With --render: MSAA samples of the timed frame, 1 or 4 (default 4 where the adapter
+    /// supports it; the figure names the samples used).
+    #[arg(long, value_parser = ["1", "4"], requires = "render")]
+    pub msaa: Option<String>,
 }
 
 fn seconds(text: &str) -> Result<f64, String> {
@@ -55,7 +59,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let machine = machine_description();
     let render = args
         .render
-        .then(|| spinlab::snapshot::bench::render_benchmark([1280, 720], 5))
+        .then(|| {
+            let msaa = args.msaa.as_deref().map(|m| if m == "1" { 1 } else { 4 });
+            spinlab::snapshot::bench::render_benchmark([1280, 720], 5, msaa)
+        })
         .transpose()?;
     if args.json {
         let mut object = serde_json::json!({
@@ -78,6 +85,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             object["render_frame_ms_median"] = r.render_frame_ms_median.into();
             object["snapshot_ms"] = r.snapshot_ms.into();
             object["adapter"] = r.adapter.clone().into();
+            object["render_msaa_samples"] = r.msaa_samples.into();
         }
         println!("{}", serde_json::to_string_pretty(&object)?);
     } else {

@@ -35,9 +35,14 @@ pub struct RenderBench {
     pub trails: usize,
 }
 
-/// Times frames of `trails` serves at `size_px` (broadcast view, MSAA where supported) and a
-/// three-serve snapshot at the same size written to a temporary file.
-pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench, SnapshotError> {
+/// Times frames of `trails` serves at `size_px` (broadcast view; with `msaa_samples`, 1 or 4,
+/// where the adapter supports it, by default 4 where it does) and a three-serve snapshot at
+/// the same size written to a temporary file.
+pub fn render_benchmark(
+    size_px: [u32; 2],
+    trails: usize,
+    msaa_samples: Option<u32>,
+) -> Result<RenderBench, SnapshotError> {
     let names: Vec<&str> = (0..trails.max(1))
         .map(|i| PRESETS[i % PRESETS.len()])
         .collect();
@@ -51,7 +56,8 @@ pub fn render_benchmark(size_px: [u32; 2], trails: usize) -> Result<RenderBench,
     let device = Gpu::headless()?;
     let gpu = &device;
     gpu.check_size(size_px)?;
-    let mut renderer = Renderer::new(gpu, gpu.msaa_samples());
+    let supported = gpu.msaa_samples();
+    let mut renderer = Renderer::new(gpu, msaa_samples.map_or(supported, |n| n.min(supported)));
     let scene = scene_of(&simulated, SurfaceLook::Hard, None);
     let camera = ViewName::Broadcast.camera(&scene.path_points_m(), size_px);
     let prepared = renderer.prepare(gpu, &scene);
