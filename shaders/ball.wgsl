@@ -80,9 +80,9 @@ const SEAM_HALF_WIDTH_RAD: f32 = 0.085;
 // this for every sample of every ball pixel, the trigonometry cost about 4 ms a frame).
 fn nearest_seam_cos(p: vec3<f32>) -> f32 {
     let c = 2.0 * sqrt(SEAM_A * SEAM_B);
-    let step = 2.0 * PI / f32(SEAM_SAMPLES);
-    let turn1 = vec2<f32>(cos(step), sin(step));
-    let turn3 = vec2<f32>(cos(3.0 * step), sin(3.0 * step));
+    let step_rad = 2.0 * PI / f32(SEAM_SAMPLES);
+    let turn1 = vec2<f32>(cos(step_rad), sin(step_rad));
+    let turn3 = vec2<f32>(cos(3.0 * step_rad), sin(3.0 * step_rad));
     // (cos t, sin t) and (cos 3t, sin 3t), starting at t = 0.
     var e1 = vec2<f32>(1.0, 0.0);
     var e3 = vec2<f32>(1.0, 0.0);

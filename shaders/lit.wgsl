@@ -1,8 +1,9 @@
-// Lit pipeline: opaque geometry with vertex colours (court, surround, posts, sticks), lit
-// in linear space by a sun plus a sky ambient term. The light is computed per vertex: the
-// court is flat and the posts are thin, so it is the per-pixel result, and the fragment
-// shader, which a CPU rasterizer runs for every sample of most of the screen, only passes
-// the colour on.
+// Lit pipeline: opaque geometry with vertex colours (court, surround, posts, sticks,
+// stands), lit in linear space by a sun plus a sky ambient term. The light is computed per
+// vertex: every lit mesh has one normal per face (quads and boxes), so that is the
+// per-pixel result, and the fragment shader, which a CPU rasterizer runs for every sample
+// of most of the screen, only passes the colour on. (A mesh with smooth normals would come
+// out Gouraud-shaded.)
 
 struct VertexIn {
     @location(0) position_m: vec3<f32>,

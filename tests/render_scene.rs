@@ -315,14 +315,20 @@ fn a_far_trail_is_at_least_two_pixels_wide() {
     );
 }
 
-/// The sky is rasterized only where a ray can miss the drawn ground (shaders/sky.wgsl): from
-/// every named view and from orbit cameras all around, low and high, near and far (and from
-/// under the court, where nothing is cut), no pixel may be left at the pass's clear colour.
+/// The sky is rasterized only where a ray can miss the drawn ground (shaders/sky.wgsl), and
+/// the ground's edges are shared whole: on every surface, from every named view and from
+/// orbit cameras all around (low and high, near and far, aimed at the court or panned to the
+/// limits of the window's camera looking out, with the eye a few centimetres above the
+/// court, and from under it), no pixel may be left at the pass's clear colour. Drawn without
+/// MSAA, so that a crack one sample wide shows as a black pixel.
 #[test]
 fn sky_and_ground_cover_every_pixel_from_any_camera() {
     use spinlab::render::OrbitCamera;
-    let mut snapshotter = snapshotter();
-    let serves = serves(&["kick"]);
+    let Ok(mut snapshotter) = spinlab::snapshot::Snapshotter::with_msaa(1) else {
+        panic!(
+            "a wgpu adapter (install mesa-vulkan-drivers libvulkan1, or the EGL/GL Mesa packages)"
+        );
+    };
     let mut views: Vec<ViewChoice> = [
         ViewName::Broadcast,
         ViewName::Side,
@@ -332,29 +338,53 @@ fn sky_and_ground_cover_every_pixel_from_any_camera() {
     ]
     .map(ViewChoice::Named)
     .to_vec();
-    for yaw_deg in [0.0f32, 45.0, 90.0, 150.0, 200.0, 300.0] {
-        for (pitch_deg, distance_m) in [(2.0f32, 8.0f32), (12.0, 30.0), (35.0, 70.0), (-10.0, 20.0)]
-        {
-            let orbit = OrbitCamera {
-                yaw_rad: yaw_deg.to_radians(),
-                pitch_rad: pitch_deg.to_radians(),
-                distance_m,
-                ..OrbitCamera::default()
-            };
-            views.push(ViewChoice::Camera(orbit.camera()));
+    let targets = [
+        OrbitCamera::default().target_m,
+        Vec3::new(40.0, -30.0, 0.0),
+        Vec3::new(-40.0, 55.0, -5.0),
+    ];
+    for target_m in targets {
+        for yaw_deg in [0.0f32, 45.0, 90.0, 150.0, 200.0, 300.0] {
+            for (pitch_deg, distance_m) in
+                [(2.0f32, 8.0f32), (12.0, 30.0), (35.0, 70.0), (-10.0, 20.0)]
+            {
+                let orbit = OrbitCamera {
+                    yaw_rad: yaw_deg.to_radians(),
+                    pitch_rad: pitch_deg.to_radians(),
+                    distance_m,
+                    target_m,
+                    ..OrbitCamera::default()
+                };
+                views.push(ViewChoice::Camera(orbit.camera()));
+            }
         }
     }
-    for view in views {
-        let options = SnapshotOptions {
-            view,
-            ..broadcast([160, 90])
-        };
-        let (picture, _) = picture(&mut snapshotter, &serves, &options);
-        let black = picture
-            .rgba
-            .chunks_exact(4)
-            .filter(|p| p[0] < 3 && p[1] < 3 && p[2] < 3)
-            .count();
-        assert_eq!(black, 0, "{view:?}: {black} uncovered pixels");
+    // The eye 2 cm above the court, looking along it: the near plane dips under the court.
+    let low = OrbitCamera {
+        pitch_rad: 2f32.to_radians(),
+        distance_m: 10.0,
+        target_m: Vec3::new(0.0, 11.0, 0.02 - 10.0 * 2f32.to_radians().sin()),
+        ..OrbitCamera::default()
+    };
+    views.push(ViewChoice::Camera(low.camera()));
+    let simulated = spinlab::snapshot::simulate_serves(&serves(&["kick"])).unwrap();
+    for surface in ["hard", "clay", "grass"] {
+        let mut on_surface = simulated.clone();
+        on_surface[0].surface_name = surface.to_string();
+        for view in &views {
+            let options = SnapshotOptions {
+                view: *view,
+                ..broadcast([640, 360])
+            };
+            let picture = snapshotter.render(&on_surface, &options).unwrap();
+            {
+                let black = picture
+                    .rgba
+                    .chunks_exact(4)
+                    .filter(|p| p[0] < 3 && p[1] < 3 && p[2] < 3)
+                    .count();
+                assert_eq!(black, 0, "{surface} {view:?}: {black} uncovered pixels");
+            }
+        }
     }
 }

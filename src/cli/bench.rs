@@ -26,8 +26,16 @@ pub struct BenchArgs {
     pub render: bool,
     /// With --render: MSAA samples of the timed frame, 1 or 4 (default 4 where the adapter
     /// supports it; the figure names the samples used).
-    #[arg(long, value_parser = ["1", "4"], requires = "render")]
-    pub msaa: Option<String>,
+    #[arg(long, value_parser = msaa_samples, requires = "render")]
+    pub msaa: Option<u32>,
+}
+
+fn msaa_samples(text: &str) -> Result<u32, String> {
+    match text {
+        "1" => Ok(1),
+        "4" => Ok(4),
+        _ => Err(format!("'{text}': accepted 1 or 4 samples")),
+    }
 }
 
 fn seconds(text: &str) -> Result<f64, String> {
@@ -59,10 +67,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let machine = machine_description();
     let render = args
         .render
-        .then(|| {
-            let msaa = args.msaa.as_deref().map(|m| if m == "1" { 1 } else { 4 });
-            spinlab::snapshot::bench::render_benchmark([1280, 720], 5, msaa)
-        })
+        .then(|| spinlab::snapshot::bench::render_benchmark([1280, 720], 5, args.msaa))
         .transpose()?;
     if args.json {
         let mut object = serde_json::json!({

@@ -121,7 +121,7 @@ fn with_avx2(work: impl FnOnce()) {
 }
 
 /// One RK4 step of every lane, in the widest vector registers the processor has.
-pub(super) fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
+fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
     on_widest_vectors(
         #[inline(always)]
         || rk4_soa_in_place(params, states, hs),

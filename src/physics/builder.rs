@@ -58,10 +58,6 @@ impl Record {
 }
 
 /// Accumulates a trajectory while a loop steps.
-///
-/// What [`Builder::step`] touches comes first (the seed batch keeps it near its run's own
-/// per-step fields).
-#[repr(C)]
 pub struct Builder {
     record: Record,
     /// See [`Trajectory::net`].

@@ -103,7 +103,7 @@ pub fn rk4_soa_in_place<const N: usize>(params: &AeroParams, s: &mut LaneStates<
 /// Whether [`rk4_seed_soa_with`] may stand in for the general step: the seed's force law
 /// with no spin decay (`spin_decay_per_m` = +0.0).
 #[inline(always)]
-pub fn seed_shortcut_applies(params: &AeroParams) -> bool {
+pub(super) fn seed_shortcut_applies(params: &AeroParams) -> bool {
     params.model == AeroModel::Seed && params.spin_decay_per_m.to_bits() == 0
 }
 
@@ -152,7 +152,7 @@ fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &
 /// step). They must be those of `h` and `s.w`.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub fn rk4_seed_soa_with<const N: usize>(
+pub(super) fn rk4_seed_soa_with<const N: usize>(
     params: &AeroParams,
     s: &mut LaneStates<N>,
     h: &[f64; N],
@@ -174,16 +174,16 @@ pub fn rk4_seed_soa_with<const N: usize>(
     let (mut sum_a, mut sum_v);
     macro_rules! stages {
         ($windless:literal) => {{
-            let (mut a, _) = seed_accelerations::<N, $windless>(params, v, w, &spin);
+            let (mut a, _) = seed_accelerations::<N, $windless>(params, v, w, spin);
             (sum_a, sum_v) = (a, *v);
             let v2 = v.plus_scaled(&half, &a);
-            (a, _) = seed_accelerations::<N, $windless>(params, &v2, &w_plus_zero, &spin);
+            (a, _) = seed_accelerations::<N, $windless>(params, &v2, &w_plus_zero, spin);
             (sum_a, sum_v) = (sum_a.plus_twice(&a), sum_v.plus_twice(&v2));
             let v3 = v.plus_scaled(&half, &a);
-            (a, _) = seed_accelerations::<N, $windless>(params, &v3, w, &spin);
+            (a, _) = seed_accelerations::<N, $windless>(params, &v3, w, spin);
             (sum_a, sum_v) = (sum_a.plus_twice(&a), sum_v.plus_twice(&v3));
             let v4 = v.plus_scaled(h, &a);
-            (a, _) = seed_accelerations::<N, $windless>(params, &v4, &w_plus_zero, &spin);
+            (a, _) = seed_accelerations::<N, $windless>(params, &v4, &w_plus_zero, spin);
             (sum_a, sum_v) = (sum_a.plus(&a), sum_v.plus(&v4));
         }};
     }
@@ -218,17 +218,17 @@ pub fn rk4_seed_soa_with<const N: usize>(
 
 /// h/2 and h/6 of every lane's step, as both RK4 steps weight their stages.
 #[derive(Clone, Copy, Debug)]
-pub struct StageFractions<const N: usize> {
+pub(super) struct StageFractions<const N: usize> {
     /// h/2 (s).
-    pub half: [f64; N],
+    pub(super) half: [f64; N],
     /// h/6 (s).
-    pub sixth: [f64; N],
+    pub(super) sixth: [f64; N],
 }
 
 impl<const N: usize> StageFractions<N> {
     /// The fractions of steps `h`.
     #[inline(always)]
-    pub fn of(h: &[f64; N]) -> Self {
+    pub(super) fn of(h: &[f64; N]) -> Self {
         Self {
             half: h.map(|h| 0.5 * h),
             sixth: h.map(|h| h / 6.0),
@@ -239,7 +239,11 @@ impl<const N: usize> StageFractions<N> {
 /// [`rk4_soa`] for any force law.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub fn rk4_general_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
+pub(super) fn rk4_general_soa<const N: usize>(
+    params: &AeroParams,
+    s: &mut LaneStates<N>,
+    h: &[f64; N],
+) {
     let (p, v, w) = (&s.p, &s.v, &s.w);
     let StageFractions { half, sixth } = StageFractions::of(h);
     let (a1, dw1) = accelerations(params, v, w);

@@ -90,10 +90,8 @@ pub fn seed_bounce(
 
 /// One serve being stepped by the seed loop.
 ///
-/// Laid out for the batch's fast path: what every step reads and writes comes first, in the
-/// run's first cache lines (a batch visits a different run each lane, between streams of
-/// sample writes that push them out of the nearest cache).
-#[repr(C, align(64))]
+/// Its ordinary steps ([`SeedRun::advance`]'s fast path) read only the fields at the top; a
+/// batch lends those to its lane instead ([`SeedRun::lend`]).
 pub struct SeedRun<'a> {
     /// Steps taken (a whole number, exact as an f64: t = n·dt needs no conversion).
     n: f64,
@@ -228,12 +226,15 @@ impl<'a> SeedRun<'a> {
         })
     }
 
-    /// Takes back what [`Self::lend`] lent, with the lane's ordinary steps in it.
+    /// Takes back what [`Self::lend`] lent, with the lane's ordinary steps in it (which change
+    /// neither the phase nor whether a net crossing is recorded).
     pub(super) fn take_back(&mut self, lent: Lent) {
+        debug_assert_eq!(lent.phase, self.phase, "an ordinary step keeps the phase");
         self.n = lent.n;
         self.states_in_phase = lent.states_in_phase;
         self.before_y_m = lent.before_y_m;
         if let Some(out) = self.out.as_mut() {
+            debug_assert_eq!(lent.net_pending, out.net.is_none(), "nor the net crossing");
             out.put_record(lent.record);
         }
     }

@@ -7,7 +7,8 @@
 //! what an ordinary step reads and writes (step count, phase, the samples and peaks: a
 //! [`Lent`]), the test for an ordinary step runs for all lanes at once, and only the rare
 //! other steps (a bounce, the net, the end) go back to the run. Each serve's arithmetic and
-//! records are exactly those of [`SeedRun`] alone.
+//! records are exactly those of [`SeedRun`] alone. Like all of `physics`, it depends on no
+//! rendering, UI or thread code.
 
 use super::aero::AeroParams;
 use super::batch::{lane_goes_on, next_pending, results, start_runs, step_seed_lanes, Run, LANES};
@@ -29,12 +30,14 @@ pub(super) fn drive(
 ) -> Vec<Result<Trajectory, SimError>> {
     let (mut runs, mut failures) = start_runs::<SeedRun>(specs, model, params, options);
     let (dt_s, time_cap_s) = (model.dt_s, options.time_cap_s);
-    // Lane k steps run `run[k]`, and holds what that run lent it while the run is in flight.
-    let mut run: [Option<usize>; LANES] = [None; LANES];
+    // Lane k steps run `lane_run[k]`, and holds what that run lent it while it flies.
+    let mut lane_run: [Option<usize>; LANES] = [None; LANES];
     let mut lent: [Option<Lent>; LANES] = std::array::from_fn(|_| None);
     let mut next_run = 0usize;
     let mut states = LaneStates::<LANES>::ZERO;
-    let mut hs = [0.0; LANES];
+    // A lane that never gets a run still steps, with the seed's step (an idle lane with h = 0
+    // would send the whole batch down the general path, see `rk4_seed_soa_with`).
+    let mut hs = [dt_s; LANES];
     // The steps' fractions and the spins' terms, recomputed only after a lane's state or
     // step changed (a new run, a bounce, any step that was not ordinary).
     let mut fractions = StageFractions::of(&hs);
@@ -43,17 +46,17 @@ pub(super) fn drive(
     loop {
         // Give every idle lane the next run that has a step to take.
         for k in 0..LANES {
-            if run[k].is_none() {
+            if lane_run[k].is_none() {
                 if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
                     states.set(k, &state);
                     hs[k] = h;
-                    run[k] = Some(i);
+                    lane_run[k] = Some(i);
                     lent[k] = runs[i].lend();
                     changed = true;
                 }
             }
         }
-        if run.iter().all(Option::is_none) {
+        if lane_run.iter().all(Option::is_none) {
             break;
         }
         if changed {
@@ -83,7 +86,7 @@ pub(super) fn drive(
         }
 
         for k in 0..LANES {
-            let Some(i) = run[k] else { continue };
+            let Some(i) = lane_run[k] else { continue };
             let next = states.get(k);
             if ordinary[k] {
                 if let Some(l) = lent[k].as_mut() {
@@ -104,7 +107,7 @@ pub(super) fn drive(
             if lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
                 lent[k] = runs[i].lend();
             } else {
-                run[k] = None;
+                lane_run[k] = None;
             }
         }
     }

@@ -27,9 +27,7 @@ pub const BACK_RUNOFF_M: f32 = 6.40;
 pub const APRON_HALF_EXTENT_M: f32 = 80.0;
 
 /// The centre of the stadium floor (m): the middle of the court.
-pub fn apron_centre_m() -> Vec2 {
-    Vec2::new(0.0, itf::FAR_BASELINE_Y_M as f32 * 0.5)
-}
+pub const APRON_CENTRE_M: Vec2 = Vec2::new(0.0, itf::FAR_BASELINE_Y_M as f32 * 0.5);
 
 /// The ground: apron, surround and the court inside the doubles lines, with per-vertex
 /// colours for the grass wear.
@@ -39,26 +37,6 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
     let surround_min = Vec2::new(-half_doubles - SIDE_RUNOFF_M, -BACK_RUNOFF_M);
     let surround_max = Vec2::new(half_doubles + SIDE_RUNOFF_M, far + BACK_RUNOFF_M);
     let mut mesh = Mesh::default();
-
-    // The apron: four rectangles around the surround (never overlapping it, so there is
-    // nothing to z-fight at a distance).
-    let apron = linear_rgba(palette::APRON_SRGB, 1.0);
-    let lo = apron_centre_m() - Vec2::splat(APRON_HALF_EXTENT_M);
-    let hi = apron_centre_m() + Vec2::splat(APRON_HALF_EXTENT_M);
-    mesh.push_ground_rect([lo.x, lo.y], [hi.x, surround_min.y], 0.0, apron);
-    mesh.push_ground_rect([lo.x, surround_max.y], [hi.x, hi.y], 0.0, apron);
-    mesh.push_ground_rect(
-        [lo.x, surround_min.y],
-        [surround_min.x, surround_max.y],
-        0.0,
-        apron,
-    );
-    mesh.push_ground_rect(
-        [surround_max.x, surround_min.y],
-        [hi.x, surround_max.y],
-        0.0,
-        apron,
-    );
 
     // Surround and court on one grid whose breaks include the doubles lines' outer edges,
     // so each cell is wholly inside or outside the court. Only grass varies across the
@@ -76,6 +54,27 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
         step_x_m,
     );
     let ys = breaks(surround_min.y, surround_max.y, &[0.0, far], step_y_m);
+
+    // The apron: strips around the surround (never overlapping it, so there is nothing to
+    // z-fight at a distance), split wherever the surround's grid meets them so that every
+    // edge is shared whole: no T-junction leaves a sub-pixel crack for the clear colour to
+    // show through (the sky is not drawn under the ground).
+    let apron = linear_rgba(palette::APRON_SRGB, 1.0);
+    let lo = APRON_CENTRE_M - Vec2::splat(APRON_HALF_EXTENT_M);
+    let hi = APRON_CENTRE_M + Vec2::splat(APRON_HALF_EXTENT_M);
+    let across: Vec<f32> = std::iter::once(lo.x)
+        .chain(xs.iter().copied())
+        .chain(std::iter::once(hi.x))
+        .collect();
+    for x in across.windows(2) {
+        mesh.push_ground_rect([x[0], lo.y], [x[1], surround_min.y], 0.0, apron);
+        mesh.push_ground_rect([x[0], surround_max.y], [x[1], hi.y], 0.0, apron);
+    }
+    for y in ys.windows(2) {
+        mesh.push_ground_rect([lo.x, y[0]], [surround_min.x, y[1]], 0.0, apron);
+        mesh.push_ground_rect([surround_max.x, y[0]], [hi.x, y[1]], 0.0, apron);
+    }
+
     for (j, y_pair) in ys.windows(2).enumerate() {
         for x_pair in xs.windows(2) {
             let centre = Vec2::new(0.5 * (x_pair[0] + x_pair[1]), 0.5 * (y_pair[0] + y_pair[1]));

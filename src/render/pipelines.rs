@@ -204,7 +204,8 @@ impl Pipelines {
 /// How a pipeline uses the depth buffer.
 #[derive(Clone, Copy)]
 enum Depth {
-    /// Tests at the far plane without writing: the sky, drawn where nothing else is.
+    /// Tests at (or within 1e-4 of) the far plane without writing: the sky, drawn where
+    /// nothing else is.
     FarPlane,
     /// Tests and writes (opaque geometry).
     Write,

@@ -11,7 +11,7 @@ use wgpu::util::DeviceExt;
 use super::ball::{ball_instances, sphere_mesh};
 use super::camera::Camera;
 use super::court::{
-    apron_centre_m, ground_mesh, lines_mesh, stands_mesh, APRON_HALF_EXTENT_M, STAND_HALF_WIDTH_M,
+    ground_mesh, lines_mesh, stands_mesh, APRON_CENTRE_M, APRON_HALF_EXTENT_M, STAND_HALF_WIDTH_M,
 };
 use super::device::{create_texture_2d, Gpu, Texture2d};
 use super::gpu_types::{BallInstance, FrameUniform, SkyUniform};
@@ -99,12 +99,7 @@ impl Renderer {
             zenith: linear_rgba(palette::SKY_ZENITH_SRGB, 1.0),
             horizon: linear_rgba(palette::SKY_HORIZON_SRGB, 1.0),
             ground: linear_rgba(palette::APRON_SRGB, 1.0),
-            ground_square_m: [
-                apron_centre_m().x,
-                apron_centre_m().y,
-                APRON_HALF_EXTENT_M,
-                0.0,
-            ],
+            ground_square_m: [APRON_CENTRE_M.x, APRON_CENTRE_M.y, APRON_HALF_EXTENT_M, 0.0],
         };
         let sky_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("sky"),
@@ -336,7 +331,7 @@ impl Renderer {
             pass.set_bind_group(0, &self.frame_slots[index].1, &[]);
             let prepared = pane.prepared;
 
-            // Nearest first, so that the ground hidden behind the stands and posts fails its
+            // Occluders first, so that the ground hidden behind the stands and posts fails its
             // depth test instead of being shaded and then covered.
             pass.set_pipeline(&self.pipelines.lit);
             draw(&mut pass, &self.posts);
@@ -351,7 +346,8 @@ impl Renderer {
             draw(&mut pass, &self.lines);
             draw(&mut pass, &self.tape);
 
-            // The sky after the opaque court, at the far plane: only pixels nothing covered
+            // The sky after the opaque court, at the far plane (or within 1e-4 of it): only
+            // pixels nothing covered
             // run its fragment shader (a full-screen pass costs ~15 ms at 1280×720 on
             // llvmpipe), and only the part of the screen where a ray can miss the ground is
             // rasterized at all (see shaders/sky.wgsl; ~4 ms less a frame with 4× MSAA).

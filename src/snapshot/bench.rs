@@ -35,9 +35,10 @@ pub struct RenderBench {
     pub trails: usize,
 }
 
-/// Times frames of `trails` serves at `size_px` (broadcast view; with `msaa_samples`, 1 or 4,
-/// where the adapter supports it, by default 4 where it does) and a three-serve snapshot at
-/// the same size written to a temporary file.
+/// Times frames of `trails` serves at `size_px` (broadcast view; without MSAA if
+/// `msaa_samples` is `Some(1)`, else with 4× MSAA where the adapter supports it) and a
+/// three-serve snapshot at the same size written to a temporary file (always as
+/// `spinlab snapshot` draws it, with 4× MSAA where supported).
 pub fn render_benchmark(
     size_px: [u32; 2],
     trails: usize,
@@ -57,7 +58,12 @@ pub fn render_benchmark(
     let gpu = &device;
     gpu.check_size(size_px)?;
     let supported = gpu.msaa_samples();
-    let mut renderer = Renderer::new(gpu, msaa_samples.map_or(supported, |n| n.min(supported)));
+    let samples = if msaa_samples == Some(1) {
+        1
+    } else {
+        supported
+    };
+    let mut renderer = Renderer::new(gpu, samples);
     let scene = scene_of(&simulated, SurfaceLook::Hard, None);
     let camera = ViewName::Broadcast.camera(&scene.path_points_m(), size_px);
     let prepared = renderer.prepare(gpu, &scene);

@@ -275,8 +275,14 @@ impl Snapshotter {
     /// Opens the device (a CPU adapter when there is no GPU) and builds the renderer with
     /// 4× MSAA where supported, else none.
     pub fn new() -> Result<Self, SnapshotError> {
+        Self::with_msaa(4)
+    }
+
+    /// [`Self::new`] with at most `samples` MSAA samples (1 draws without MSAA; 4 where the
+    /// adapter supports it), for checks that need every pixel's own colour.
+    pub fn with_msaa(samples: u32) -> Result<Self, SnapshotError> {
         let gpu = Gpu::headless()?;
-        let renderer = Renderer::new(&gpu, gpu.msaa_samples());
+        let renderer = Renderer::new(&gpu, if samples >= 4 { gpu.msaa_samples() } else { 1 });
         Ok(Self {
             gpu,
             renderer,
