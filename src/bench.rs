@@ -7,8 +7,11 @@ use crate::physics::{simulate, simulate_batch, Launch, Model, ServeSpec, SimErro
 /// The result of timing one model.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
 pub struct Throughput {
-    /// Serves simulated per second of wall time.
+    /// Serves simulated per second of wall time (the median window).
     pub serves_per_s: f64,
+    /// The fastest window's rate: another process taking the core only ever slows a window,
+    /// so the gap to the median shows how much the machine was shared while it ran.
+    pub best_serves_per_s: f64,
     /// Serves simulated.
     pub serves: u64,
     /// Samples per serve (steps plus events).
@@ -19,11 +22,12 @@ pub struct Throughput {
 /// core for a moment).
 pub const WINDOWS: usize = 5;
 
-/// The median rate over [`WINDOWS`] windows of `budget / WINDOWS` each, and the serves run.
+/// The median and the fastest rate over [`WINDOWS`] windows of `budget / WINDOWS` each, and
+/// the serves run.
 fn median_rate(
     budget: Duration,
     mut run_once: impl FnMut() -> Result<u64, SimError>,
-) -> Result<(f64, u64), SimError> {
+) -> Result<(f64, f64, u64), SimError> {
     let window = budget / WINDOWS as u32;
     let mut rates = Vec::with_capacity(WINDOWS);
     let mut total = 0;
@@ -37,7 +41,7 @@ fn median_rate(
         total += serves;
     }
     rates.sort_by(f64::total_cmp);
-    Ok((rates[WINDOWS / 2], total))
+    Ok((rates[WINDOWS / 2], rates[WINDOWS - 1], total))
 }
 
 /// Simulates `spec` under `model` one serve at a time for about `budget` and reports the
@@ -49,7 +53,7 @@ pub fn serves_per_second(
 ) -> Result<Throughput, SimError> {
     // Warm up caches and the branch predictor.
     let warm = simulate(spec, model)?;
-    let (serves_per_s, serves) = median_rate(budget, || {
+    let (serves_per_s, best_serves_per_s, serves) = median_rate(budget, || {
         for _ in 0..16 {
             std::hint::black_box(simulate(spec, model)?);
         }
@@ -57,6 +61,7 @@ pub fn serves_per_second(
     })?;
     Ok(Throughput {
         serves_per_s,
+        best_serves_per_s,
         serves,
         samples_per_serve: warm.samples.len(),
     })
@@ -95,12 +100,13 @@ pub fn batch_serves_per_second(
         Some(Err(e)) => return Err(e.clone()),
         None => 0,
     };
-    let (serves_per_s, serves) = median_rate(budget, || {
+    let (serves_per_s, best_serves_per_s, serves) = median_rate(budget, || {
         std::hint::black_box(simulate_batch(specs, model, &options));
         Ok(specs.len() as u64)
     })?;
     Ok(Throughput {
         serves_per_s,
+        best_serves_per_s,
         serves,
         samples_per_serve,
     })

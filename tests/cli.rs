@@ -180,6 +180,11 @@ fn bench_json_has_the_throughput_keys() {
     assert!(d["serves_per_s_validated"].as_f64().unwrap() > 0.0);
     assert!(d["serves_per_s_seed"].as_f64().unwrap() > 0.0);
     assert!(d["machine"].as_str().unwrap().contains("cores"));
+    // The fastest of the five windows is never slower than their median.
+    for model in ["validated", "seed"] {
+        let best = d[format!("best_window_serves_per_s_{model}")].as_f64().unwrap();
+        assert!(best >= d[format!("serves_per_s_{model}")].as_f64().unwrap(), "{model}");
+    }
 }
 
 /// A cause is printed once: an error that already quotes its cause (a file's line, a missing

@@ -79,6 +79,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "serves_per_s_seed": seed.serves_per_s,
             "serves_per_s_validated_one_at_a_time": validated_alone.serves_per_s,
             "serves_per_s_seed_one_at_a_time": seed_alone.serves_per_s,
+            "best_window_serves_per_s_validated": validated.best_serves_per_s,
+            "best_window_serves_per_s_seed": seed.best_serves_per_s,
             "samples_per_serve_validated": validated.samples_per_serve,
             "samples_per_serve_seed": seed.samples_per_serve,
             "window_map_201_ms": map.median_ms,
@@ -101,8 +103,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             ("seed", seed, seed_alone),
         ] {
             println!(
-                "{name:<9} model: {:>8.0} serves/s in batches of {LANES} lanes, {:>8.0} one at a time ({} samples per serve)",
-                batched.serves_per_s, alone.serves_per_s, batched.samples_per_serve
+                "{name:<9} model: {:>8.0} serves/s in batches of {LANES} lanes (fastest window {:.0}), {:>8.0} one at a time ({} samples per serve)",
+                batched.serves_per_s, batched.best_serves_per_s, alone.serves_per_s, batched.samples_per_serve
             );
         }
         println!(
