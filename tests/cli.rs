@@ -182,8 +182,13 @@ fn bench_json_has_the_throughput_keys() {
     assert!(d["machine"].as_str().unwrap().contains("cores"));
     // The fastest of the five windows is never slower than their median.
     for model in ["validated", "seed"] {
-        let best = d[format!("best_window_serves_per_s_{model}")].as_f64().unwrap();
-        assert!(best >= d[format!("serves_per_s_{model}")].as_f64().unwrap(), "{model}");
+        let best = d[format!("best_window_serves_per_s_{model}")]
+            .as_f64()
+            .unwrap();
+        assert!(
+            best >= d[format!("serves_per_s_{model}")].as_f64().unwrap(),
+            "{model}"
+        );
     }
 }
 
