@@ -2,6 +2,8 @@
 
 use std::process::Command;
 
+mod cli_support;
+
 fn spinlab() -> Command {
     Command::new(env!("CARGO_BIN_EXE_spinlab"))
 }
@@ -189,24 +191,15 @@ fn a_bad_set_file_exits_2_naming_file_line_and_field() {
 /// 1 or 4, and only with `--render` (exit 2, one line naming the flag).
 #[test]
 fn bench_render_takes_the_msaa_samples_it_names() {
-    let out = spinlab()
-        .args([
-            "bench",
-            "--render",
-            "--msaa",
-            "1",
-            "--json",
-            "--seconds",
-            "0.01",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let d = cli_support::json(&[
+        "bench",
+        "--render",
+        "--msaa",
+        "1",
+        "--json",
+        "--seconds",
+        "0.01",
+    ]);
     assert_eq!(d["render_msaa_samples"], 1);
     assert!(d["render_frame_ms_median"].as_f64().unwrap() > 0.0);
     for args in [

@@ -11,17 +11,13 @@ use glam::DVec2;
 use spinlab::physics;
 use spinlab::sim::analysis::AnalysisThread;
 use spinlab::ui::window_panel::{landing_cloud, AnalysisRequest};
-use spinlab::ui::{SpinLabUi, UiState, ViewImage};
+use spinlab::ui::{SpinLabUi, UiState};
+
+mod ui_support;
+use ui_support::{paused, window_harness};
 
 fn harness(state: UiState) -> Harness<'static, SpinLabUi> {
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .build_ui_state(
-            |ui, app: &mut SpinLabUi| {
-                app.ui(ui, ViewImage::default());
-            },
-            SpinLabUi::new(state),
-        )
+    window_harness(state, [1280.0, 800.0])
 }
 
 /// What the app does between frames: forward the UI's requests, hand back the answers. The
@@ -45,8 +41,7 @@ fn pump(harness: &mut Harness<'static, SpinLabUi>, thread: &mut AnalysisThread) 
 
 #[test]
 fn the_panel_shows_the_selected_serves_window_and_follows_its_edits() {
-    let mut state = UiState::default();
-    state.playback.playing = false;
+    let mut state = paused();
     state.window_panel.open = true;
     state.window_panel.grid = 51;
     let mut harness = harness(state);
@@ -80,8 +75,7 @@ fn the_panel_shows_the_selected_serves_window_and_follows_its_edits() {
 
 #[test]
 fn aiming_at_a_court_point_moves_the_serve_there_and_undo_takes_it_back() {
-    let mut state = UiState::default();
-    state.playback.playing = false;
+    let state = paused();
     let mut harness = harness(state);
     let mut thread = AnalysisThread::spawn(|| {}).unwrap();
     harness.run_steps(2);

@@ -10,20 +10,14 @@ use egui_kittest::Harness;
 
 use spinlab::physics;
 use spinlab::sim::SimThread;
-use spinlab::ui::{SpinLabUi, UiState, ViewImage};
+use spinlab::ui::SpinLabUi;
+
+mod ui_support;
+use ui_support::{paused, window_harness};
 
 /// A harness around the whole window's UI, with playback paused so frames settle.
 fn harness() -> Harness<'static, SpinLabUi> {
-    let mut state = UiState::default();
-    state.playback.playing = false;
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .build_ui_state(
-            |ui, app: &mut SpinLabUi| {
-                app.ui(ui, ViewImage::default());
-            },
-            SpinLabUi::new(state),
-        )
+    window_harness(paused(), [1280.0, 800.0])
 }
 
 /// What the app does between frames: send changed serves, take the result. The test waits
@@ -343,8 +337,7 @@ fn the_screenshot_has_the_requested_size_whatever_the_window_size() {
         ([1600.0, 1000.0], [640, 200], true, false),
     ];
     for (window, shot, split, panels) in cases {
-        let mut state = UiState::default();
-        state.playback.playing = false;
+        let mut state = paused();
         state
             .serves
             .push(spinlab::ui::ServeEdit::from_preset("kick").unwrap());
@@ -355,14 +348,7 @@ fn the_screenshot_has_the_requested_size_whatever_the_window_size() {
         if split {
             state.compare.layout = spinlab::render::Layout::Split;
         }
-        let mut harness = Harness::builder()
-            .with_size(egui::vec2(window[0], window[1]))
-            .build_ui_state(
-                |ui, app: &mut SpinLabUi| {
-                    app.ui(ui, ViewImage::default());
-                },
-                SpinLabUi::new(state),
-            );
+        let mut harness = window_harness(state, window);
         harness.run_steps(2);
         simulate(&mut harness, &mut sim);
         harness.key_press(egui::Key::S);
@@ -411,20 +397,12 @@ fn the_screenshot_with_the_panels_draws_the_windows_own_ui_around_the_view() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut sim = SimThread::spawn(|| {}).unwrap();
     let mut snapshotter = spinlab::snapshot::Snapshotter::new().expect("a CPU adapter");
-    let mut state = UiState::default();
-    state.playback.playing = false;
+    let mut state = paused();
     state
         .serves
         .push(spinlab::ui::ServeEdit::from_preset("kick").unwrap());
     state.serves[1].colour_srgb = 0x56B4E9;
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(900.0, 560.0))
-        .build_ui_state(
-            |ui, app: &mut SpinLabUi| {
-                app.ui(ui, ViewImage::default());
-            },
-            SpinLabUi::new(state),
-        );
+    let mut harness = window_harness(state, [900.0, 560.0]);
     harness.run_steps(2);
     simulate(&mut harness, &mut sim);
     let shot = [1600, 900];

@@ -3,6 +3,7 @@
 //! the command line resolves the same file. Driven through the window's own Load and Save
 //! buttons (egui_kittest).
 
+mod cli_support;
 mod set_support;
 
 use egui::accesskit::Role;
@@ -12,7 +13,10 @@ use egui_kittest::Harness;
 use spinlab::physics;
 use spinlab::serve_file::{read_layer, resolve, ServeLayer};
 use spinlab::serve_set::{load, save, ServeSet};
-use spinlab::ui::{SpinLabUi, UiState, ViewImage};
+use spinlab::ui::SpinLabUi;
+
+mod ui_support;
+use ui_support::{paused, window_harness};
 
 use set_support::every_field_set;
 
@@ -20,17 +24,17 @@ fn temp_dir(name: &str) -> std::path::PathBuf {
     set_support::temp_dir("uiset", name)
 }
 
-fn harness() -> Harness<'static, SpinLabUi> {
-    let mut state = UiState::default();
-    state.playback.playing = false;
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 900.0))
-        .build_ui_state(
-            |ui, app: &mut SpinLabUi| {
-                app.ui(ui, ViewImage::default());
-            },
-            SpinLabUi::new(state),
-        )
+/// The window with the every-field set (saved to `name`'s folder as in.toml) loaded through
+/// its Load button: the folder, the set, and the window.
+fn loaded_window(name: &str) -> (std::path::PathBuf, ServeSet, Harness<'static, SpinLabUi>) {
+    let dir = temp_dir(name);
+    let original = every_field_set();
+    let input = dir.join("in.toml");
+    save(&input, &original).unwrap();
+    let mut harness = window_harness(paused(), [1280.0, 900.0]);
+    harness.run_steps(2);
+    click_set_button(&mut harness, "Load", &input);
+    (dir, original, harness)
 }
 
 /// Clicks the set file row's button `label` with `path` in its field.
@@ -66,13 +70,7 @@ fn assert_same_fields(saved: &ServeSet, original: &ServeSet) {
 
 #[test]
 fn a_set_loaded_and_saved_in_the_window_keeps_every_field() {
-    let dir = temp_dir("keep");
-    let original = every_field_set();
-    let input = dir.join("in.toml");
-    save(&input, &original).unwrap();
-    let mut harness = harness();
-    harness.run_steps(2);
-    click_set_button(&mut harness, "Load", &input);
+    let (dir, original, mut harness) = loaded_window("keep");
     assert_eq!(harness.state().state.serves.len(), 4);
     // Show every serve's editor once (the custom surface, the step and the vertical wind
     // are drawn as notes), then save from the window.
@@ -89,13 +87,7 @@ fn a_set_loaded_and_saved_in_the_window_keeps_every_field() {
 
 #[test]
 fn an_edited_field_takes_its_new_value_and_every_other_field_is_kept() {
-    let dir = temp_dir("edit");
-    let original = every_field_set();
-    let input = dir.join("in.toml");
-    save(&input, &original).unwrap();
-    let mut harness = harness();
-    harness.run_steps(2);
-    click_set_button(&mut harness, "Load", &input);
+    let (dir, original, mut harness) = loaded_window("edit");
     // The first serve (speed in km/h in its file) gets 160 km/h from the speed slider.
     harness.state_mut().state.selected = 0;
     harness.run_steps(2);
@@ -116,13 +108,7 @@ fn an_edited_field_takes_its_new_value_and_every_other_field_is_kept() {
 
 #[test]
 fn the_window_simulates_a_loaded_serve_as_the_command_line_resolves_its_file() {
-    let dir = temp_dir("cli");
-    let original = every_field_set();
-    let input = dir.join("in.toml");
-    save(&input, &original).unwrap();
-    let mut harness = harness();
-    harness.run_steps(2);
-    click_set_button(&mut harness, "Load", &input);
+    let (dir, original, harness) = loaded_window("cli");
     let window = harness.state().state.named_serves();
     for (i, serve) in original.serves.iter().enumerate() {
         // `spinlab snapshot --set` (with no flags) and `spinlab simulate --serve FILE`.
@@ -142,18 +128,13 @@ fn the_window_simulates_a_loaded_serve_as_the_command_line_resolves_its_file() {
     assert!((window[1].model.dt_s - 2.5e-3).abs() < 1e-15);
     assert!((window[2].model.air.wind_mps.z + 1.25).abs() < 1e-12);
     // The same trajectory, to the last bit, as `spinlab simulate --serve` prints.
-    let binary = env!("CARGO_BIN_EXE_spinlab");
-    let out = std::process::Command::new(binary)
-        .args(["simulate", "--json", "--serve"])
-        .arg(dir.join("serve-0.toml"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let serve_file = dir.join("serve-0.toml");
+    let json = cli_support::json(&[
+        "simulate",
+        "--json",
+        "--serve",
+        serve_file.to_str().unwrap(),
+    ]);
     let cli_landing = &json["bounces"][0]["position_m"];
     let ours = physics::simulate(&window[0].spec, &window[0].model).unwrap();
     let landing = ours.bounces[0].position_m;
@@ -166,12 +147,7 @@ fn the_window_simulates_a_loaded_serve_as_the_command_line_resolves_its_file() {
 
 #[test]
 fn a_loaded_serve_keeps_its_file_fields_across_a_restart_of_the_window() {
-    let dir = temp_dir("restart");
-    let input = dir.join("in.toml");
-    save(&input, &every_field_set()).unwrap();
-    let mut harness = harness();
-    harness.run_steps(2);
-    click_set_button(&mut harness, "Load", &input);
+    let (dir, _, harness) = loaded_window("restart");
     let state = harness.state().state.clone();
     let config = dir.join("config");
     spinlab::settings::save(&config, &state).unwrap();

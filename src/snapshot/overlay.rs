@@ -121,17 +121,7 @@ impl Overlay {
         let mut output = None;
         // Two passes: the first lays out and loads fonts, the second paints settled sizes.
         for _ in 0..2 {
-            let mut input = egui::RawInput {
-                screen_rect: Some(screen),
-                max_texture_side: Some(gpu.max_texture_side_px() as usize),
-                time: Some(0.0),
-                ..Default::default()
-            };
-            input
-                .viewports
-                .entry(egui::ViewportId::ROOT)
-                .or_default()
-                .native_pixels_per_point = Some(pixels_per_point);
+            let input = still_input(screen, gpu.max_texture_side_px(), pixels_per_point, 0.0);
             let mut full = self.context.run_ui(input, |ui| {
                 if let Some(rows) = content.panel {
                     serve_panel(ui, rows);
@@ -311,4 +301,26 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                     }
                 });
         });
+}
+
+/// The input of one off-screen egui pass: `screen` (points) at `pixels_per_point`, the
+/// device's texture limit, and the time (s); no events.
+pub(super) fn still_input(
+    screen: egui::Rect,
+    max_texture_side_px: u32,
+    pixels_per_point: f32,
+    time_s: f64,
+) -> egui::RawInput {
+    let mut input = egui::RawInput {
+        screen_rect: Some(screen),
+        max_texture_side: Some(max_texture_side_px as usize),
+        time: Some(time_s),
+        ..Default::default()
+    };
+    input
+        .viewports
+        .entry(egui::ViewportId::ROOT)
+        .or_default()
+        .native_pixels_per_point = Some(pixels_per_point);
+    input
 }

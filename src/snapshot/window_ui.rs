@@ -11,7 +11,7 @@ use crate::render::readback::{read_rgba, OffscreenTarget};
 use crate::render::{Camera, Pane, RenderError, Scene, TARGET_FORMAT};
 use crate::ui::{SpinLabUi, ViewImage, ViewRequest};
 
-use super::overlay::{encode_egui_pass, EguiFrame};
+use super::overlay::{encode_egui_pass, still_input, EguiFrame};
 use super::window_scene::window_scene;
 use super::{Picture, SnapshotError, Snapshotter};
 
@@ -50,17 +50,7 @@ fn lay_out(shot: &mut SpinLabUi, size_px: [u32; 2], max_texture_side_px: u32) ->
     let mut textures = egui::TexturesDelta::default();
     let mut last = None;
     for pass in 0..=SETTLE_PASSES {
-        let mut input = egui::RawInput {
-            screen_rect: Some(screen),
-            max_texture_side: Some(max_texture_side_px as usize),
-            time: Some(pass as f64),
-            ..Default::default()
-        };
-        input
-            .viewports
-            .entry(egui::ViewportId::ROOT)
-            .or_default()
-            .native_pixels_per_point = Some(pixels_per_point);
+        let input = still_input(screen, max_texture_side_px, pixels_per_point, pass as f64);
         let mut view = None;
         let mut output = context.run_ui(input, |egui_ui| view = Some(shot.ui(egui_ui, image)));
         textures.append(std::mem::take(&mut output.textures_delta));

@@ -1,8 +1,7 @@
-//! A fixed amount of batch work, for profiling with `perf stat` / `perf record` (ignored by
-//! default): `cargo test --release --test batch_work -- --ignored --nocapture`, with
-//! `SPINLAB_WORK_MODEL=seed|validated` and `SPINLAB_WORK_BATCHES=N`
-//! (batches of the 64 serves
-//! `spinlab bench` times).
+//! A fixed amount of batch work, for profiling with `perf stat` / `perf record` (a program,
+//! not a check): `cargo bench --bench batch_work`, or the binary it builds under
+//! `target/release/deps/`, with `SPINLAB_WORK_MODEL=seed|validated` and
+//! `SPINLAB_WORK_BATCHES=N` (batches of the 64 serves `spinlab bench` times).
 
 use std::time::Instant;
 
@@ -12,9 +11,7 @@ use spinlab::serve_file::presets;
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
-#[test]
-#[ignore = "profiling workload, not a check"]
-fn fixed_batch_work() {
+fn main() {
     let model = match std::env::var("SPINLAB_WORK_MODEL").as_deref() {
         Ok("validated") => Model::validated(),
         _ => Model::seed(),
