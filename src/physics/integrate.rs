@@ -268,12 +268,8 @@ pub fn rk4_lanes<const N: usize>(params: &AeroParams, s: &[State; N], h: &[f64; 
     for (i, state) in s.iter().enumerate() {
         lanes.set(i, state);
     }
-    let next = rk4_soa(params, &lanes, h);
-    let mut out = *s;
-    for (i, state) in out.iter_mut().enumerate() {
-        *state = next.get(i);
-    }
-    out
+    rk4_soa_in_place(params, &mut lanes, h);
+    std::array::from_fn(|i| lanes.get(i))
 }
 
 /// Cubic Hermite interpolation of position (and its derivative) over a step of length `h`
