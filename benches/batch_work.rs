@@ -1,7 +1,8 @@
 //! A fixed amount of batch work, for profiling with `perf stat` / `perf record` (a program,
 //! not a check): `cargo bench --bench batch_work`, or the binary it builds under
 //! `target/release/deps/`, with `SPINLAB_WORK_MODEL=seed|validated` and
-//! `SPINLAB_WORK_BATCHES=N` (batches of the 64 serves `spinlab bench` times).
+//! `SPINLAB_WORK_BATCHES=N` (batches of the 64 serves `spinlab bench` times) and
+//! `SPINLAB_WORK_SET=N` (N serves per batch instead: how the samples' memory weighs).
 
 use std::time::Instant;
 
@@ -21,7 +22,11 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(200);
     let flat = presets::serve("flat").expect("shipped preset");
-    let set = spinlab::bench::variations(&flat.spec, 64);
+    let serves: usize = std::env::var("SPINLAB_WORK_SET")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(64);
+    let set = spinlab::bench::variations(&flat.spec, serves);
     let options = SimOptions {
         // SPINLAB_WORK_EVENTS_ONLY=1: keep only the events (to see what recording costs).
         record_steps: std::env::var_os("SPINLAB_WORK_EVENTS_ONLY").is_none(),

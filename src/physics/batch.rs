@@ -8,11 +8,7 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::flight::FlightRun;
-use super::forces::SeedSpin;
-use super::integrate::{
-    rk4_general_soa, rk4_lanes, rk4_seed_soa_with, rk4_soa_in_place, seed_shortcut_applies,
-    LaneStates, StageFractions, State,
-};
+use super::integrate::{rk4_lanes, rk4_soa_in_place, LaneStates, State};
 use super::model::{Model, Stepping};
 use super::seed::SeedRun;
 use super::spec::ServeSpec;
@@ -94,7 +90,7 @@ impl<'a> Start<'a> for SeedRun<'a> {
 /// the baseline. IEEE arithmetic gives the same bits on each (no fused multiply-adds are
 /// enabled), so only the speed differs. `work` is inlined into the feature-enabled copies.
 #[inline(always)]
-fn on_widest_vectors(work: impl FnOnce()) {
+pub(super) fn on_widest_vectors(work: impl FnOnce()) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor has just been checked for AVX-512F.
@@ -125,27 +121,6 @@ fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LA
     on_widest_vectors(
         #[inline(always)]
         || rk4_soa_in_place(params, states, hs),
-    );
-}
-
-/// [`step_lanes`] for seed runs, with the steps' fractions and the spins' terms kept by the
-/// caller (see [`rk4_seed_soa_with`]).
-pub(super) fn step_seed_lanes(
-    params: &AeroParams,
-    states: &mut LaneStates<LANES>,
-    hs: &[f64; LANES],
-    fractions: &StageFractions<LANES>,
-    spin: &SeedSpin<LANES>,
-) {
-    on_widest_vectors(
-        #[inline(always)]
-        || {
-            let shortcut = seed_shortcut_applies(params)
-                && rk4_seed_soa_with(params, states, hs, fractions, spin);
-            if !shortcut {
-                rk4_general_soa(params, states, hs);
-            }
-        },
     );
 }
 

@@ -41,6 +41,14 @@ impl Record {
         }
     }
 
+    /// [`Self::step`] without the peaks, for a caller that keeps them itself.
+    #[inline(always)]
+    pub fn step_sample(&mut self, t_s: f64, state: &State, phase: u8) {
+        if self.record_steps {
+            self.samples.push(sample(t_s, state, phase, false));
+        }
+    }
+
     /// Records an event state (always kept).
     pub fn event(&mut self, t_s: f64, state: &State, phase: u8) {
         self.note_height(state.p.z, phase);

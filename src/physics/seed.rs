@@ -115,8 +115,9 @@ fn at_seed_net(state: &State) -> bool {
 }
 
 #[inline(always)]
+#[allow(clippy::manual_range_contains)] // `contains` is `&&`: a branch, which stops vectorizing.
 fn in_seed_net(y_m: f64, z_m: f64) -> bool {
-    (11.88..=11.90).contains(&y_m) & (z_m <= 0.94)
+    (y_m >= 11.88) & (y_m <= 11.90) & (z_m <= 0.94)
 }
 
 /// Whether a step that ends at time `t_s` at height `z_m` and distance `y_m`, as the
@@ -132,14 +133,14 @@ pub(super) fn ordinary_step(
     time_cap_s: f64,
     y_m: f64,
     z_m: f64,
-    states_in_phase: usize,
+    states_in_phase: f64,
     net_pending: bool,
     before_y_m: f64,
 ) -> bool {
     let crossing = net_pending & (before_y_m < NET_Y_M) & (y_m >= NET_Y_M);
     (t_s <= time_cap_s)
         & (z_m > 0.0)
-        & (states_in_phase < SEED_MAX_STATES_PER_PHASE)
+        & (states_in_phase < SEED_MAX_STATES_PER_PHASE as f64)
         & !in_seed_net(y_m, z_m)
         & !crossing
 }
@@ -159,18 +160,6 @@ pub(super) struct Lent {
     pub net_pending: bool,
     /// The samples and peaks.
     pub record: Record,
-}
-
-impl Lent {
-    /// Takes an ordinary step (see [`ordinary_step`]) that ended in `next` at `t_s`: what
-    /// [`SeedRun::advance`] does for one.
-    #[inline(always)]
-    pub fn ordinary(&mut self, t_s: f64, next: &State) {
-        self.n += 1.0;
-        self.states_in_phase += 1;
-        self.record.step(t_s, next, self.phase);
-        self.before_y_m = next.p.y;
-    }
 }
 
 impl<'a> SeedRun<'a> {
@@ -355,7 +344,7 @@ impl Run for SeedRun<'_> {
                 self.time_cap_s,
                 next.p.y,
                 next.p.z,
-                states_in_phase,
+                states_in_phase as f64,
                 out.net.is_none(),
                 before_y,
             );

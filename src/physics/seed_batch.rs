@@ -5,16 +5,23 @@
 //! air, not at the net, nothing to locate. The general driver asks each lane's run what to do
 //! after every step, reading that run's fields from wherever it lives; here each lane holds
 //! what an ordinary step reads and writes (step count, phase, the samples and peaks: a
-//! [`Lent`]), the test for an ordinary step runs for all lanes at once, and only the rare
-//! other steps (a bounce, the net, the end) go back to the run. Each serve's arithmetic and
+//! [`Lent`]), kept field by field across the lanes (a [`Ledger`]) so that the test for an
+//! ordinary step and its counts and peaks run as whole-array arithmetic, in the same
+//! vector-unit function as the RK4 step; only the samples are pushed lane by lane, and only
+//! the rare other steps (a bounce, the net, the end) go back to the run. Each serve's arithmetic and
 //! records are exactly those of [`SeedRun`] alone. Like all of `physics`, it depends on no
 //! rendering, UI or thread code.
 
 use super::aero::AeroParams;
-use super::batch::{lane_goes_on, next_pending, results, start_runs, step_seed_lanes, Run, LANES};
+use super::batch::{
+    lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run, LANES,
+};
+use super::builder::Record;
 use super::error::SimError;
 use super::forces::SeedSpin;
-use super::integrate::{LaneStates, StageFractions};
+use super::integrate::{
+    rk4_general_soa, rk4_seed_soa_with, seed_shortcut_applies, LaneStates, StageFractions,
+};
 use super::model::Model;
 use super::seed::{ordinary_step, Lent, SeedRun};
 use super::spec::ServeSpec;
@@ -30,9 +37,9 @@ pub(super) fn drive(
 ) -> Vec<Result<Trajectory, SimError>> {
     let (mut runs, mut failures) = start_runs::<SeedRun>(specs, model, params, options);
     let (dt_s, time_cap_s) = (model.dt_s, options.time_cap_s);
-    // Lane k steps run `lane_run[k]`, and holds what that run lent it while it flies.
+    // Lane k steps run `lane_run[k]`, and the ledger holds what that run lent it.
     let mut lane_run: [Option<usize>; LANES] = [None; LANES];
-    let mut lent: [Option<Lent>; LANES] = std::array::from_fn(|_| None);
+    let mut ledger = Ledger::EMPTY;
     let mut next_run = 0usize;
     let mut states = LaneStates::<LANES>::ZERO;
     // A lane that never gets a run still steps, with the seed's step (an idle lane with h = 0
@@ -51,7 +58,9 @@ pub(super) fn drive(
                     states.set(k, &state);
                     hs[k] = h;
                     lane_run[k] = Some(i);
-                    lent[k] = runs[i].lend();
+                    if let Some(lent) = runs[i].lend() {
+                        ledger.lend(k, lent);
+                    }
                     changed = true;
                 }
             }
@@ -65,51 +74,205 @@ pub(super) fn drive(
             changed = false;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        step_seed_lanes(params, &mut states, &hs, &fractions, &spin);
-
-        // Which lanes took an ordinary step, all at once (lanes without a loan never do).
-        let mut ordinary = [false; LANES];
-        let mut t_s = [0.0; LANES];
+        let (ordinary, t_s) = step_lanes(
+            params,
+            &mut states,
+            &hs,
+            &fractions,
+            &spin,
+            &mut ledger,
+            [dt_s, time_cap_s],
+        );
         for k in 0..LANES {
-            if let Some(l) = &lent[k] {
-                t_s[k] = (l.n + 1.0) * dt_s;
-                ordinary[k] = ordinary_step(
-                    t_s[k],
-                    time_cap_s,
-                    states.p.y[k],
-                    states.p.z[k],
-                    l.states_in_phase + 1,
-                    l.net_pending,
-                    l.before_y_m,
-                );
+            // An ordinary step is a seed step: its lane steps on with dt.
+            if ordinary[k] & (hs[k].to_bits() != dt_s.to_bits()) {
+                hs[k] = dt_s;
+                changed = true;
             }
         }
-
         for k in 0..LANES {
-            let Some(i) = lane_run[k] else { continue };
-            let next = states.get(k);
             if ordinary[k] {
-                if let Some(l) = lent[k].as_mut() {
-                    l.ordinary(t_s[k], &next);
-                    if hs[k].to_bits() != dt_s.to_bits() {
-                        hs[k] = dt_s;
-                        changed = true;
-                    }
-                    continue;
-                }
+                ledger.records[k].step_sample(t_s[k], &states.get(k), ledger.phase[k]);
+                continue;
             }
+            let Some(i) = lane_run[k] else { continue };
             // Anything else is the run's own business, with its loan returned first.
             changed = true;
-            if let Some(l) = lent[k].take() {
-                runs[i].take_back(l);
+            if let Some(lent) = ledger.take(k) {
+                runs[i].take_back(lent);
             }
-            let said = runs[i].advance(next);
+            let said = runs[i].advance(states.get(k));
             if lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
-                lent[k] = runs[i].lend();
+                if let Some(lent) = runs[i].lend() {
+                    ledger.lend(k, lent);
+                }
             } else {
                 lane_run[k] = None;
             }
         }
     }
     results(runs, failures)
+}
+
+/// One RK4 step of every lane (see [`rk4_seed_soa_with`]), and which lanes took an ordinary
+/// step and when ([`Ledger::ordinary_steps`]), in the widest vector registers the processor
+/// has.
+#[inline(always)]
+fn step_lanes(
+    params: &AeroParams,
+    states: &mut LaneStates<LANES>,
+    hs: &[f64; LANES],
+    fractions: &StageFractions<LANES>,
+    spin: &SeedSpin<LANES>,
+    ledger: &mut Ledger,
+    [dt_s, time_cap_s]: [f64; 2],
+) -> ([bool; LANES], [f64; LANES]) {
+    let mut sorted = ([false; LANES], [0.0; LANES]);
+    on_widest_vectors(
+        #[inline(always)]
+        || {
+            let shortcut = seed_shortcut_applies(params)
+                && rk4_seed_soa_with(params, states, hs, fractions, spin);
+            if !shortcut {
+                rk4_general_soa(params, states, hs);
+            }
+            sorted = ledger.ordinary_steps(states, dt_s, time_cap_s);
+        },
+    );
+    sorted
+}
+
+/// Every lane's loan, field by field, so that the test for an ordinary step and what such a
+/// step changes (see [`Lent`]) run for all lanes at once; only the samples are pushed lane
+/// by lane.
+struct Ledger {
+    /// Whether the lane holds a loan.
+    lent: [bool; LANES],
+    /// Steps taken.
+    n: [f64; LANES],
+    /// States recorded in this phase (whole numbers).
+    states_in_phase: [f64; LANES],
+    /// Where the pending step begins (m).
+    before_y_m: [f64; LANES],
+    /// No net-plane crossing recorded yet.
+    net_pending: [bool; LANES],
+    phase: [u8; LANES],
+    /// The phase is the one after the first bounce, whose peak is kept apart.
+    after_bounce: [bool; LANES],
+    /// Highest centre so far (m).
+    peak_m: [f64; LANES],
+    /// Highest centre after the first bounce (m; −∞ for none yet).
+    peak_after_bounce_m: [f64; LANES],
+    /// The samples (the record's peaks live in the arrays above while lent).
+    records: [Record; LANES],
+}
+
+impl Ledger {
+    const EMPTY: Self = Self {
+        lent: [false; LANES],
+        n: [0.0; LANES],
+        states_in_phase: [0.0; LANES],
+        before_y_m: [0.0; LANES],
+        net_pending: [false; LANES],
+        phase: [0; LANES],
+        after_bounce: [false; LANES],
+        peak_m: [f64::NEG_INFINITY; LANES],
+        peak_after_bounce_m: [f64::NEG_INFINITY; LANES],
+        records: [Record::EMPTY; LANES],
+    };
+
+    /// Holds `lent` for lane `k`.
+    fn lend(&mut self, k: usize, lent: Lent) {
+        let Lent {
+            n,
+            states_in_phase,
+            before_y_m,
+            phase,
+            net_pending,
+            mut record,
+        } = lent;
+        self.lent[k] = true;
+        self.n[k] = n;
+        self.states_in_phase[k] = states_in_phase as f64;
+        self.before_y_m[k] = before_y_m;
+        self.net_pending[k] = net_pending;
+        self.phase[k] = phase;
+        self.after_bounce[k] = phase == 2;
+        self.peak_m[k] = record.peak_height_m;
+        self.peak_after_bounce_m[k] = record.peak_after_bounce_m.unwrap_or(f64::NEG_INFINITY);
+        record.peak_height_m = f64::NEG_INFINITY;
+        record.peak_after_bounce_m = None;
+        self.records[k] = record;
+    }
+
+    /// Returns lane `k`'s loan, with its ordinary steps in it (`None` if it holds none).
+    fn take(&mut self, k: usize) -> Option<Lent> {
+        if !std::mem::take(&mut self.lent[k]) {
+            return None;
+        }
+        let mut record = std::mem::replace(&mut self.records[k], Record::EMPTY);
+        record.peak_height_m = self.peak_m[k];
+        let after = self.peak_after_bounce_m[k];
+        record.peak_after_bounce_m = (after != f64::NEG_INFINITY).then_some(after);
+        Some(Lent {
+            n: self.n[k],
+            states_in_phase: self.states_in_phase[k] as usize,
+            before_y_m: self.before_y_m[k],
+            phase: self.phase[k],
+            net_pending: self.net_pending[k],
+            record,
+        })
+    }
+
+    /// Which lanes' steps, just taken into `states`, were ordinary ([`ordinary_step`]), and
+    /// their times; takes those steps into the counts, the peaks and where the next step
+    /// begins (their samples are the caller's to push). Lanes without a loan never are.
+    #[inline(always)]
+    fn ordinary_steps(
+        &mut self,
+        states: &LaneStates<LANES>,
+        dt_s: f64,
+        time_cap_s: f64,
+    ) -> ([bool; LANES], [f64; LANES]) {
+        let (y_m, z_m) = (&states.p.y, &states.p.z);
+        let mut ordinary = [false; LANES];
+        let mut t_s = [0.0; LANES];
+        for k in 0..LANES {
+            let (y, z) = (y_m[k], z_m[k]);
+            let n = self.n[k] + 1.0;
+            let states_in_phase = self.states_in_phase[k] + 1.0;
+            let t = n * dt_s;
+            let yes = self.lent[k]
+                & ordinary_step(
+                    t,
+                    time_cap_s,
+                    y,
+                    z,
+                    states_in_phase,
+                    self.net_pending[k],
+                    self.before_y_m[k],
+                );
+            // What the lane's run would do for the step (`Record::note_height` included: an
+            // ordinary step's height is above the court, never NaN, so `max` is this select),
+            // as selects and whole-array stores, which vectorize.
+            ordinary[k] = yes;
+            t_s[k] = t;
+            self.n[k] = if yes { n } else { self.n[k] };
+            self.states_in_phase[k] = if yes {
+                states_in_phase
+            } else {
+                self.states_in_phase[k]
+            };
+            self.before_y_m[k] = if yes { y } else { self.before_y_m[k] };
+            let peak = self.peak_m[k];
+            self.peak_m[k] = if yes & (z > peak) { z } else { peak };
+            let after = self.peak_after_bounce_m[k];
+            self.peak_after_bounce_m[k] = if yes & self.after_bounce[k] & (z > after) {
+                z
+            } else {
+                after
+            };
+        }
+        (ordinary, t_s)
+    }
 }
