@@ -8,7 +8,7 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::flight::FlightRun;
-use super::integrate::{rk4_lanes, rk4_soa_in_place, LaneStates, State};
+use super::integrate::{rk4_lanes, LaneStates, State};
 use super::model::{Model, Stepping};
 use super::seed::SeedRun;
 use super::spec::ServeSpec;
@@ -116,14 +116,6 @@ fn with_avx2(work: impl FnOnce()) {
     work();
 }
 
-/// One RK4 step of every lane, in the widest vector registers the processor has.
-fn step_lanes(params: &AeroParams, states: &mut LaneStates<LANES>, hs: &[f64; LANES]) {
-    on_widest_vectors(
-        #[inline(always)]
-        || rk4_soa_in_place(params, states, hs),
-    );
-}
-
 /// Simulates one serve (inputs checked by the caller).
 pub fn run_one(
     spec: &ServeSpec,
@@ -166,49 +158,9 @@ pub fn run_batch(
     }
     let params = model.aero_params();
     match model.stepping {
-        Stepping::EventLocated => drive_batch::<FlightRun>(specs, model, &params, options),
+        Stepping::EventLocated => super::flight_batch::drive(specs, model, &params, options),
         Stepping::Seed => super::seed_batch::drive(specs, model, &params, options),
     }
-}
-
-fn drive_batch<'a, R: Start<'a>>(
-    specs: &[ServeSpec],
-    model: &'a Model,
-    params: &'a AeroParams,
-    options: &SimOptions,
-) -> Vec<Result<Trajectory, SimError>> {
-    let (mut runs, mut failures) = start_runs::<R>(specs, model, params, options);
-    // Each lane holds the index of the run it steps (runs stay where they are); the lanes'
-    // states stay in structure-of-arrays form from step to step.
-    let mut lanes: [Option<usize>; LANES] = [None; LANES];
-    let mut next_run = 0usize;
-    let mut states = LaneStates::<LANES>::ZERO;
-    let mut hs = [0.0; LANES];
-    loop {
-        // Give every idle lane the next run that has a step to take.
-        for k in 0..LANES {
-            if lanes[k].is_none() {
-                if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
-                    states.set(k, &state);
-                    hs[k] = h;
-                    lanes[k] = Some(i);
-                }
-            }
-        }
-        if lanes.iter().all(Option::is_none) {
-            break;
-        }
-        // Idle lanes step whatever state they last held; their results are dropped.
-        step_lanes(params, &mut states, &hs);
-        for (k, lane) in lanes.iter_mut().enumerate() {
-            let Some(i) = *lane else { continue };
-            let said = runs[i].advance(states.get(k));
-            if !lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
-                *lane = None;
-            }
-        }
-    }
-    results(runs, failures)
 }
 
 /// The next run from `*next_run` on that has a step to take, with that step's state and

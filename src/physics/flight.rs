@@ -7,7 +7,7 @@
 use super::aero::AeroParams;
 use super::batch::Run;
 use super::bounce::bounce_with;
-use super::builder::{classify_net_crossing, Builder};
+use super::builder::{classify_net_crossing, Builder, Record};
 use super::court::NET_Y_M;
 use super::error::SimError;
 use super::integrate::{apex_height, locate, Crossing, State};
@@ -61,6 +61,49 @@ impl<'a> FlightRun<'a> {
     fn t_next(&self) -> f64 {
         (self.n + 1) as f64 * self.model.dt_s
     }
+
+    /// Lends what ordinary steps need to a batch lane (`None` once the run has ended). Until
+    /// [`Self::take_back`], the run must not be advanced.
+    pub(super) fn lend(&mut self) -> Option<FlightLent> {
+        let out = self.out.as_mut()?;
+        Some(FlightLent {
+            t_s: self.t,
+            n: self.n as f64,
+            phase: self.phase,
+            net_pending: out.net.is_none(),
+            record: out.take_record(),
+        })
+    }
+
+    /// Takes back what [`Self::lend`] lent, with the lane's ordinary steps in it, and the
+    /// state the pending step starts from (the lane held it).
+    pub(super) fn take_back(&mut self, lent: FlightLent, state: State) {
+        debug_assert_eq!(lent.phase, self.phase, "an ordinary step keeps the phase");
+        self.t = lent.t_s;
+        self.n = lent.n as u64;
+        self.state = state;
+        if let Some(out) = self.out.as_mut() {
+            debug_assert_eq!(lent.net_pending, out.net.is_none(), "nor the net crossing");
+            out.put_record(lent.record);
+        }
+    }
+}
+
+/// What a run's ordinary steps read and change, lent to a batch lane
+/// ([`FlightRun::lend`]): an ordinary step is one that [`Run::accept`] only records (no net
+/// plane, ground contact or apex inside it) and after which the run steps on (within the
+/// time cap).
+pub(super) struct FlightLent {
+    /// Time of the pending step's start (s).
+    pub t_s: f64,
+    /// Steps on the grid so far (a whole number).
+    pub n: f64,
+    /// The phase.
+    pub phase: u8,
+    /// No net-plane crossing recorded yet.
+    pub net_pending: bool,
+    /// The samples and peaks.
+    pub record: Record,
 }
 
 impl Run for FlightRun<'_> {

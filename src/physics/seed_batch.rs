@@ -16,12 +16,12 @@ use super::aero::AeroParams;
 use super::batch::{
     lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run, LANES,
 };
-use super::builder::Record;
 use super::error::SimError;
 use super::forces::SeedSpin;
 use super::integrate::{
     rk4_general_soa, rk4_seed_soa_with, seed_shortcut_applies, LaneStates, StageFractions,
 };
+use super::lane_records::LaneRecords;
 use super::model::Model;
 use super::seed::{ordinary_step, Lent, SeedRun};
 use super::spec::ServeSpec;
@@ -92,7 +92,7 @@ pub(super) fn drive(
         }
         for k in 0..LANES {
             if ordinary[k] {
-                ledger.records[k].step_sample(t_s[k], &states.get(k), ledger.phase[k]);
+                ledger.records.push_step(k, t_s[k], &states.get(k));
                 continue;
             }
             let Some(i) = lane_run[k] else { continue };
@@ -146,8 +146,8 @@ fn step_lanes(
 /// step changes (see [`Lent`]) run for all lanes at once; only the samples are pushed lane
 /// by lane.
 struct Ledger {
-    /// Whether the lane holds a loan.
-    lent: [bool; LANES],
+    /// The records, phases and peaks.
+    records: LaneRecords,
     /// Steps taken.
     n: [f64; LANES],
     /// States recorded in this phase (whole numbers).
@@ -156,69 +156,34 @@ struct Ledger {
     before_y_m: [f64; LANES],
     /// No net-plane crossing recorded yet.
     net_pending: [bool; LANES],
-    phase: [u8; LANES],
-    /// The phase is the one after the first bounce, whose peak is kept apart.
-    after_bounce: [bool; LANES],
-    /// Highest centre so far (m).
-    peak_m: [f64; LANES],
-    /// Highest centre after the first bounce (m; −∞ for none yet).
-    peak_after_bounce_m: [f64; LANES],
-    /// The samples (the record's peaks live in the arrays above while lent).
-    records: [Record; LANES],
 }
 
 impl Ledger {
     const EMPTY: Self = Self {
-        lent: [false; LANES],
+        records: LaneRecords::EMPTY,
         n: [0.0; LANES],
         states_in_phase: [0.0; LANES],
         before_y_m: [0.0; LANES],
         net_pending: [false; LANES],
-        phase: [0; LANES],
-        after_bounce: [false; LANES],
-        peak_m: [f64::NEG_INFINITY; LANES],
-        peak_after_bounce_m: [f64::NEG_INFINITY; LANES],
-        records: [Record::EMPTY; LANES],
     };
 
     /// Holds `lent` for lane `k`.
     fn lend(&mut self, k: usize, lent: Lent) {
-        let Lent {
-            n,
-            states_in_phase,
-            before_y_m,
-            phase,
-            net_pending,
-            mut record,
-        } = lent;
-        self.lent[k] = true;
-        self.n[k] = n;
-        self.states_in_phase[k] = states_in_phase as f64;
-        self.before_y_m[k] = before_y_m;
-        self.net_pending[k] = net_pending;
-        self.phase[k] = phase;
-        self.after_bounce[k] = phase == 2;
-        self.peak_m[k] = record.peak_height_m;
-        self.peak_after_bounce_m[k] = record.peak_after_bounce_m.unwrap_or(f64::NEG_INFINITY);
-        record.peak_height_m = f64::NEG_INFINITY;
-        record.peak_after_bounce_m = None;
-        self.records[k] = record;
+        self.n[k] = lent.n;
+        self.states_in_phase[k] = lent.states_in_phase as f64;
+        self.before_y_m[k] = lent.before_y_m;
+        self.net_pending[k] = lent.net_pending;
+        self.records.lend(k, lent.phase, lent.record);
     }
 
     /// Returns lane `k`'s loan, with its ordinary steps in it (`None` if it holds none).
     fn take(&mut self, k: usize) -> Option<Lent> {
-        if !std::mem::take(&mut self.lent[k]) {
-            return None;
-        }
-        let mut record = std::mem::replace(&mut self.records[k], Record::EMPTY);
-        record.peak_height_m = self.peak_m[k];
-        let after = self.peak_after_bounce_m[k];
-        record.peak_after_bounce_m = (after != f64::NEG_INFINITY).then_some(after);
+        let record = self.records.take(k)?;
         Some(Lent {
             n: self.n[k],
             states_in_phase: self.states_in_phase[k] as usize,
             before_y_m: self.before_y_m[k],
-            phase: self.phase[k],
+            phase: self.records.phase[k],
             net_pending: self.net_pending[k],
             record,
         })
@@ -242,7 +207,7 @@ impl Ledger {
             let n = self.n[k] + 1.0;
             let states_in_phase = self.states_in_phase[k] + 1.0;
             let t = n * dt_s;
-            let yes = self.lent[k]
+            let yes = self.records.lent[k]
                 & ordinary_step(
                     t,
                     time_cap_s,
@@ -252,9 +217,8 @@ impl Ledger {
                     self.net_pending[k],
                     self.before_y_m[k],
                 );
-            // What the lane's run would do for the step (`Record::note_height` included: an
-            // ordinary step's height is above the court, never NaN, so `max` is this select),
-            // as selects and whole-array stores, which vectorize.
+            // What the lane's run would do for the step, as selects and whole-array stores,
+            // which vectorize.
             ordinary[k] = yes;
             t_s[k] = t;
             self.n[k] = if yes { n } else { self.n[k] };
@@ -264,15 +228,9 @@ impl Ledger {
                 self.states_in_phase[k]
             };
             self.before_y_m[k] = if yes { y } else { self.before_y_m[k] };
-            let peak = self.peak_m[k];
-            self.peak_m[k] = if yes & (z > peak) { z } else { peak };
-            let after = self.peak_after_bounce_m[k];
-            self.peak_after_bounce_m[k] = if yes & self.after_bounce[k] & (z > after) {
-                z
-            } else {
-                after
-            };
         }
+        // An ordinary step is above the court: its height is finite.
+        self.records.note_heights(&ordinary, z_m);
         (ordinary, t_s)
     }
 }

@@ -1,0 +1,215 @@
+//! The validated model's batch driver: [`LANES`] event-located runs stepped side by side,
+//! with the bookkeeping of their ordinary steps done on per-lane arrays.
+//!
+//! Almost every step of a serve is ordinary: no net plane, ground contact or apex inside it,
+//! and the time cap still ahead. For those, [`FlightRun::accept`] only moves the clock and
+//! records the state; here each lane holds what that touches (a [`FlightLent`]) field by
+//! field (a [`Ledger`]), the test and the clock run as whole-array arithmetic in the same
+//! vector-unit function as the RK4 step, and only the rare other steps go back to the run,
+//! with the state the step started from. Each serve's arithmetic and records are exactly
+//! those of [`FlightRun`] alone. Like all of `physics`, it depends on no rendering, UI or
+//! thread code.
+
+use super::aero::AeroParams;
+use super::batch::{
+    lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run, LANES,
+};
+use super::court::NET_Y_M;
+use super::error::SimError;
+use super::flight::{FlightLent, FlightRun};
+use super::integrate::{rk4_soa_in_place, LaneStates};
+use super::lane_records::LaneRecords;
+use super::model::Model;
+use super::spec::ServeSpec;
+use super::trajectory::Trajectory;
+use super::SimOptions;
+
+/// Simulates every serve under the event-located `model`, [`LANES`] at a time on this
+/// thread.
+pub(super) fn drive(
+    specs: &[ServeSpec],
+    model: &Model,
+    params: &AeroParams,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
+    let (mut runs, mut failures) = start_runs::<FlightRun>(specs, model, params, options);
+    let limits = Limits {
+        dt_s: model.dt_s,
+        time_cap_s: options.time_cap_s,
+        radius_m: model.ball.radius_m,
+    };
+    // Lane k steps run `lane_run[k]`, and the ledger holds what that run lent it.
+    let mut lane_run: [Option<usize>; LANES] = [None; LANES];
+    let mut ledger = Ledger::EMPTY;
+    let mut next_run = 0usize;
+    let mut states = LaneStates::<LANES>::ZERO;
+    let mut hs = [0.0; LANES];
+    loop {
+        // Give every idle lane the next run that has a step to take.
+        for k in 0..LANES {
+            if lane_run[k].is_none() {
+                if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
+                    states.set(k, &state);
+                    hs[k] = h;
+                    lane_run[k] = Some(i);
+                    if let Some(lent) = runs[i].lend() {
+                        ledger.lend(k, lent);
+                    }
+                }
+            }
+        }
+        if lane_run.iter().all(Option::is_none) {
+            break;
+        }
+        // Idle lanes step whatever state they last held; their results are dropped.
+        let before = states;
+        let (ordinary, t_s) =
+            step_lanes(params, &mut states, &mut hs, &mut ledger, &before, &limits);
+        for k in 0..LANES {
+            if ordinary[k] {
+                ledger.records.push_step(k, t_s[k], &states.get(k));
+                continue;
+            }
+            let Some(i) = lane_run[k] else { continue };
+            // Anything else is the run's own business, with its loan returned first.
+            if let Some(lent) = ledger.take(k) {
+                runs[i].take_back(lent, before.get(k));
+            }
+            let said = runs[i].advance(states.get(k));
+            if lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
+                if let Some(lent) = runs[i].lend() {
+                    ledger.lend(k, lent);
+                }
+            } else {
+                lane_run[k] = None;
+            }
+        }
+    }
+    results(runs, failures)
+}
+
+/// What every lane's ordinary-step test reads of the model and options.
+struct Limits {
+    dt_s: f64,
+    time_cap_s: f64,
+    radius_m: f64,
+}
+
+/// One RK4 step of every lane, and which lanes took an ordinary step and when
+/// ([`Ledger::ordinary_steps`], which also sets those lanes' next step lengths), in the
+/// widest vector registers the processor has.
+#[inline(always)]
+fn step_lanes(
+    params: &AeroParams,
+    states: &mut LaneStates<LANES>,
+    hs: &mut [f64; LANES],
+    ledger: &mut Ledger,
+    before: &LaneStates<LANES>,
+    limits: &Limits,
+) -> ([bool; LANES], [f64; LANES]) {
+    let mut sorted = ([false; LANES], [0.0; LANES]);
+    on_widest_vectors(
+        #[inline(always)]
+        || {
+            rk4_soa_in_place(params, states, hs);
+            sorted = ledger.ordinary_steps(before, states, hs, limits);
+        },
+    );
+    sorted
+}
+
+/// Every lane's loan, field by field, so that the test for an ordinary step and what such a
+/// step changes run for all lanes at once; only the samples are pushed lane by lane.
+struct Ledger {
+    /// The records, phases and peaks.
+    records: LaneRecords,
+    /// Time of the pending step's start (s).
+    t_s: [f64; LANES],
+    /// Steps on the grid so far (whole numbers).
+    n: [f64; LANES],
+    /// No net-plane crossing recorded yet.
+    net_pending: [bool; LANES],
+}
+
+impl Ledger {
+    const EMPTY: Self = Self {
+        records: LaneRecords::EMPTY,
+        t_s: [0.0; LANES],
+        n: [0.0; LANES],
+        net_pending: [false; LANES],
+    };
+
+    /// Holds `lent` for lane `k`.
+    fn lend(&mut self, k: usize, lent: FlightLent) {
+        self.t_s[k] = lent.t_s;
+        self.n[k] = lent.n;
+        self.net_pending[k] = lent.net_pending;
+        self.records.lend(k, lent.phase, lent.record);
+    }
+
+    /// Returns lane `k`'s loan, with its ordinary steps in it (`None` if it holds none).
+    fn take(&mut self, k: usize) -> Option<FlightLent> {
+        let record = self.records.take(k)?;
+        Some(FlightLent {
+            t_s: self.t_s[k],
+            n: self.n[k],
+            phase: self.records.phase[k],
+            net_pending: self.net_pending[k],
+            record,
+        })
+    }
+
+    /// Which lanes' steps from `before` to `after` were ordinary, and the times they ended;
+    /// takes those steps into the clocks, the peaks and the next step lengths `hs` (their
+    /// samples are the caller's to push). Lanes without a loan never are.
+    ///
+    /// The test is [`FlightRun::accept`]'s and [`Run::pending`]'s, without short-circuits:
+    /// no first crossing of the net plane, no ground contact (the centre going below one
+    /// radius), no apex (vertical velocity turning from up to not up), a finite height, and
+    /// the next step still before the time cap.
+    #[inline(always)]
+    fn ordinary_steps(
+        &mut self,
+        before: &LaneStates<LANES>,
+        after: &LaneStates<LANES>,
+        hs: &mut [f64; LANES],
+        limits: &Limits,
+    ) -> ([bool; LANES], [f64; LANES]) {
+        let Limits {
+            dt_s,
+            time_cap_s,
+            radius_m,
+        } = *limits;
+        let mut ordinary = [false; LANES];
+        let mut t_s = [0.0; LANES];
+        for k in 0..LANES {
+            let (y0, z0, vz0) = (before.p.y[k], before.p.z[k], before.v.z[k]);
+            let (y, z, vz) = (after.p.y[k], after.p.z[k], after.v.z[k]);
+            let n = self.n[k] + 1.0;
+            let t_next = n * dt_s;
+            let net = self.net_pending[k] & (y0 < NET_Y_M) & (y >= NET_Y_M);
+            let ground = (z < radius_m) & (z0 >= radius_m);
+            let apex = (vz0 > 0.0) & (vz <= 0.0);
+            let yes = self.records.lent[k]
+                & !net
+                & !ground
+                & !apex
+                & (z.abs() < f64::INFINITY)
+                & (t_next < time_cap_s);
+            // What the lane's run would do, as selects and whole-array stores (they
+            // vectorize): the clock moves to the step's end, and the next step ends on the
+            // grid point after it.
+            ordinary[k] = yes;
+            t_s[k] = t_next;
+            self.n[k] = if yes { n } else { self.n[k] };
+            self.t_s[k] = if yes { t_next } else { self.t_s[k] };
+            hs[k] = if yes {
+                (n + 1.0) * dt_s - t_next
+            } else {
+                hs[k]
+            };
+        }
+        self.records.note_heights(&ordinary, &after.p.z);
+        (ordinary, t_s)
+    }
+}
