@@ -163,6 +163,16 @@ pub fn run_batch(
     }
 }
 
+/// How many lanes may take a run before the batch's step `steps` (from 0): one more each
+/// step until all [`LANES`] are open. The allocator aligns the lanes' sample buffers alike, so
+/// lanes that start together write their samples at the same offsets at once, which fall in
+/// the same cache sets and evict each other; starting lane k k steps late puts their write
+/// positions a sample (88 bytes) apart, and later runs inherit that spread.
+#[inline(always)]
+pub(super) fn first_wave_lanes(steps: usize) -> usize {
+    steps.saturating_add(1).min(LANES)
+}
+
 /// The next run from `*next_run` on that has a step to take, with that step's state and
 /// length: what an idle lane takes on. A run that fails to start gets its failure and is
 /// passed over.

@@ -12,7 +12,8 @@
 
 use super::aero::AeroParams;
 use super::batch::{
-    lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run, LANES,
+    first_wave_lanes, lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run,
+    LANES,
 };
 use super::court::NET_Y_M;
 use super::error::SimError;
@@ -44,9 +45,11 @@ pub(super) fn drive(
     let mut next_run = 0usize;
     let mut states = LaneStates::<LANES>::ZERO;
     let mut hs = [0.0; LANES];
+    let mut steps = 0usize;
     loop {
-        // Give every idle lane the next run that has a step to take.
-        for k in 0..LANES {
+        // Give every idle lane the next run that has a step to take (lane k not before step
+        // k: see `first_wave_lanes`).
+        for k in 0..first_wave_lanes(steps) {
             if lane_run[k].is_none() {
                 if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
                     states.set(k, &state);
@@ -61,6 +64,7 @@ pub(super) fn drive(
         if lane_run.iter().all(Option::is_none) {
             break;
         }
+        steps = steps.saturating_add(1);
         // Idle lanes step whatever state they last held; their results are dropped.
         let before = states;
         let (ordinary, t_s) =

@@ -14,7 +14,8 @@
 
 use super::aero::AeroParams;
 use super::batch::{
-    lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run, LANES,
+    first_wave_lanes, lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run,
+    LANES,
 };
 use super::error::SimError;
 use super::forces::SeedSpin;
@@ -50,9 +51,11 @@ pub(super) fn drive(
     let mut fractions = StageFractions::of(&hs);
     let mut spin = SeedSpin::of(params, &states.w);
     let mut changed = true;
+    let mut steps = 0usize;
     loop {
-        // Give every idle lane the next run that has a step to take.
-        for k in 0..LANES {
+        // Give every idle lane the next run that has a step to take (lane k not before step
+        // k: see `first_wave_lanes`).
+        for k in 0..first_wave_lanes(steps) {
             if lane_run[k].is_none() {
                 if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
                     states.set(k, &state);
@@ -68,6 +71,7 @@ pub(super) fn drive(
         if lane_run.iter().all(Option::is_none) {
             break;
         }
+        steps = steps.saturating_add(1);
         if changed {
             fractions = StageFractions::of(&hs);
             spin = SeedSpin::of(params, &states.w);
