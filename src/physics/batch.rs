@@ -3,7 +3,8 @@
 //! An RK4 step is a chain of four dependent force evaluations, each waiting on a square root,
 //! so a lone serve leaves most of a core idle. Stepping [`LANES`] serves side by side lets the
 //! processor overlap their chains; each serve's arithmetic is exactly what it would be alone,
-//! so results are bit-identical to [`super::simulate_with`].
+//! so results are bit-identical to [`super::simulate_with`]. Each stepping has its own batch
+//! driver (`flight_batch`, `seed_batch`); what they share lives here.
 
 use super::aero::AeroParams;
 use super::error::SimError;
