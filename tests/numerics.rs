@@ -205,6 +205,28 @@ fn negated_sidespin_and_x_mirror_the_path() {
     }
 }
 
+/// `==` on f64 takes −0.0 for +0.0; `{:?}` prints every f64 in a form that reads back to its
+/// bits (signed zeros included), so equal texts mean equal values bit for bit.
+fn assert_same_bits<T: std::fmt::Debug>(batched: &T, alone: &T, context: &str) {
+    let (batched, alone) = (format!("{batched:?}"), format!("{alone:?}"));
+    if let Some(at) = batched.bytes().zip(alone.bytes()).position(|(b, a)| b != a) {
+        let around = |text: &str| {
+            text.get(at.saturating_sub(80)..(at + 80).min(text.len()))
+                .map(str::to_owned)
+        };
+        panic!(
+            "{context}: batched and alone differ at byte {at}:\nbatched …{:?}…\nalone   …{:?}…",
+            around(&batched),
+            around(&alone)
+        );
+    }
+    assert_eq!(
+        batched.len(),
+        alone.len(),
+        "{context}: one result is longer"
+    );
+}
+
 #[test]
 fn a_batch_gives_the_same_bits_as_serves_run_alone() {
     let flat = presets::serve("flat").unwrap();
@@ -212,7 +234,8 @@ fn a_batch_gives_the_same_bits_as_serves_run_alone() {
     for model in [Model::validated(), Model::seed()] {
         let batch = spinlab::physics::simulate_batch(&set, &model, &SimOptions::default());
         for (spec, result) in set.iter().zip(batch) {
-            assert_eq!(result.unwrap(), simulate(spec, &model).unwrap());
+            let alone = simulate(spec, &model).unwrap();
+            assert_same_bits(&result.unwrap(), &alone, &format!("{:?}", model.aero));
         }
     }
 }
@@ -270,7 +293,7 @@ fn a_batch_of_every_kind_of_serve_gives_each_its_result_alone() {
                 if let Ok(t) = &alone {
                     ends.push(t.end.reason);
                 }
-                assert_eq!(result, alone, "{:?} {options:?}", model.aero);
+                assert_same_bits(&result, &alone, &format!("{:?} {options:?}", model.aero));
             }
             // The set really holds what it is meant to: a refused serve, a net hit (in
             // 0.3 s, before the cap), and, capped at 0.3 s, every other serve still flying.
