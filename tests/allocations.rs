@@ -4,7 +4,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use spinlab::physics::{simulate_with, Model, SimOptions};
+use spinlab::physics::{simulate_batch, simulate_with, Model, SimOptions};
 use spinlab::serve_file::presets;
 
 struct Counting;
@@ -37,6 +37,23 @@ fn allocations_for(preset: &str, model: &Model, options: &SimOptions) -> (usize,
     (count, t.samples.len())
 }
 
+/// Allocations of a batch of `serves` variations of `preset` (as `spinlab bench` times), and
+/// the samples of its first serve.
+fn batch_allocations_for(
+    preset: &str,
+    serves: usize,
+    model: &Model,
+    options: &SimOptions,
+) -> (usize, usize) {
+    let serve = presets::serve(preset).unwrap();
+    let set = spinlab::bench::variations(&serve.spec, serves);
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let batch = simulate_batch(&set, model, options);
+    let count = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    let first = batch[0].as_ref().map_or(0, |t| t.samples.len());
+    (count, first)
+}
+
 #[test]
 fn allocations_do_not_grow_with_the_number_of_steps() {
     // This test binary runs one test, so no other thread allocates meanwhile.
@@ -66,6 +83,24 @@ fn allocations_do_not_grow_with_the_number_of_steps() {
                 model.stepping
             );
             assert!(many <= 8, "{many} allocations for {steps_many} samples");
+
+            // A batch (the lanes' own bookkeeping included) allocates a few times per serve (195
+            // for 64 serves when written), not per step: at most one buffer growth per serve.
+            let serves = 64;
+            let (few, steps_few) = batch_allocations_for("flat", serves, &coarse, &options);
+            let (many, steps_many) = batch_allocations_for("flat", serves, &model, &options);
+            if record_steps {
+                assert!(steps_many > 3 * steps_few, "{steps_many} vs {steps_few}");
+            }
+            assert!(
+                many <= few + serves,
+                "{:?} record_steps={record_steps}: batch {many} allocations vs {few}",
+                model.stepping
+            );
+            assert!(
+                many <= 4 * serves,
+                "batch: {many} allocations for {serves} serves"
+            );
         }
     }
 }
