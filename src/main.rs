@@ -43,6 +43,9 @@ fn main() {
         Err(error) => exit_on_parse_error(error),
     };
     if let Err(error) = cli::run(cli) {
+        if cli::is_closed_pipe(&error) {
+            return;
+        }
         eprintln!("spinlab: {}", one_line(&error));
         std::process::exit(if cli::is_usage_error(&error) { 2 } else { 1 });
     }

@@ -222,3 +222,50 @@ fn an_error_names_its_cause_once() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Output that cannot be written is one line and exit 1, never a panic (`println!` panics on
+/// a full disk); a reader that closes the pipe early (`spinlab … | head -1`) stops the command
+/// quietly with exit 0, as Unix tools do.
+#[test]
+fn unwritable_output_is_one_line_and_a_closed_pipe_is_quiet() {
+    use std::process::{Command, Stdio};
+    let bin = env!("CARGO_BIN_EXE_spinlab");
+    if let Ok(full) = std::fs::File::create("/dev/full") {
+        for args in [
+            vec!["simulate", "--preset", "kick"],
+            vec!["simulate", "--preset", "kick", "--json"],
+            vec!["trajectory", "--preset", "flat"],
+            vec!["cpr", "--surface", "clay"],
+            vec!["presets"],
+        ] {
+            let out = Command::new(bin)
+                .args(&args)
+                .stdout(full.try_clone().unwrap())
+                .output()
+                .unwrap();
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+            assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+            assert!(stderr.contains("writing the output"), "{args:?}: {stderr}");
+        }
+    }
+    // 10,201 CSV rows: far more than a pipe holds, so the writes after the close fail.
+    let mut child = Command::new(bin)
+        .args([
+            "service-window",
+            "--preset",
+            "flat",
+            "--grid",
+            "101",
+            "--csv",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+}

@@ -94,28 +94,31 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             object["adapter"] = r.adapter.clone().into();
             object["render_msaa_samples"] = r.msaa_samples.into();
         }
-        println!("{}", serde_json::to_string_pretty(&object)?);
+        say!("{}", serde_json::to_string_pretty(&object)?)?;
     } else {
-        println!("machine: {machine}");
-        println!("{SERVE}");
+        say!("machine: {machine}")?;
+        say!("{SERVE}")?;
         for (name, batched, alone) in [
             ("validated", validated, validated_alone),
             ("seed", seed, seed_alone),
         ] {
-            println!(
+            say!(
                 "{name:<9} model: {:>8.0} serves/s in batches of {LANES} lanes (fastest window {:.0}), {:>8.0} one at a time ({} samples per serve)",
                 batched.serves_per_s, batched.best_serves_per_s, alone.serves_per_s, batched.samples_per_serve
-            );
+            )?;
         }
-        println!(
+        say!(
             "service window: {:.1} ms median ({:.1} ms fastest, {} runs) on {} threads: {MAP}",
-            map.median_ms, map.min_ms, map.runs, map.threads
-        );
+            map.median_ms,
+            map.min_ms,
+            map.runs,
+            map.threads
+        )?;
         if let Some(r) = &render {
-            println!(
+            say!(
                 "render: {:.1} ms median frame (1280x720, 5 trails, {}x MSAA), snapshot {:.0} ms, on {}",
                 r.render_frame_ms_median, r.msaa_samples, r.snapshot_ms, r.adapter
-            );
+            )?;
         }
     }
     Ok(())

@@ -19,26 +19,29 @@ pub fn run(args: &CprArgs) -> anyhow::Result<()> {
     let model = args.model.layer()?.unwrap_or_default().resolve()?;
     let pace = court_pace_rating(&model.surface, &model)?;
     if args.json {
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(
                 &serde_json::json!({ "surface": model.surface, "pace": pace })
             )?
-        );
+        )?;
     } else {
         let s = &model.surface;
-        println!(
+        say!(
             "surface {} (μ {}, e_y {}, e_x {})",
-            s.name, s.mu, s.e_y, s.e_x
-        );
-        println!("ITF test: 30 m/s at 16° below the horizontal, no spin");
-        println!("e   = {:.3}", pace.e);
-        println!("μ   = {:.3}", pace.mu);
-        println!(
+            s.name,
+            s.mu,
+            s.e_y,
+            s.e_x
+        )?;
+        say!("ITF test: 30 m/s at 16° below the horizontal, no spin")?;
+        say!("e   = {:.3}", pace.e)?;
+        say!("μ   = {:.3}", pace.mu)?;
+        say!(
             "CPR = 100(1 − μ) + 150(0.81 − e) = {:.1}: {}",
             pace.cpr,
             pace.category.name()
-        );
+        )?;
     }
     Ok(())
 }

@@ -1,5 +1,22 @@
 //! The command line: subcommands run headless; no subcommand opens the window.
 
+/// Writes a line of a command's output to stdout (`println!`'s arguments), giving a closed
+/// pipe or a full disk back as an error ([`output_error`]) instead of `println!`'s panic.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*).map_err($crate::cli::output_error)
+    }};
+}
+
+/// [`say!`] without the newline (`print!`'s arguments).
+macro_rules! say_part {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*).map_err($crate::cli::output_error)
+    }};
+}
+
 mod bench;
 mod cpr;
 mod serve_args;
@@ -63,6 +80,21 @@ pub fn usage(message: impl Into<String>) -> anyhow::Error {
     UsageError(message.into()).into()
 }
 
+/// Writing a command's output to stdout failed.
+pub fn output_error(error: std::io::Error) -> anyhow::Error {
+    anyhow::Error::new(error).context("writing the output")
+}
+
+/// Whether an error is stdout closed by its reader (`spinlab … | head`): the reader has what
+/// it wanted, so the command stops quietly, as Unix tools do.
+pub fn is_closed_pipe(error: &anyhow::Error) -> bool {
+    error.chain().any(|cause| {
+        cause
+            .downcast_ref::<std::io::Error>()
+            .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
 /// Whether an error is the user's input (exit 2) rather than the program's or the system's.
 pub fn is_usage_error(error: &anyhow::Error) -> bool {
     use spinlab::physics::{InputError, SimError};
@@ -111,7 +143,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Presets) => {
             for name in spinlab::serve_file::presets::names() {
                 let serve = spinlab::serve_file::presets::layer(name)?;
-                println!("{name:<22} {}", serve.description.unwrap_or_default());
+                say!("{name:<22} {}", serve.description.unwrap_or_default())?;
             }
             Ok(())
         }

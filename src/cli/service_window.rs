@@ -94,12 +94,12 @@ pub fn run(args: &ServiceWindowArgs) -> anyhow::Result<()> {
         write_rgba_png_atomic(out, canvas.size_px, &canvas.rgba)?;
     }
     if args.csv {
-        print_csv(&window);
+        print_csv(&window)?;
     } else if args.json {
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&summary(&serve.name, &window, compute_ms, threads))?
-        );
+        )?;
     } else {
         print_readable(
             &serve.name,
@@ -107,9 +107,9 @@ pub fn run(args: &ServiceWindowArgs) -> anyhow::Result<()> {
             serve.model.stepping,
             compute_ms,
             threads,
-        );
+        )?;
         if let Some(out) = &args.out {
-            println!("  heatmap written to {}", out.display());
+            say!("  heatmap written to {}", out.display())?;
         }
     }
     Ok(())
@@ -163,68 +163,72 @@ fn print_readable(
     stepping: Stepping,
     compute_ms: f64,
     threads: usize,
-) {
+) -> anyhow::Result<()> {
     let map = &window.map;
     let g = map.grid;
     let [inside, long, wide, net] = map.counts();
-    println!(
+    say!(
         "{name}: service window into the {} box",
         map.box_side.name()
-    );
-    println!(
+    )?;
+    say!(
         "  grid        {n}×{n} launches, elevation {:+.3}° to {:+.3}°, azimuth {:+.3}° to {:+.3}°",
         g.elevation.min_deg,
         g.elevation.max_deg,
         g.azimuth.min_deg,
         g.azimuth.max_deg,
         n = g.n
-    );
-    println!(
+    )?;
+    say!(
         "  area        {:.3} deg² ({inside} in, {long} long, {wide} wide, {net} net)",
         map.area_deg2()
-    );
+    )?;
     match map.extents() {
-        Some((el, az)) => println!(
+        Some((el, az)) => say!(
             "  extents     elevation {:+.3}° to {:+.3}°, azimuth {:+.3}° to {:+.3}°",
-            el.min_deg, el.max_deg, az.min_deg, az.max_deg
-        ),
-        None => println!("  extents     none: no launch on this grid lands in the box"),
+            el.min_deg,
+            el.max_deg,
+            az.min_deg,
+            az.max_deg
+        )?,
+        None => say!("  extents     none: no launch on this grid lands in the box")?,
     }
     let (el, az) = window.aim_deg;
     match window.margin {
         Some(m) => {
-            println!("  aim         elevation {el:+.3}°, azimuth {az:+.3}°: in; margin for error");
-            println!(
+            say!("  aim         elevation {el:+.3}°, azimuth {az:+.3}°: in; margin for error")?;
+            say!(
                 "              elevation −{:.3}° ({} below) / +{:.3}° ({} above)",
                 m.elevation_down_deg,
                 m.faults[0].name(),
                 m.elevation_up_deg,
                 m.faults[1].name()
-            );
-            println!(
+            )?;
+            say!(
                 "              azimuth   −{:.3}° ({} left) / +{:.3}° ({} right)",
                 m.azimuth_left_deg,
                 m.faults[2].name(),
                 m.azimuth_right_deg,
                 m.faults[3].name()
-            );
+            )?;
         }
-        None => println!(
+        None => say!(
             "  aim         elevation {el:+.3}°, azimuth {az:+.3}°: {} (a fault)",
             window.aim_outcome.name()
-        ),
+        )?,
     }
     let method = match stepping {
         Stepping::EventLocated => "events located inside the step",
         Stepping::Seed => "the seed model's own stepping: contact on the step grid",
     };
-    println!(
+    say!(
         "  computed    in {compute_ms:.0} ms on {threads} thread(s), RK4 step {:.0} ms, {method}",
         window.sweep_dt_s * 1e3
-    );
+    )?;
+    Ok(())
 }
 
-fn print_csv(window: &ServiceWindow) {
+fn print_csv(window: &ServiceWindow) -> anyhow::Result<()> {
     let map = &window.map;
     let n = map.grid.n;
     let mut out = String::with_capacity(n * n * 64);
@@ -248,5 +252,6 @@ fn print_csv(window: &ServiceWindow) {
             ));
         }
     }
-    print!("{out}");
+    say_part!("{out}")?;
+    Ok(())
 }

@@ -55,12 +55,12 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let serve = args.serve.single()?;
     let trajectory = simulate(&serve.spec, &serve.model)?;
     if args.json {
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&summary(&serve, &trajectory))?
-        );
+        )?;
     } else {
-        print!("{}", readable(&serve, &trajectory));
+        say_part!("{}", readable(&serve, &trajectory))?;
     }
     Ok(())
 }

@@ -109,13 +109,13 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
             call: &aim.trajectory.call,
             iterations: aim.iterations,
         };
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        say!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
         let speed_kmh = match serve.spec.launch {
             Launch::Angles(a) => a.speed_mps * 3.6,
             Launch::Vectors { velocity_mps, .. } => velocity_mps.length() * 3.6,
         };
-        println!(
+        say!(
             "{} at {speed_kmh:.1} km/h from ({:.2}, {:.2}, {:.2}) m, aimed at ({:.3}, {:.3}) m",
             serve.name,
             serve.spec.position_m.x,
@@ -123,37 +123,38 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
             serve.spec.position_m.z,
             target.x,
             target.y
-        );
+        )?;
         if let Some(u) = unreachable {
-            println!("  no solution: {}; the closest launch found:", u.describe());
+            say!("  no solution: {}; the closest launch found:", u.describe())?;
         }
-        println!(
+        say!(
             "  elevation {:+.4}°   azimuth {:+.4}°",
-            aim.elevation_deg, aim.azimuth_deg
-        );
-        println!(
+            aim.elevation_deg,
+            aim.azimuth_deg
+        )?;
+        say!(
             "  lands      ({:.4}, {:.4}) m, {:.3} mm from the target",
             aim.landing_m.x,
             aim.landing_m.y,
             aim.miss_m * 1e3
-        );
+        )?;
         match aim.trajectory.net {
             Some(net) => match net.clearance_m {
-                Some(c) => println!("  net        clearance {c:+.3} m over the cord"),
-                None => println!("  net        passes outside the posts"),
+                Some(c) => say!("  net        clearance {c:+.3} m over the cord")?,
+                None => say!("  net        passes outside the posts")?,
             },
-            None => println!("  net        never reaches the net"),
+            None => say!("  net        never reaches the net")?,
         }
         let call = &aim.trajectory.call;
-        println!(
+        say!(
             "  call       {} box: {}{}",
             call.box_side.name(),
             call.result.name(),
             call.margin_mm
                 .map(|m| format!(", margin {m:+.0} mm"))
                 .unwrap_or_default()
-        );
-        println!("  iterations {}", aim.iterations);
+        )?;
+        say!("  iterations {}", aim.iterations)?;
     }
     if let Some(u) = unreachable {
         return Err(Unsolved {

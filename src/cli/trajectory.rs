@@ -23,8 +23,8 @@ pub fn run(args: &TrajectoryArgs) -> anyhow::Result<()> {
     let trajectory = simulate(&serve.spec, &serve.model)?;
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    write_csv(&mut out, &trajectory, args.every_ms)?;
-    out.flush()?;
+    write_csv(&mut out, &trajectory, args.every_ms).map_err(super::output_error)?;
+    out.flush().map_err(super::output_error)?;
     Ok(())
 }
 

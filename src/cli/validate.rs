@@ -16,24 +16,28 @@ pub fn run(args: &ValidateArgs) -> anyhow::Result<()> {
     let cases = all_cases()?;
     let failed = cases.iter().filter(|c| !c.pass).count();
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&cases)?);
+        say!("{}", serde_json::to_string_pretty(&cases)?)?;
     } else {
-        println!(
+        say!(
             "{:<4} {:<78} {:>14} {:>12} {:>16}",
-            "", "case", "measured", "SpinLab", "tolerance"
-        );
+            "",
+            "case",
+            "measured",
+            "SpinLab",
+            "tolerance"
+        )?;
         for c in &cases {
-            println!(
+            say!(
                 "{:<4} {:<78} {:>14} {:>12} {:>16}",
                 if c.pass { "pass" } else { "FAIL" },
                 c.name,
                 c.measured,
                 c.ours,
                 c.tolerance
-            );
-            println!("     source: {}", c.source);
+            )?;
+            say!("     source: {}", c.source)?;
         }
-        println!("{} passed, {} failed", cases.len() - failed, failed);
+        say!("{} passed, {} failed", cases.len() - failed, failed)?;
     }
     if failed > 0 {
         anyhow::bail!("{failed} validation case(s) outside their tolerance");
