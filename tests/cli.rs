@@ -101,6 +101,15 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
         (&["simulate", "--elevation-deg", "200"], "--elevation-deg"),
         (&["simulate", "--preset", "no-such-serve"], "no-such-serve"),
         (&["simulate", "--dt-ms", "0"], "--dt-ms"),
+        // The seed program keeps 5,000 states a phase: it steps 1 to 10 ms.
+        (
+            &["simulate", "--model", "seed", "--dt-ms", "0.5"],
+            "dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
+        ),
+        (
+            &["cpr", "--model", "seed", "--dt-ms", "0.005"],
+            "dt_ms (seed model)",
+        ),
         (&["simulate", "--surface", "ice"], "--surface"),
         (&["simulate", "--topspin-rpm", "-20000"], "--topspin-rpm"),
         (&["simulate", "--position", "1,2"], "--position"),

@@ -51,7 +51,12 @@ fn model() -> impl Strategy<Value = Model> {
                 Surface::itf_lab(),
             ][surface]
                 .clone();
-            m.dt_s = dt_ms * 1e-3;
+            // The seed model accepts 1 to 10 ms (its 5,000 states a phase), the others 0.001 to 10.
+            m.dt_s = if kind == 0 {
+                1.0 + (dt_ms - 0.2) * (9.0 / 9.8)
+            } else {
+                dt_ms
+            } * 1e-3;
             if kind == 3 {
                 m.air.wind_mps = DVec3::from(wind);
             }

@@ -97,7 +97,12 @@ impl Model {
 
     /// Checks every parameter against its accepted range.
     pub fn check(&self) -> Result<(), InputError> {
-        check_range("dt_ms", self.dt_s * 1e3, 0.001, 10.0, "ms")?;
+        match self.stepping {
+            Stepping::EventLocated => check_range("dt_ms", self.dt_s * 1e3, 0.001, 10.0, "ms")?,
+            // The seed program kept at most 5,000 states a phase: below 1 ms a long phase fills
+            // them before it ends, and the seed stops there. Its own step was 1 ms.
+            Stepping::Seed => check_range("dt_ms (seed model)", self.dt_s * 1e3, 1.0, 10.0, "ms")?,
+        }
         if let Some(cd) = self.drag_coefficient {
             check_range("cd", cd, 0.1, 1.5, "")?;
         }
