@@ -118,6 +118,19 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "/no/such/file.toml",
         ),
         (&["trajectory", "--every-ms", "0"], "--every-ms"),
+        // Two ways of saying one thing: neither may silently win.
+        (
+            &["simulate", "--velocity", "40,0,0", "--speed-kmh", "100"],
+            "--velocity: not together with --speed-kmh",
+        ),
+        (
+            &["simulate", "--spin", "0,0,0", "--topspin-rpm", "100"],
+            "--spin: not together with --topspin-rpm",
+        ),
+        (
+            &["simulate", "--air-density", "1.2", "--temperature-c", "40"],
+            "--air-density: not together with --temperature-c",
+        ),
         (
             &["simulate", "--preset", "flat", "--preset", "kick"],
             "--preset",

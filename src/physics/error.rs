@@ -2,9 +2,10 @@
 
 use thiserror::Error;
 
-/// A value outside what the model accepts, named as the user knows it.
-#[derive(Clone, Debug, Error, PartialEq)]
-#[error("{field}: {value} is out of range; accepted {accepted}")]
+/// A value outside what the model accepts, named as the user knows it: "`field`: `value` is
+/// out of range; accepted `accepted`", or, for two values that cannot be given together
+/// ([`InputError::conflict`], `value` empty), "`field`: `accepted`".
+#[derive(Clone, Debug, PartialEq)]
 pub struct InputError {
     /// The field or flag, as the user wrote it (`speed_kmh`, `surface.mu`, …).
     pub field: String,
@@ -14,7 +15,33 @@ pub struct InputError {
     pub accepted: String,
 }
 
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.value.is_empty() {
+            write!(f, "{}: {}", self.field, self.accepted)
+        } else {
+            write!(
+                f,
+                "{}: {} is out of range; accepted {}",
+                self.field, self.value, self.accepted
+            )
+        }
+    }
+}
+
+impl std::error::Error for InputError {}
+
 impl InputError {
+    /// `field` given together with `other`, which says the same thing another way (a raw
+    /// velocity and a speed): one of them must go.
+    pub fn conflict(field: impl Into<String>, other: &str) -> Self {
+        Self {
+            field: field.into(),
+            value: String::new(),
+            accepted: format!("not together with {other}; give one of the two"),
+        }
+    }
+
     /// An error for `field` with the rejected `value` and the `accepted` range.
     pub fn new(
         field: impl Into<String>,

@@ -187,16 +187,41 @@ impl ServeLayer {
             [(-10.0, 10.0), (-10.0, 23.77), (0.05, 5.0)],
             "m",
         )?;
-        let speeds = [self.speed_kmh, self.speed_mps, self.speed_mph]
-            .iter()
-            .filter(|s| s.is_some())
-            .count();
-        if speeds > 1 {
-            return Err(InputError::new(
-                naming.name("speed_kmh"),
-                "several speeds",
-                "one of speed_kmh, speed_mps, speed_mph",
-            ));
+        // Values that say the same thing two ways: the later one would silently win.
+        let given = |key: &'static str, value: bool| value.then_some(key);
+        let speeds = [
+            given("speed_kmh", self.speed_kmh.is_some()),
+            given("speed_mps", self.speed_mps.is_some()),
+            given("speed_mph", self.speed_mph.is_some()),
+        ];
+        let launch = [
+            given("speed_kmh", self.speed_kmh.is_some()),
+            given("speed_mps", self.speed_mps.is_some()),
+            given("speed_mph", self.speed_mph.is_some()),
+            given("elevation_deg", self.elevation_deg.is_some()),
+            given("azimuth_deg", self.azimuth_deg.is_some()),
+        ];
+        let frame_spins = [
+            given("topspin_rpm", self.topspin_rpm.is_some()),
+            given("sidespin_rpm", self.sidespin_rpm.is_some()),
+            given("gyro_rpm", self.gyro_rpm.is_some()),
+        ];
+        let conflict =
+            |field: &str, others: &[Option<&'static str>]| match others.iter().flatten().next() {
+                Some(other) => Err(InputError::conflict(
+                    naming.name(field),
+                    &naming.name(other),
+                )),
+                None => Ok(()),
+            };
+        if let Some(first) = speeds.iter().position(Option::is_some) {
+            conflict(speeds[first].unwrap_or_default(), &speeds[first + 1..])?;
+        }
+        if self.velocity_mps.is_some() {
+            conflict("velocity_mps", &launch)?;
+        }
+        if self.spin_rad_s.is_some() {
+            conflict("spin_rad_s", &frame_spins)?;
         }
         range(naming, "speed_kmh", self.speed_kmh, 1.0, MAX_KMH, "km/h")?;
         range(
@@ -438,6 +463,19 @@ fn own_frame(velocity_mps: [f64; 3]) -> LaunchAngles {
 impl ModelLayer {
     /// Checks every given value, in its own unit.
     pub fn check(&self, naming: Naming) -> Result<(), InputError> {
+        if self.air_density_kg_m3.is_some() {
+            let weather = [
+                ("temperature_c", self.temperature_c.is_some()),
+                ("altitude_m", self.altitude_m.is_some()),
+                ("humidity_percent", self.humidity_percent.is_some()),
+            ];
+            if let Some((other, _)) = weather.iter().find(|(_, given)| *given) {
+                return Err(InputError::conflict(
+                    naming.name("air_density_kg_m3"),
+                    &naming.name(other),
+                ));
+            }
+        }
         one_of(naming, "model", &self.model, &["validated", "seed"])?;
         one_of(
             naming,
