@@ -291,3 +291,48 @@ fn unwritable_output_is_one_line_and_a_closed_pipe_is_quiet() {
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     assert!(stderr.is_empty(), "{stderr}");
 }
+
+/// A step that does not divide `--every-ms` still gives a row every N ms: the first grid row
+/// at or after each multiple (before, only rows exactly on a multiple were kept: a 0.37 ms
+/// step gave 7 rows for a whole serve).
+#[test]
+fn trajectory_rows_come_every_n_ms_whatever_the_step() {
+    for (dt_ms, every_ms) in [("0.37", "10"), ("0.7", "1"), ("3", "10"), ("1", "10")] {
+        let out = spinlab(&[
+            "trajectory",
+            "--preset",
+            "flat",
+            "--dt-ms",
+            dt_ms,
+            "--every-ms",
+            every_ms,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let times: Vec<f64> = String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap().parse().unwrap())
+            .collect();
+        let (dt_s, every_s) = (
+            dt_ms.parse::<f64>().unwrap() * 1e-3,
+            every_ms.parse::<f64>().unwrap() * 1e-3,
+        );
+        // Each multiple of N has a row within one step after it (1e-9 s: printed times).
+        let end = *times.last().unwrap();
+        let mut k = 0.0;
+        while k * every_s < end - dt_s {
+            let due = k * every_s;
+            assert!(
+                times
+                    .iter()
+                    .any(|t| *t >= due - 1e-9 && *t < due + dt_s + 1e-9),
+                "dt {dt_ms} ms, every {every_ms} ms: no row within a step after {due} s"
+            );
+            k += 1.0;
+        }
+    }
+}

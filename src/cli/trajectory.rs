@@ -13,7 +13,8 @@ use spinlab::physics::{simulate, Trajectory};
 pub struct TrajectoryArgs {
     #[command(flatten)]
     pub serve: ServeArgs,
-    /// Keep grid rows every N ms (event rows are always kept).
+    /// Keep a grid row every N ms, 1 to 10000: the first at or after each multiple of N (event
+    /// rows are always kept).
     #[arg(long, value_name = "N", default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub every_ms: u32,
 }
@@ -28,7 +29,7 @@ pub fn run(args: &TrajectoryArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the CSV header and rows: step-grid rows at multiples of `every_ms` plus every event.
+/// Writes the CSV header and rows: a step-grid row every `every_ms` plus every event.
 pub fn write_csv(
     out: &mut impl Write,
     trajectory: &Trajectory,

@@ -10,8 +10,8 @@ use super::csv_field;
 /// The columns of `spinlab trajectory`.
 pub const TRAJECTORY_COLUMNS: &str = "t,x,y,z,vx,vy,vz,wx,wy,wz,phase";
 
-/// Writes the rows of `trajectory` (no header): step-grid rows at multiples of `every_ms`
-/// plus every event row; each row starts with `serve` and a comma when one is given.
+/// Writes the rows of `trajectory` (no header): the first step-grid row at or after each
+/// multiple of `every_ms` plus every event row; each row starts with `serve` and a comma when one is given.
 pub fn write_trajectory_csv(
     out: &mut dyn Write,
     trajectory: &Trajectory,
@@ -22,10 +22,16 @@ pub fn write_trajectory_csv(
     let lead = serve
         .map(|s| format!("{},", csv_field(s)))
         .unwrap_or_default();
+    // The first grid row at or after each multiple of N ms: exactly the multiples when the
+    // step divides N, every row when the step is N or longer.
+    let mut next_due_us = 0;
     for s in &trajectory.samples {
         let t_us = (s.t_s * 1e6).round() as i64;
-        if !s.event && t_us % every_us != 0 {
-            continue;
+        if !s.event {
+            if t_us < next_due_us {
+                continue;
+            }
+            next_due_us = (t_us.div_euclid(every_us) + 1) * every_us;
         }
         // Times are on a µs-exact grid or located to < 1 µs: 9 decimals lose nothing.
         let t = (s.t_s * 1e9).round() / 1e9;
