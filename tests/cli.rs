@@ -118,6 +118,16 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "/no/such/file.toml",
         ),
         (&["trajectory", "--every-ms", "0"], "--every-ms"),
+        // Integer flags name their range for a negative or fractional value too.
+        (
+            &["trajectory", "--every-ms", "-1"],
+            "accepted a whole number from 1 to 10000 ms",
+        ),
+        (
+            &["service-window", "--grid", "1.5"],
+            "accepted a whole number from 3 to 1001 launches per side",
+        ),
+        (&["bench", "--seconds", "-1"], "accepted 0.01 to 60 seconds"),
         // Two ways of saying one thing: neither may silently win.
         (
             &["simulate", "--velocity", "40,0,0", "--speed-kmh", "100"],

@@ -18,7 +18,7 @@ pub struct BenchArgs {
     #[arg(long)]
     pub json: bool,
     /// Seconds to spend on each figure (the median of five windows).
-    #[arg(long, default_value_t = 1.0, value_parser = seconds)]
+    #[arg(long, default_value_t = 1.0, value_parser = seconds, allow_hyphen_values = true)]
     pub seconds: f64,
     /// Also time the renderer: a 1280×720 frame with five trails and MSAA, and a whole
     /// three-serve snapshot.

@@ -80,6 +80,17 @@ pub fn usage(message: impl Into<String>) -> anyhow::Error {
     UsageError(message.into()).into()
 }
 
+/// A whole number from `min` to `max` (`unit` after the range), for integer flags: "-1",
+/// "1.5" or "many" get the accepted range, not the parser's own words.
+pub fn whole_number(text: &str, min: u32, max: u32, unit: &str) -> Result<u32, String> {
+    match text.trim().parse::<u32>() {
+        Ok(n) if (min..=max).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "'{text}': accepted a whole number from {min} to {max}{unit}"
+        )),
+    }
+}
+
 /// Writing a command's output to stdout failed.
 pub fn output_error(error: std::io::Error) -> anyhow::Error {
     anyhow::Error::new(error).context("writing the output")

@@ -16,12 +16,19 @@ use spinlab::physics::Stepping;
 use spinlab::snapshot::png::write_rgba_png_atomic;
 
 /// Flags of `spinlab service-window`.
+fn grid(text: &str) -> Result<usize, String> {
+    let (lo, hi) = GRID_RANGE;
+    // The range fits a u32: 3 to 1001.
+    super::whole_number(text, lo as u32, hi as u32, " launches per side").map(|n| n as usize)
+}
+
 #[derive(Args, Debug)]
 pub struct ServiceWindowArgs {
     #[command(flatten)]
     pub serve: ServeArgs,
     /// Launches per side of the elevation × azimuth grid (3 to 1001).
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_GRID)]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_GRID, value_parser = grid,
+          allow_hyphen_values = true)]
     pub grid: usize,
     /// Also draw the map as a PNG heatmap (in / long / wide / net, the aim marked).
     #[arg(long, value_name = "FILE.png")]

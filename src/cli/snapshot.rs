@@ -15,6 +15,10 @@ use spinlab::snapshot::{
 use super::{usage, ServeArgs};
 
 /// Flags of `spinlab snapshot`.
+fn fps(text: &str) -> Result<u32, String> {
+    super::whole_number(text, 1, 240, " frames per second")
+}
+
 #[derive(Args, Debug)]
 pub struct SnapshotArgs {
     /// The PNG to write (written atomically: a temporary file, then a rename).
@@ -31,7 +35,7 @@ pub struct SnapshotArgs {
     pub frames: Option<PathBuf>,
     /// Frames per second of serve time for --frames.
     #[arg(long, value_name = "N", default_value_t = 30, requires = "frames",
-          value_parser = clap::value_parser!(u32).range(1..=240))]
+          value_parser = fps, allow_hyphen_values = true)]
     pub fps: u32,
     /// A serve-set file (TOML, one [[serve]] table per serve): draws its visible serves in
     /// their colours; serve and model flags apply on top of each.

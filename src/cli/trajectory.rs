@@ -15,8 +15,13 @@ pub struct TrajectoryArgs {
     pub serve: ServeArgs,
     /// Keep a grid row every N ms, 1 to 10000: the first at or after each multiple of N (event
     /// rows are always kept).
-    #[arg(long, value_name = "N", default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    #[arg(long, value_name = "N", default_value_t = 10, value_parser = every_ms,
+          allow_hyphen_values = true)]
     pub every_ms: u32,
+}
+
+fn every_ms(text: &str) -> Result<u32, String> {
+    super::whole_number(text, 1, 10_000, " ms")
 }
 
 pub fn run(args: &TrajectoryArgs) -> anyhow::Result<()> {
