@@ -118,6 +118,12 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "/no/such/file.toml",
         ),
         (&["trajectory", "--every-ms", "0"], "--every-ms"),
+        // A named input file that cannot be read is input too, like a missing one.
+        (&["simulate", "--serve", "/"], "/: "),
+        (
+            &["snapshot", "--set", "/", "--out", "/tmp/never.png"],
+            "--set /: ",
+        ),
         // Integer flags name their range for a negative or fractional value too.
         (
             &["trajectory", "--every-ms", "-1"],

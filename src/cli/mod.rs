@@ -114,11 +114,9 @@ pub fn is_usage_error(error: &anyhow::Error) -> bool {
         cause.is::<UsageError>()
             || cause.is::<InputError>()
             || matches!(cause.downcast_ref::<SimError>(), Some(SimError::Input(_)))
-            || matches!(
-                cause.downcast_ref::<ServeFileError>(),
-                Some(e) if !matches!(e, ServeFileError::Io { .. })
-            )
-            || matches!(cause.downcast_ref::<ServeFileError>(), Some(ServeFileError::Io { source, .. }) if source.kind() == std::io::ErrorKind::NotFound)
+            // A serve file the user named that cannot be read (missing, a directory, not
+            // UTF-8) is their input as much as a misspelt field in it.
+            || cause.is::<ServeFileError>()
     })
 }
 

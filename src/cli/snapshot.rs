@@ -160,14 +160,8 @@ fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>
             .map(|(i, s)| (s, spinlab::render::palette::trail_colour_srgb(i)))
             .collect());
     };
-    let set = spinlab::serve_set::load(path).map_err(|e| match e {
-        spinlab::serve_set::SetFileError::Io { ref source, .. }
-            if source.kind() != std::io::ErrorKind::NotFound =>
-        {
-            anyhow::anyhow!("--set {e}")
-        }
-        other => usage(format!("--set {other}")),
-    })?;
+    // A set file that cannot be read (missing, a directory, not UTF-8) is input too.
+    let set = spinlab::serve_set::load(path).map_err(|e| usage(format!("--set {e}")))?;
     let flags = args.serve.flag_layer()?;
     let serves: Vec<(NamedServe, u32)> = set
         .serves
