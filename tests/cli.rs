@@ -178,8 +178,9 @@ fn a_misspelt_serve_file_field_is_refused_with_its_line() {
     let out = spinlab(&["simulate", "--serve", file.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
+    // `path:line: message`, as the serve-set files and a value out of range report it.
     assert!(
-        stderr.contains("line 3") && stderr.contains("topspn_rpm"),
+        stderr.contains("serve.toml:3: unknown field `topspn_rpm`"),
         "{stderr}"
     );
     assert_eq!(stderr.trim().lines().count(), 1, "one line: {stderr}");

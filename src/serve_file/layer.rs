@@ -160,7 +160,15 @@ impl ServeLayer {
     pub fn parse(text: &str, path: &str) -> Result<Self, ServeFileError> {
         let layer: ServeLayer = toml::from_str(text).map_err(|e| ServeFileError::Parse {
             path: path.to_string(),
-            message: one_line(&e.to_string()),
+            line: e.span().map_or(1, |s| {
+                text[..s.start.min(text.len())].matches('\n').count() + 1
+            }),
+            message: e
+                .message()
+                .lines()
+                .next()
+                .unwrap_or("invalid TOML")
+                .to_string(),
         })?;
         layer.check(Naming::FileKey).map_err(|source| {
             let key = source
@@ -619,18 +627,6 @@ fn line_of_key(text: &str, key: &str) -> Option<usize> {
         .map(|i| i + 1)
 }
 
-/// The parser's multi-line message folded into one line.
-fn one_line(message: &str) -> String {
-    message
-        .lines()
-        .map(str::trim)
-        .filter(|l| {
-            !l.is_empty() && *l != "|" && !l.chars().all(|c| c == '|' || c == '^' || c == ' ')
-        })
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -641,7 +637,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            err.contains("line 2") && err.contains("elevaton_deg"),
+            err.starts_with("s.toml:2: unknown field `elevaton_deg`"),
             "{err}"
         );
     }

@@ -45,11 +45,13 @@ pub enum ServeFileError {
     #[error(transparent)]
     Input(#[from] InputError),
     /// A file that is not valid TOML for a serve, or has an unknown field.
-    #[error("{path}: {message}")]
+    #[error("{path}:{line}: {message}")]
     Parse {
         /// The file.
         path: String,
-        /// The parser's message, with line and column.
+        /// 1-based line where the parser stopped.
+        line: usize,
+        /// The parser's message (its first line).
         message: String,
     },
     /// A value out of range in a file, with its line.
