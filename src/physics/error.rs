@@ -74,9 +74,60 @@ pub fn check_range(
         };
         Err(InputError::new(
             field,
-            value,
-            format!("{min} to {max}{unit}"),
+            readable(value),
+            format!("{} to {}{unit}", readable(min), readable(max)),
         ))
+    }
+}
+
+/// A number as a message shows it: at most four decimals (`0.2778`, not `0.2777777777777778`),
+/// and in exponent form when very large or very small (`1e308`, not 309 digits).
+pub fn readable(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        let text = format!("{x:.3e}");
+        // 1.000e308 → 1e308, 2.500e-7 → 2.5e-7.
+        match text.split_once('e') {
+            Some((mantissa, exponent)) => {
+                let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+                format!("{mantissa}e{exponent}")
+            }
+            None => text,
+        }
+    } else {
+        let text = format!("{x:.4}");
+        let text = if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            &text
+        };
+        // −0.0 reads as 0.
+        if text == "-0" {
+            "0".to_string()
+        } else {
+            text.to_string()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::readable;
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        for (x, text) in [
+            (500.0, "500"),
+            (0.2777777777777778, "0.2778"),
+            (83.33333333333333, "83.3333"),
+            (-1047.1975511965977, "-1047.1976"),
+            (1e308, "1e308"),
+            (2.5e-7, "2.5e-7"),
+            (-0.0, "0"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(readable(x), text, "{x}");
+        }
     }
 }
 
