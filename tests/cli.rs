@@ -134,6 +134,19 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "accepted a whole number from 3 to 1001 launches per side",
         ),
         (&["bench", "--seconds", "-1"], "accepted 0.01 to 60 seconds"),
+        // Named as the user gave them, not as the angles they turn into.
+        (
+            &["solve", "--target", "0,0"],
+            "target: y 0 m is out of range; accepted a point in front of the server",
+        ),
+        (
+            &["service-window", "--velocity", "0,-40,0"],
+            "launch direction: azimuth 180° is out of range",
+        ),
+        (
+            &["simulate", "--velocity", "60,60,0"],
+            "velocity (its speed): 84.8528 is out of range",
+        ),
         // Two ways of saying one thing: neither may silently win.
         (
             &["simulate", "--velocity", "40,0,0", "--speed-kmh", "100"],

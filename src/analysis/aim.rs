@@ -154,6 +154,17 @@ pub fn solve_aim(
         model,
     };
     let to_target = target_m - position_m.truncate();
+    if to_target.y <= 0.0 || !to_target.is_finite() {
+        // A serve goes toward the net: launch azimuths are within ±90° of +y.
+        return Err(SimError::Input(crate::physics::InputError::new(
+            "target",
+            format!("y {} m", crate::physics::error::readable(target_m.y)),
+            format!(
+                "a point in front of the server (y above {} m)",
+                crate::physics::error::readable(position_m.y)
+            ),
+        )));
+    }
     let azimuth0 = to_target.x.atan2(to_target.y).to_degrees();
     let d = DVec2::new(azimuth0.to_radians().sin(), azimuth0.to_radians().cos());
     let range_target = to_target.dot(d);

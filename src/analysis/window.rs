@@ -276,6 +276,20 @@ pub struct ServiceWindow {
     pub sweep_dt_s: f64,
 }
 
+/// Refuses a launch whose horizontal direction points away from the net (a raw velocity can
+/// say so): the map's launches are angles within ±90° of down the court.
+fn check_toward_the_net(azimuth_deg: f64) -> Result<(), SimError> {
+    if (-90.0..=90.0).contains(&azimuth_deg) {
+        Ok(())
+    } else {
+        Err(SimError::Input(crate::physics::InputError::new(
+            "launch direction",
+            format!("azimuth {}°", crate::physics::error::readable(azimuth_deg)),
+            "-90 to 90 ° (toward the net, +y)",
+        )))
+    }
+}
+
 /// Refuses a grid size outside [`GRID_RANGE`] (a map needs at least three launches a side).
 fn check_grid(n: usize) -> Result<(), SimError> {
     let (lo, hi) = GRID_RANGE;
@@ -485,6 +499,7 @@ pub fn service_window(
     check_grid(n)?;
     let fast = sweep_model(model);
     let angles = spec.launch.angles();
+    check_toward_the_net(angles.azimuth_rad.to_degrees())?;
     let aim_deg = (
         angles.elevation_rad.to_degrees(),
         angles.azimuth_rad.to_degrees(),

@@ -50,9 +50,18 @@ struct Report<'a> {
     iterations: u32,
 }
 
+/// How far the closest launch lands from the target, when it lands at all.
+fn closest(miss_m: f64) -> String {
+    if miss_m.is_finite() {
+        format!("; the closest lands {miss_m:.3} m away")
+    } else {
+        "; none found lands".to_string()
+    }
+}
+
 /// A target no launch reaches: the report is printed, then the command exits with 1.
 #[derive(Debug, thiserror::Error)]
-#[error("no launch lands on ({x:.3}, {y:.3}) m: {reason}; the closest lands {miss_m:.3} m away")]
+#[error("no launch lands on ({x:.3}, {y:.3}) m: {reason}{}", closest(*miss_m))]
 pub struct Unsolved {
     x: f64,
     y: f64,
@@ -132,12 +141,21 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
             aim.elevation_deg,
             aim.azimuth_deg
         )?;
-        say!(
-            "  lands      ({:.4}, {:.4}) m, {:.3} mm from the target",
-            aim.landing_m.x,
-            aim.landing_m.y,
-            aim.miss_m * 1e3
-        )?;
+        if aim.miss_m.is_finite() {
+            say!(
+                "  lands      ({:.4}, {:.4}) m, {:.3} mm from the target",
+                aim.landing_m.x,
+                aim.landing_m.y,
+                aim.miss_m * 1e3
+            )?;
+        } else {
+            // It never lands: the net (or the time cap) stopped it there.
+            say!(
+                "  stops      at ({:.4}, {:.4}) m, without landing",
+                aim.landing_m.x + 0.0,
+                aim.landing_m.y
+            )?;
+        }
         match aim.trajectory.net {
             Some(net) => match net.clearance_m {
                 Some(c) => say!("  net        clearance {c:+.3} m over the cord")?,

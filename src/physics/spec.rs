@@ -171,7 +171,7 @@ impl ServeSpec {
                     check_range(name, c, -MAX_SPEED_MPS, MAX_SPEED_MPS, "m/s")?;
                 }
                 check_range(
-                    "speed_mps",
+                    "velocity (its speed)",
                     velocity_mps.length(),
                     0.0,
                     MAX_SPEED_MPS,
