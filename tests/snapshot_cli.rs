@@ -160,6 +160,18 @@ fn a_set_in_split_panes_and_a_frame_sequence() {
     assert_eq!(names.first().map(String::as_str), Some("frame_00000.png"));
     assert_eq!(names.len(), 17, "{names:?}");
     assert_eq!(png_size(&frames.join("frame_00016.png")), Some((160, 90)));
+
+    // A shorter sequence into the same directory replaces it whole: at 2 fps, frames at 0.0,
+    // 0.5, 1.0, 1.5 and 1.579 s, and none of the 17 left past them.
+    let result = spinlab()
+        .args(["snapshot", "--size", "160x90", "--fps", "2", "--set"])
+        .arg(example_set())
+        .arg("--frames")
+        .arg(&frames)
+        .output()
+        .unwrap();
+    assert!(result.status.success());
+    assert_eq!(std::fs::read_dir(&frames).unwrap().count(), 5);
 }
 
 #[test]

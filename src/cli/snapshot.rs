@@ -132,6 +132,12 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
     match result {
         Ok(()) => Ok(()),
         Err(error @ SnapshotError::Size { .. }) => Err(usage(error.to_string())),
+        // Within the adapter's size limit but more than its memory holds: name the size.
+        Err(error) if error.to_string().contains("Out of Memory") => Err(anyhow::anyhow!(
+            "--size {}: the adapter ran out of memory for an image this large ({error}); \
+             accepted sizes its memory holds, e.g. up to 3840x2160",
+            args.size
+        )),
         // The library's messages name the file or the adapter already.
         Err(error) => Err(error.into()),
     }

@@ -477,7 +477,9 @@ pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=240;
 
 /// An image sequence of the replay: `DIR/frame_00000.png`, … at `fps` frames per second of
 /// serve time from contact to the end of the longest path (the last frame at that end),
-/// every serve launched together. Each PNG is written atomically; returns the frame count.
+/// every serve launched together. Each PNG is written atomically; frames of an earlier, longer
+/// sequence in `DIR` (`frame_NNNNN.png` past the new last one) are removed, so that the
+/// directory holds one sequence. Returns the frame count.
 pub fn snapshot_frames(
     serves: &[(NamedServe, u32)],
     options: &SnapshotOptions,
@@ -508,6 +510,13 @@ pub fn snapshot_frames(
         };
         let picture = snapshotter.render(&simulated, &frame)?;
         write_png_atomic(&directory.join(format!("frame_{k:05}.png")), &picture)?;
+    }
+    // An earlier sequence's frames past this one's end (numbered on from `count`).
+    for k in count.. {
+        let stale = directory.join(format!("frame_{k:05}.png"));
+        if std::fs::remove_file(&stale).is_err() {
+            break;
+        }
     }
     Ok(count)
 }
