@@ -134,6 +134,21 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "accepted a whole number from 3 to 1001 launches per side",
         ),
         (&["bench", "--seconds", "-1"], "accepted 0.01 to 60 seconds"),
+        // Options that would be silently ignored.
+        (
+            &["snapshot", "--out", "/tmp/never.png", "--fps", "10"],
+            "--fps: only with --frames",
+        ),
+        (
+            &[
+                "snapshot",
+                "--frames",
+                "/tmp/never-frames",
+                "--time-s",
+                "0.5",
+            ],
+            "--time-s",
+        ),
         // Named as the user gave them, not as the angles they turn into.
         (
             &["solve", "--target", "0,0"],

@@ -15,6 +15,9 @@ use spinlab::snapshot::{
 use super::{usage, ServeArgs};
 
 /// Flags of `spinlab snapshot`.
+/// Frames per second of `--frames` when `--fps` is not given.
+const DEFAULT_FPS: u32 = 30;
+
 fn fps(text: &str) -> Result<u32, String> {
     super::whole_number(text, 1, 240, " frames per second")
 }
@@ -33,10 +36,9 @@ pub struct SnapshotArgs {
     /// the end of the longest path, every serve launched together.
     #[arg(long, value_name = "DIR")]
     pub frames: Option<PathBuf>,
-    /// Frames per second of serve time for --frames.
-    #[arg(long, value_name = "N", default_value_t = 30, requires = "frames",
-          value_parser = fps, allow_hyphen_values = true)]
-    pub fps: u32,
+    /// Frames per second of serve time for --frames, 1 to 240 (default 30).
+    #[arg(long, value_name = "N", value_parser = fps, allow_hyphen_values = true)]
+    pub fps: Option<u32>,
     /// A serve-set file (TOML, one [[serve]] table per serve): draws its visible serves in
     /// their colours; serve and model flags apply on top of each.
     #[arg(long, value_name = "FILE.toml", conflicts_with_all = ["preset", "serve"])]
@@ -57,7 +59,12 @@ pub struct SnapshotArgs {
     pub view: String,
     /// Playback time in seconds since contact (trails up to it, balls at it); without it the
     /// whole paths, with each ball at its last position.
-    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        conflicts_with = "frames"
+    )]
     pub time_s: Option<f64>,
     /// Also draw the egui panels (serve list with colour, speed, call, margin).
     #[arg(long)]
@@ -92,6 +99,11 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
             names.join(", ")
         ))
     })?;
+    if args.fps.is_some() && args.frames.is_none() {
+        return Err(usage(
+            "--fps: only with --frames (a single picture has no frame rate)",
+        ));
+    }
     if let Some(t) = args.time_s {
         if !t.is_finite() || t < 0.0 {
             return Err(usage(format!(
@@ -119,13 +131,15 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         legend: !args.no_legend && (serves.len() > 1 || args.split),
     };
     let result = match (&args.frames, &args.out) {
-        (Some(directory), _) => snapshot_frames(&serves, &options, directory, args.fps).map(|n| {
-            eprintln!(
-                "spinlab: {n} frames at {} fps in {}",
-                args.fps,
-                directory.display()
-            );
-        }),
+        (Some(directory), _) => {
+            let fps = args.fps.unwrap_or(DEFAULT_FPS);
+            snapshot_frames(&serves, &options, directory, fps).map(|n| {
+                eprintln!(
+                    "spinlab: {n} frames at {fps} fps in {}",
+                    directory.display()
+                );
+            })
+        }
         (None, Some(out)) => picture_to_file(&serves, &options, out),
         (None, None) => Err(SnapshotError::Serve("--out or --frames is required".into())),
     };
