@@ -28,15 +28,15 @@ pub fn run(args: &CprArgs) -> anyhow::Result<()> {
     } else {
         let s = &model.surface;
         say!(
-            "surface {} (μ {}, e_y {}, e_x {})",
+            "surface {} (its bounce model: μ {}, e_y {}, e_x {})",
             s.name,
             s.mu,
             s.e_y,
             s.e_x
         )?;
         say!("ITF test: 30 m/s at 16° below the horizontal, no spin")?;
-        say!("e   = {:.3}", pace.e)?;
-        say!("μ   = {:.3}", pace.mu)?;
+        say!("e   = {:.3} (measured from the bounce)", pace.e)?;
+        say!("μ   = {:.3} (measured from the bounce)", pace.mu)?;
         say!(
             "CPR = 100(1 − μ) + 150(0.81 − e) = {:.1}: {}",
             pace.cpr,

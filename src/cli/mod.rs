@@ -56,7 +56,8 @@ pub enum Command {
     Trajectory(trajectory::TrajectoryArgs),
     /// Run the published validation cases and compare (exit 1 on a failure).
     Validate(validate::ValidateArgs),
-    /// Simulate the ITF Court Pace Rating test on a surface.
+    /// Simulate the ITF Court Pace Rating test on a surface: a ball at 30 m/s and 16° meets
+    /// the court after a 1 m flight, so the air options barely move e and μ.
     Cpr(cpr::CprArgs),
     /// Draw serves offscreen to a PNG (no window needed).
     Snapshot(snapshot::SnapshotArgs),
