@@ -5,7 +5,9 @@ use serde::Serialize;
 
 use super::ServeArgs;
 use spinlab::physics::units::{rad_s_to_rpm, KMH_PER_MPS};
-use spinlab::physics::{simulate, Bounce, Call, End, Launch, NetCrossing, Trajectory};
+use spinlab::physics::{
+    simulate, Bounce, Call, End, Launch, Miss, NetCrossing, NetOutcome, Trajectory,
+};
 use spinlab::serve_file::NamedServe;
 
 /// Flags of `spinlab simulate`.
@@ -142,8 +144,16 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
             });
             let _ = writeln!(
                 s,
-                "Net     t {:.3} s, x {:+.2} m, centre height {:.3} m, {clearance} ({:?})",
-                n.t_s, n.x_m, n.z_m, n.outcome
+                "Net     t {:.3} s, x {:+.2} m, centre height {:.3} m, {clearance}: {}",
+                n.t_s,
+                n.x_m,
+                n.z_m,
+                match n.outcome {
+                    NetOutcome::Clear => "clear",
+                    NetOutcome::Net => "into the net",
+                    NetOutcome::Post => "into a post",
+                    NetOutcome::OutsidePost => "past the posts",
+                }
             );
         }
         None => {
@@ -185,7 +195,16 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     let margin = c
         .margin_mm
         .map_or(String::new(), |m| format!(", margin {m:+.0} mm"));
-    let miss = c.miss.map_or(String::new(), |m| format!(" ({m:?})"));
+    let miss = c.miss.map_or(String::new(), |m| {
+        let words = match m {
+            Miss::Long => "long",
+            Miss::Wide => "wide",
+            Miss::LongAndWide => "long and wide",
+            Miss::Short => "short of the net",
+            Miss::NoBounce => "no bounce",
+        };
+        format!(" ({words})")
+    });
     let _ = writeln!(
         s,
         "Call    {}{miss}, {} box{margin}",
