@@ -134,6 +134,10 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "accepted a whole number from 3 to 1001 launches per side",
         ),
         (&["bench", "--seconds", "-1"], "accepted 0.01 to 60 seconds"),
+        (
+            &["snapshot", "--out", "/tmp/never.jpg"],
+            "accepted a file name ending in .png",
+        ),
         // Options that would be silently ignored.
         (
             &["snapshot", "--out", "/tmp/never.png", "--fps", "10"],

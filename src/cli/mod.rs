@@ -123,6 +123,16 @@ pub fn is_usage_error(error: &anyhow::Error) -> bool {
 
 /// Runs a parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    if cli.command.is_some() {
+        if cli.msaa.is_some() {
+            return Err(usage("--msaa: only for the window (spinlab with no subcommand); bench takes its own --msaa"));
+        }
+        if cli.frame_stats {
+            return Err(usage(
+                "--frame-stats: only for the window (spinlab with no subcommand)",
+            ));
+        }
+    }
     match cli.command {
         None => {
             let env_flag =
