@@ -92,6 +92,23 @@ pub fn whole_number(text: &str, min: u32, max: u32, unit: &str) -> Result<u32, S
     }
 }
 
+/// Refuses an `--out` file name that does not end in `.png` (the command writes PNG).
+pub fn require_png(out: Option<&std::path::Path>) -> anyhow::Result<()> {
+    match out {
+        Some(out)
+            if out
+                .extension()
+                .is_none_or(|e| !e.eq_ignore_ascii_case("png")) =>
+        {
+            Err(usage(format!(
+                "--out {}: the picture is a PNG; accepted a file name ending in .png",
+                out.display()
+            )))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Writing a command's output to stdout failed.
 pub fn output_error(error: std::io::Error) -> anyhow::Error {
     anyhow::Error::new(error).context("writing the output")

@@ -80,17 +80,7 @@ pub fn run(args: &ServiceWindowArgs) -> anyhow::Result<()> {
             args.grid
         )));
     }
-    if let Some(out) = &args.out {
-        if out
-            .extension()
-            .is_none_or(|e| !e.eq_ignore_ascii_case("png"))
-        {
-            return Err(usage(format!(
-                "--out: '{}' must name a .png file",
-                out.display()
-            )));
-        }
-    }
+    super::require_png(args.out.as_deref())?;
     let serve = args.serve.single()?;
     let threads = default_threads();
     let started = Instant::now();

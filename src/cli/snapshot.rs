@@ -99,17 +99,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
             names.join(", ")
         ))
     })?;
-    if let Some(out) = &args.out {
-        if out
-            .extension()
-            .is_none_or(|e| !e.eq_ignore_ascii_case("png"))
-        {
-            return Err(usage(format!(
-                "--out {}: snapshot writes PNG; accepted a file name ending in .png",
-                out.display()
-            )));
-        }
-    }
+    super::require_png(args.out.as_deref())?;
     if args.fps.is_some() && args.frames.is_none() {
         return Err(usage(
             "--fps: only with --frames (a single picture has no frame rate)",

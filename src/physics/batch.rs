@@ -164,20 +164,59 @@ pub fn run_batch(
     }
 }
 
+/// Which run each lane of a batch steps, and which runs are still to start.
+pub(super) struct LaneRuns {
+    /// Lane k steps run `lane[k]` (an index into the batch's runs), or is idle.
+    pub lane: [Option<usize>; LANES],
+    next_run: usize,
+    steps: usize,
+}
+
+impl LaneRuns {
+    /// Every lane idle, no run started.
+    pub const NEW: Self = Self {
+        lane: [None; LANES],
+        next_run: 0,
+        steps: 0,
+    };
+
+    /// Before a step: gives every idle lane that is open ([`first_wave_lanes`]) the next run
+    /// with a step to take, and calls `started(k, run, state, h)` for each. `false` once every
+    /// lane is idle and no run is left: the batch is done.
+    #[inline(always)]
+    pub fn fill<R: Run>(
+        &mut self,
+        runs: &mut [R],
+        failures: &mut [Option<SimError>],
+        mut started: impl FnMut(usize, &mut R, &State, f64),
+    ) -> bool {
+        for k in 0..first_wave_lanes(self.steps) {
+            if self.lane[k].is_none() {
+                if let Some((i, state, h)) = next_pending(runs, failures, &mut self.next_run) {
+                    self.lane[k] = Some(i);
+                    started(k, &mut runs[i], &state, h);
+                }
+            }
+        }
+        self.steps = self.steps.saturating_add(1);
+        self.lane.iter().any(Option::is_some)
+    }
+}
+
 /// How many lanes may take a run before the batch's step `steps` (from 0): one more each
 /// step until all [`LANES`] are open. The allocator aligns the lanes' sample buffers alike, so
 /// lanes that start together write their samples at the same offsets at once, which fall in
 /// the same cache sets and evict each other; starting lane k k steps late puts their write
 /// positions a sample (88 bytes) apart, and later runs inherit that spread.
 #[inline(always)]
-pub(super) fn first_wave_lanes(steps: usize) -> usize {
+fn first_wave_lanes(steps: usize) -> usize {
     steps.saturating_add(1).min(LANES)
 }
 
 /// The next run from `*next_run` on that has a step to take, with that step's state and
 /// length: what an idle lane takes on. A run that fails to start gets its failure and is
 /// passed over.
-pub(super) fn next_pending<R: Run>(
+fn next_pending<R: Run>(
     runs: &mut [R],
     failures: &mut [Option<SimError>],
     next_run: &mut usize,

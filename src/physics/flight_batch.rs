@@ -11,10 +11,7 @@
 //! thread code.
 
 use super::aero::AeroParams;
-use super::batch::{
-    first_wave_lanes, lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run,
-    LANES,
-};
+use super::batch::{lane_goes_on, on_widest_vectors, results, start_runs, LaneRuns, Run, LANES};
 use super::court::NET_Y_M;
 use super::error::SimError;
 use super::flight::{FlightLent, FlightRun};
@@ -39,32 +36,22 @@ pub(super) fn drive(
         time_cap_s: options.time_cap_s,
         radius_m: model.ball.radius_m,
     };
-    // Lane k steps run `lane_run[k]`, and the ledger holds what that run lent it.
-    let mut lane_run: [Option<usize>; LANES] = [None; LANES];
+    // The ledger holds what each lane's run lent it.
+    let mut lanes = LaneRuns::NEW;
     let mut ledger = Ledger::EMPTY;
-    let mut next_run = 0usize;
     let mut states = LaneStates::<LANES>::ZERO;
     let mut hs = [0.0; LANES];
-    let mut steps = 0usize;
     loop {
-        // Give every idle lane the next run that has a step to take (lane k not before step
-        // k: see `first_wave_lanes`).
-        for k in 0..first_wave_lanes(steps) {
-            if lane_run[k].is_none() {
-                if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
-                    states.set(k, &state);
-                    hs[k] = h;
-                    lane_run[k] = Some(i);
-                    if let Some(lent) = runs[i].lend() {
-                        ledger.lend(k, lent);
-                    }
-                }
+        let busy = lanes.fill(&mut runs, &mut failures, |k, run, state, h| {
+            states.set(k, state);
+            hs[k] = h;
+            if let Some(lent) = run.lend() {
+                ledger.lend(k, lent);
             }
-        }
-        if lane_run.iter().all(Option::is_none) {
+        });
+        if !busy {
             break;
         }
-        steps = steps.saturating_add(1);
         // Idle lanes step whatever state they last held; their results are dropped.
         let before = states;
         let (ordinary, t_s) =
@@ -74,7 +61,7 @@ pub(super) fn drive(
                 ledger.records.push_step(k, t_s[k], &states.get(k));
                 continue;
             }
-            let Some(i) = lane_run[k] else { continue };
+            let Some(i) = lanes.lane[k] else { continue };
             // Anything else is the run's own business, with its loan returned first.
             if let Some(lent) = ledger.take(k) {
                 runs[i].take_back(lent, before.get(k));
@@ -85,7 +72,7 @@ pub(super) fn drive(
                     ledger.lend(k, lent);
                 }
             } else {
-                lane_run[k] = None;
+                lanes.lane[k] = None;
             }
         }
     }

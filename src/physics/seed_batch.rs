@@ -13,10 +13,7 @@
 //! rendering, UI or thread code.
 
 use super::aero::AeroParams;
-use super::batch::{
-    first_wave_lanes, lane_goes_on, next_pending, on_widest_vectors, results, start_runs, Run,
-    LANES,
-};
+use super::batch::{lane_goes_on, on_widest_vectors, results, start_runs, LaneRuns, Run, LANES};
 use super::error::SimError;
 use super::forces::SeedSpin;
 use super::integrate::{
@@ -38,10 +35,9 @@ pub(super) fn drive(
 ) -> Vec<Result<Trajectory, SimError>> {
     let (mut runs, mut failures) = start_runs::<SeedRun>(specs, model, params, options);
     let (dt_s, time_cap_s) = (model.dt_s, options.time_cap_s);
-    // Lane k steps run `lane_run[k]`, and the ledger holds what that run lent it.
-    let mut lane_run: [Option<usize>; LANES] = [None; LANES];
+    // The ledger holds what each lane's run lent it.
+    let mut lanes = LaneRuns::NEW;
     let mut ledger = Ledger::EMPTY;
-    let mut next_run = 0usize;
     let mut states = LaneStates::<LANES>::ZERO;
     // A lane that never gets a run still steps, with the seed's step (an idle lane with h = 0
     // would send the whole batch down the general path, see `rk4_seed_soa_with`).
@@ -51,27 +47,18 @@ pub(super) fn drive(
     let mut fractions = StageFractions::of(&hs);
     let mut spin = SeedSpin::of(params, &states.w);
     let mut changed = true;
-    let mut steps = 0usize;
     loop {
-        // Give every idle lane the next run that has a step to take (lane k not before step
-        // k: see `first_wave_lanes`).
-        for k in 0..first_wave_lanes(steps) {
-            if lane_run[k].is_none() {
-                if let Some((i, state, h)) = next_pending(&mut runs, &mut failures, &mut next_run) {
-                    states.set(k, &state);
-                    hs[k] = h;
-                    lane_run[k] = Some(i);
-                    if let Some(lent) = runs[i].lend() {
-                        ledger.lend(k, lent);
-                    }
-                    changed = true;
-                }
+        let busy = lanes.fill(&mut runs, &mut failures, |k, run, state, h| {
+            states.set(k, state);
+            hs[k] = h;
+            if let Some(lent) = run.lend() {
+                ledger.lend(k, lent);
             }
-        }
-        if lane_run.iter().all(Option::is_none) {
+            changed = true;
+        });
+        if !busy {
             break;
         }
-        steps = steps.saturating_add(1);
         if changed {
             fractions = StageFractions::of(&hs);
             spin = SeedSpin::of(params, &states.w);
@@ -99,7 +86,7 @@ pub(super) fn drive(
                 ledger.records.push_step(k, t_s[k], &states.get(k));
                 continue;
             }
-            let Some(i) = lane_run[k] else { continue };
+            let Some(i) = lanes.lane[k] else { continue };
             // Anything else is the run's own business, with its loan returned first.
             changed = true;
             if let Some(lent) = ledger.take(k) {
@@ -111,7 +98,7 @@ pub(super) fn drive(
                     ledger.lend(k, lent);
                 }
             } else {
-                lane_run[k] = None;
+                lanes.lane[k] = None;
             }
         }
     }
