@@ -6,7 +6,7 @@ use std::time::Instant;
 use clap::Args;
 use serde::Serialize;
 
-use super::{usage, ServeArgs};
+use super::ServeArgs;
 use spinlab::analysis::window::{
     default_threads, service_window, AimMargin, AngleRange, Outcome, ServiceWindow, DEFAULT_GRID,
     GRID_RANGE,
@@ -73,13 +73,6 @@ struct Counts {
 }
 
 pub fn run(args: &ServiceWindowArgs) -> anyhow::Result<()> {
-    let (lo, hi) = GRID_RANGE;
-    if !(lo..=hi).contains(&args.grid) {
-        return Err(usage(format!(
-            "--grid: {} is outside the accepted range {lo} to {hi} launches per side",
-            args.grid
-        )));
-    }
     super::require_png(args.out.as_deref())?;
     let serve = args.serve.single()?;
     let threads = default_threads();

@@ -19,7 +19,13 @@ use super::{usage, ServeArgs};
 const DEFAULT_FPS: u32 = 30;
 
 fn fps(text: &str) -> Result<u32, String> {
-    super::whole_number(text, 1, 240, " frames per second")
+    use spinlab::snapshot::FPS_RANGE;
+    super::whole_number(
+        text,
+        *FPS_RANGE.start(),
+        *FPS_RANGE.end(),
+        " frames per second",
+    )
 }
 
 #[derive(Args, Debug)]

@@ -152,7 +152,7 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
             // It never lands: the net (or the time cap) stopped it there.
             say!(
                 "  stops      at ({:.4}, {:.4}) m, without landing",
-                aim.landing_m.x + 0.0,
+                aim.landing_m.x,
                 aim.landing_m.y
             )?;
         }

@@ -181,26 +181,69 @@ impl LaneRuns {
     };
 
     /// Before a step: gives every idle lane that is open ([`first_wave_lanes`]) the next run
-    /// with a step to take, and calls `started(k, run, state, h)` for each. `false` once every
-    /// lane is idle and no run is left: the batch is done.
+    /// with a step to take, that step's state and length, and the run's loan. Returns whether
+    /// any lane started a run.
     #[inline(always)]
-    pub fn fill<R: Run>(
+    #[allow(clippy::needless_range_loop)] // Lane k indexes the lanes, states and steps alike.
+    pub fn fill<R: Run, L: Loans<R>>(
         &mut self,
         runs: &mut [R],
         failures: &mut [Option<SimError>],
-        mut started: impl FnMut(usize, &mut R, &State, f64),
+        loans: &mut L,
+        states: &mut LaneStates<LANES>,
+        hs: &mut [f64; LANES],
     ) -> bool {
+        let mut started = false;
         for k in 0..first_wave_lanes(self.steps) {
             if self.lane[k].is_none() {
                 if let Some((i, state, h)) = next_pending(runs, failures, &mut self.next_run) {
                     self.lane[k] = Some(i);
-                    started(k, &mut runs[i], &state, h);
+                    states.set(k, &state);
+                    hs[k] = h;
+                    loans.lend_from(k, &mut runs[i]);
+                    started = true;
                 }
             }
         }
         self.steps = self.steps.saturating_add(1);
+        started
+    }
+
+    /// Whether any lane steps a run (`false`: the batch is done).
+    pub fn busy(&self) -> bool {
         self.lane.iter().any(Option::is_some)
     }
+
+    /// Lane `k`'s step that was not ordinary (a bounce, the net, the end, …): the loan goes
+    /// back to the run, which takes the step in full; the lane then steps on, with a new loan,
+    /// or is free. Does nothing for an idle lane.
+    pub fn through_run<R: Run, L: Loans<R>>(
+        &mut self,
+        k: usize,
+        runs: &mut [R],
+        failures: &mut [Option<SimError>],
+        loans: &mut L,
+        states: &mut LaneStates<LANES>,
+        hs: &mut [f64; LANES],
+    ) {
+        let Some(i) = self.lane[k] else { return };
+        loans.give_back(k, &mut runs[i]);
+        let said = runs[i].advance(states.get(k));
+        if lane_goes_on(said, k, states, hs, &mut failures[i]) {
+            loans.lend_from(k, &mut runs[i]);
+        } else {
+            self.lane[k] = None;
+        }
+    }
+}
+
+/// Where a batch driver keeps what its lanes' runs lend them for their ordinary steps.
+pub(super) trait Loans<R> {
+    /// Lane `k` takes what `run` lends (nothing once the run has ended).
+    fn lend_from(&mut self, k: usize, run: &mut R);
+    /// Lane `k`'s loan, with its ordinary steps in it, goes back to `run` (nothing if the lane
+    /// holds none).
+    fn give_back(&mut self, k: usize, run: &mut R);
 }
 
 /// How many lanes may take a run before the batch's step `steps` (from 0): one more each
@@ -240,7 +283,7 @@ fn next_pending<R: Run>(
 /// a new one (`true`), or it is free again (`false`: the run ended, or failed, its failure
 /// in `failure`).
 #[inline(always)]
-pub(super) fn lane_goes_on(
+fn lane_goes_on(
     next: Result<Next, SimError>,
     k: usize,
     states: &mut LaneStates<LANES>,

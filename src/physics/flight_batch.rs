@@ -11,7 +11,7 @@
 //! thread code.
 
 use super::aero::AeroParams;
-use super::batch::{lane_goes_on, on_widest_vectors, results, start_runs, LaneRuns, Run, LANES};
+use super::batch::{on_widest_vectors, results, start_runs, LaneRuns, Loans, LANES};
 use super::court::NET_Y_M;
 use super::error::SimError;
 use super::flight::{FlightLent, FlightRun};
@@ -42,37 +42,24 @@ pub(super) fn drive(
     let mut states = LaneStates::<LANES>::ZERO;
     let mut hs = [0.0; LANES];
     loop {
-        let busy = lanes.fill(&mut runs, &mut failures, |k, run, state, h| {
-            states.set(k, state);
-            hs[k] = h;
-            if let Some(lent) = run.lend() {
-                ledger.lend(k, lent);
-            }
-        });
-        if !busy {
+        lanes.fill(&mut runs, &mut failures, &mut ledger, &mut states, &mut hs);
+        if !lanes.busy() {
             break;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        let before = states;
-        let (ordinary, t_s) =
-            step_lanes(params, &mut states, &mut hs, &mut ledger, &before, &limits);
+        let (ordinary, t_s) = step_lanes(params, &mut states, &mut hs, &mut ledger, &limits);
         for k in 0..LANES {
             if ordinary[k] {
                 ledger.records.push_step(k, t_s[k], &states.get(k));
-                continue;
-            }
-            let Some(i) = lanes.lane[k] else { continue };
-            // Anything else is the run's own business, with its loan returned first.
-            if let Some(lent) = ledger.take(k) {
-                runs[i].take_back(lent, before.get(k));
-            }
-            let said = runs[i].advance(states.get(k));
-            if lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
-                if let Some(lent) = runs[i].lend() {
-                    ledger.lend(k, lent);
-                }
             } else {
-                lanes.lane[k] = None;
+                lanes.through_run(
+                    k,
+                    &mut runs,
+                    &mut failures,
+                    &mut ledger,
+                    &mut states,
+                    &mut hs,
+                );
             }
         }
     }
@@ -95,15 +82,15 @@ fn step_lanes(
     states: &mut LaneStates<LANES>,
     hs: &mut [f64; LANES],
     ledger: &mut Ledger,
-    before: &LaneStates<LANES>,
     limits: &Limits,
 ) -> ([bool; LANES], [f64; LANES]) {
+    ledger.before = *states;
     let mut sorted = ([false; LANES], [0.0; LANES]);
     on_widest_vectors(
         #[inline(always)]
         || {
             rk4_soa_in_place(params, states, hs);
-            sorted = ledger.ordinary_steps(before, states, hs, limits);
+            sorted = ledger.ordinary_steps(states, hs, limits);
         },
     );
     sorted
@@ -120,6 +107,8 @@ struct Ledger {
     n: [f64; LANES],
     /// No net-plane crossing recorded yet.
     net_pending: [bool; LANES],
+    /// The states the lanes' last steps began from (what a run takes back with its loan).
+    before: LaneStates<LANES>,
 }
 
 impl Ledger {
@@ -128,6 +117,7 @@ impl Ledger {
         t_s: [0.0; LANES],
         n: [0.0; LANES],
         net_pending: [false; LANES],
+        before: LaneStates::ZERO,
     };
 
     /// Holds `lent` for lane `k`.
@@ -150,7 +140,7 @@ impl Ledger {
         })
     }
 
-    /// Which lanes' steps from `before` to `after` were ordinary, and the times they ended;
+    /// Which lanes' steps from `self.before` to `after` were ordinary, and the times they ended;
     /// takes those steps into the clocks, the peaks and the next step lengths `hs` (their
     /// samples are the caller's to push). Lanes without a loan never are.
     ///
@@ -161,7 +151,6 @@ impl Ledger {
     #[inline(always)]
     fn ordinary_steps(
         &mut self,
-        before: &LaneStates<LANES>,
         after: &LaneStates<LANES>,
         hs: &mut [f64; LANES],
         limits: &Limits,
@@ -174,6 +163,7 @@ impl Ledger {
         let mut ordinary = [false; LANES];
         let mut t_s = [0.0; LANES];
         for k in 0..LANES {
+            let before = &self.before;
             let (y0, z0, vz0) = (before.p.y[k], before.p.z[k], before.v.z[k]);
             let (y, z, vz) = (after.p.y[k], after.p.z[k], after.v.z[k]);
             let n = self.n[k] + 1.0;
@@ -202,5 +192,20 @@ impl Ledger {
         }
         self.records.note_heights(&ordinary, &after.p.z);
         (ordinary, t_s)
+    }
+}
+
+impl<'a> Loans<FlightRun<'a>> for Ledger {
+    fn lend_from(&mut self, k: usize, run: &mut FlightRun<'a>) {
+        if let Some(lent) = run.lend() {
+            self.lend(k, lent);
+        }
+    }
+
+    /// With the state the lane's step began from, which the lane held.
+    fn give_back(&mut self, k: usize, run: &mut FlightRun<'a>) {
+        if let Some(lent) = self.take(k) {
+            run.take_back(lent, self.before.get(k));
+        }
     }
 }

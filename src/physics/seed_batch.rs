@@ -13,7 +13,7 @@
 //! rendering, UI or thread code.
 
 use super::aero::AeroParams;
-use super::batch::{lane_goes_on, on_widest_vectors, results, start_runs, LaneRuns, Run, LANES};
+use super::batch::{on_widest_vectors, results, start_runs, LaneRuns, Loans, LANES};
 use super::error::SimError;
 use super::forces::SeedSpin;
 use super::integrate::{
@@ -42,27 +42,24 @@ pub(super) fn drive(
     // A lane that never gets a run still steps, with the seed's step (an idle lane with h = 0
     // would send the whole batch down the general path, see `rk4_seed_soa_with`).
     let mut hs = [dt_s; LANES];
-    // The steps' fractions and the spins' terms, recomputed only after a lane's state or
-    // step changed (a new run, a bounce, any step that was not ordinary).
-    let mut fractions = StageFractions::of(&hs);
+    // Every seed step is dt long, so the stage fractions are the same for good; the spins'
+    // terms are recomputed only after a lane's spin may have changed (a new run, a bounce,
+    // any step that was not ordinary).
+    let fractions = StageFractions::of(&hs);
     let mut spin = SeedSpin::of(params, &states.w);
-    let mut changed = true;
+    let mut spins_changed = true;
     loop {
-        let busy = lanes.fill(&mut runs, &mut failures, |k, run, state, h| {
-            states.set(k, state);
-            hs[k] = h;
-            if let Some(lent) = run.lend() {
-                ledger.lend(k, lent);
-            }
-            changed = true;
-        });
-        if !busy {
+        spins_changed |= lanes.fill(&mut runs, &mut failures, &mut ledger, &mut states, &mut hs);
+        if !lanes.busy() {
             break;
         }
-        if changed {
-            fractions = StageFractions::of(&hs);
+        debug_assert!(
+            hs.iter().all(|h| h.to_bits() == dt_s.to_bits()),
+            "a seed run steps dt"
+        );
+        if spins_changed {
             spin = SeedSpin::of(params, &states.w);
-            changed = false;
+            spins_changed = false;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
         let (ordinary, t_s) = step_lanes(
@@ -75,30 +72,18 @@ pub(super) fn drive(
             [dt_s, time_cap_s],
         );
         for k in 0..LANES {
-            // An ordinary step is a seed step: its lane steps on with dt.
-            if ordinary[k] & (hs[k].to_bits() != dt_s.to_bits()) {
-                hs[k] = dt_s;
-                changed = true;
-            }
-        }
-        for k in 0..LANES {
             if ordinary[k] {
                 ledger.records.push_step(k, t_s[k], &states.get(k));
-                continue;
-            }
-            let Some(i) = lanes.lane[k] else { continue };
-            // Anything else is the run's own business, with its loan returned first.
-            changed = true;
-            if let Some(lent) = ledger.take(k) {
-                runs[i].take_back(lent);
-            }
-            let said = runs[i].advance(states.get(k));
-            if lane_goes_on(said, k, &mut states, &mut hs, &mut failures[i]) {
-                if let Some(lent) = runs[i].lend() {
-                    ledger.lend(k, lent);
-                }
-            } else {
-                lanes.lane[k] = None;
+            } else if lanes.lane[k].is_some() {
+                spins_changed = true;
+                lanes.through_run(
+                    k,
+                    &mut runs,
+                    &mut failures,
+                    &mut ledger,
+                    &mut states,
+                    &mut hs,
+                );
             }
         }
     }
@@ -223,5 +208,19 @@ impl Ledger {
         // An ordinary step is above the court: its height is finite.
         self.records.note_heights(&ordinary, z_m);
         (ordinary, t_s)
+    }
+}
+
+impl<'a> Loans<SeedRun<'a>> for Ledger {
+    fn lend_from(&mut self, k: usize, run: &mut SeedRun<'a>) {
+        if let Some(lent) = run.lend() {
+            self.lend(k, lent);
+        }
+    }
+
+    fn give_back(&mut self, k: usize, run: &mut SeedRun<'a>) {
+        if let Some(lent) = self.take(k) {
+            run.take_back(lent);
+        }
     }
 }

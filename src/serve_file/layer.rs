@@ -139,6 +139,18 @@ fn range3(
     Ok(())
 }
 
+/// Refuses `field` given together with the first of `others` that is given (`true`): two
+/// ways of saying one thing, of which one would silently win.
+fn refuse_together(naming: Naming, field: &str, others: &[(&str, bool)]) -> Result<(), InputError> {
+    match others.iter().find(|(_, given)| *given) {
+        Some((other, _)) => Err(InputError::conflict(
+            naming.name(field),
+            &naming.name(other),
+        )),
+        None => Ok(()),
+    }
+}
+
 fn one_of(
     naming: Naming,
     key: &str,
@@ -196,40 +208,35 @@ impl ServeLayer {
             "m",
         )?;
         // Values that say the same thing two ways: the later one would silently win.
-        let given = |key: &'static str, value: bool| value.then_some(key);
         let speeds = [
-            given("speed_kmh", self.speed_kmh.is_some()),
-            given("speed_mps", self.speed_mps.is_some()),
-            given("speed_mph", self.speed_mph.is_some()),
+            ("speed_kmh", self.speed_kmh.is_some()),
+            ("speed_mps", self.speed_mps.is_some()),
+            ("speed_mph", self.speed_mph.is_some()),
         ];
-        let launch = [
-            given("speed_kmh", self.speed_kmh.is_some()),
-            given("speed_mps", self.speed_mps.is_some()),
-            given("speed_mph", self.speed_mph.is_some()),
-            given("elevation_deg", self.elevation_deg.is_some()),
-            given("azimuth_deg", self.azimuth_deg.is_some()),
-        ];
-        let frame_spins = [
-            given("topspin_rpm", self.topspin_rpm.is_some()),
-            given("sidespin_rpm", self.sidespin_rpm.is_some()),
-            given("gyro_rpm", self.gyro_rpm.is_some()),
-        ];
-        let conflict =
-            |field: &str, others: &[Option<&'static str>]| match others.iter().flatten().next() {
-                Some(other) => Err(InputError::conflict(
-                    naming.name(field),
-                    &naming.name(other),
-                )),
-                None => Ok(()),
-            };
-        if let Some(first) = speeds.iter().position(Option::is_some) {
-            conflict(speeds[first].unwrap_or_default(), &speeds[first + 1..])?;
+        if let Some(first) = speeds.iter().position(|(_, given)| *given) {
+            refuse_together(naming, speeds[first].0, &speeds[first + 1..])?;
         }
         if self.velocity_mps.is_some() {
-            conflict("velocity_mps", &launch)?;
+            refuse_together(naming, "velocity_mps", &speeds)?;
+            refuse_together(
+                naming,
+                "velocity_mps",
+                &[
+                    ("elevation_deg", self.elevation_deg.is_some()),
+                    ("azimuth_deg", self.azimuth_deg.is_some()),
+                ],
+            )?;
         }
         if self.spin_rad_s.is_some() {
-            conflict("spin_rad_s", &frame_spins)?;
+            refuse_together(
+                naming,
+                "spin_rad_s",
+                &[
+                    ("topspin_rpm", self.topspin_rpm.is_some()),
+                    ("sidespin_rpm", self.sidespin_rpm.is_some()),
+                    ("gyro_rpm", self.gyro_rpm.is_some()),
+                ],
+            )?;
         }
         range(naming, "speed_kmh", self.speed_kmh, 1.0, MAX_KMH, "km/h")?;
         range(
@@ -472,17 +479,15 @@ impl ModelLayer {
     /// Checks every given value, in its own unit.
     pub fn check(&self, naming: Naming) -> Result<(), InputError> {
         if self.air_density_kg_m3.is_some() {
-            let weather = [
-                ("temperature_c", self.temperature_c.is_some()),
-                ("altitude_m", self.altitude_m.is_some()),
-                ("humidity_percent", self.humidity_percent.is_some()),
-            ];
-            if let Some((other, _)) = weather.iter().find(|(_, given)| *given) {
-                return Err(InputError::conflict(
-                    naming.name("air_density_kg_m3"),
-                    &naming.name(other),
-                ));
-            }
+            refuse_together(
+                naming,
+                "air_density_kg_m3",
+                &[
+                    ("temperature_c", self.temperature_c.is_some()),
+                    ("altitude_m", self.altitude_m.is_some()),
+                    ("humidity_percent", self.humidity_percent.is_some()),
+                ],
+            )?;
         }
         one_of(naming, "model", &self.model, &["validated", "seed"])?;
         one_of(
