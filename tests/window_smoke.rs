@@ -17,7 +17,11 @@ fn the_window_opens_draws_the_court_and_closes_cleanly() {
         return;
     }
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/window_smoke.sh");
+    // Process ids repeat across machines' boots: start from an empty folder, never an old run's.
     let out = std::env::temp_dir().join(format!("spinlab-window-smoke-{}", std::process::id()));
+    if out.exists() {
+        std::fs::remove_dir_all(&out).expect("the old smoke folder can be removed");
+    }
     let output = Command::new("bash")
         .arg(script)
         .arg(env!("CARGO_BIN_EXE_spinlab"))

@@ -11,6 +11,9 @@ set -euo pipefail
 
 bin=${1:?usage: window_smoke.sh SPINLAB_BINARY [OUT_DIR]}
 out=${2:-$(mktemp -d -t spinlab-smoke.XXXXXX)}
+# A fresh state every run: a window.toml left by an earlier run (the service-window panel saved
+# open, say) would change what the checks below see.
+rm -rf "$out/config" "$out/runtime"
 mkdir -p "$out/config" "$out/runtime"
 chmod 700 "$out/runtime"
 # /usr/local/bin/convert can be a stand-in on some machines: use ImageMagick's own.
