@@ -2,7 +2,7 @@
 
 mod cli_support;
 
-use cli_support::{json, spinlab};
+use cli_support::{json, scratch_dir, spinlab};
 
 /// One line on stderr naming `field`, exit 2, nothing on stdout.
 fn refused(args: &[&str], field: &str) {
@@ -100,8 +100,7 @@ fn bad_solve_input_is_refused() {
 
 #[test]
 fn service_window_summary_heatmap_and_csv() {
-    let dir = std::env::temp_dir().join(format!("spinlab-window-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("window");
     let png = dir.join("map.png");
     let d = json(&[
         "service-window",

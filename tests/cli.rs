@@ -2,7 +2,7 @@
 
 mod cli_support;
 
-use cli_support::{json, spinlab};
+use cli_support::{json, scratch_dir, spinlab};
 
 #[test]
 fn simulate_json_has_the_contract_keys_and_the_flat_preset_is_in() {
@@ -199,8 +199,7 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
 
 #[test]
 fn a_misspelt_serve_file_field_is_refused_with_its_line() {
-    let dir = std::env::temp_dir().join(format!("spinlab-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("misspelt");
     let file = dir.join("serve.toml");
     std::fs::write(
         &file,
@@ -267,8 +266,7 @@ fn bench_json_has_the_throughput_keys() {
 /// file) is not followed by the cause again.
 #[test]
 fn an_error_names_its_cause_once() {
-    let dir = std::env::temp_dir().join(format!("spinlab-once-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("once");
     let file = dir.join("fast.toml");
     std::fs::write(&file, "speed_kmh = 900\n").unwrap();
     let missing = dir.join("missing.toml");

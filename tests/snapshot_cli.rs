@@ -3,6 +3,7 @@
 use std::process::Command;
 
 mod cli_support;
+use cli_support::scratch_dir;
 
 fn spinlab() -> Command {
     Command::new(env!("CARGO_BIN_EXE_spinlab"))
@@ -17,15 +18,9 @@ fn png_size(path: &std::path::Path) -> Option<(u32, u32)> {
     })
 }
 
-fn temp_dir(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("spinlab-cli-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 #[test]
 fn two_presets_make_a_png_of_the_asked_size_and_no_temporary_file() {
-    let dir = temp_dir("ok");
+    let dir = scratch_dir("ok");
     let out = dir.join("s.png");
     let result = spinlab()
         .args([
@@ -49,7 +44,7 @@ fn two_presets_make_a_png_of_the_asked_size_and_no_temporary_file() {
 
 #[test]
 fn bad_sizes_and_views_exit_2_with_one_line_and_no_file() {
-    let dir = temp_dir("bad");
+    let dir = scratch_dir("bad");
     let out = dir.join("z.png");
     for args in [
         vec!["--size", "0x0"],
@@ -100,7 +95,7 @@ fn an_unwritable_path_fails_with_one_line() {
 #[test]
 fn no_adapter_is_one_clear_line_not_a_panic() {
     // An empty WGPU_BACKEND enables no backend at all (PLATFORM-NOTES).
-    let dir = temp_dir("noadapter");
+    let dir = scratch_dir("noadapter");
     let out = dir.join("n.png");
     let result = spinlab()
         .env("WGPU_BACKEND", "")
@@ -120,7 +115,7 @@ fn example_set() -> std::path::PathBuf {
 
 #[test]
 fn a_set_in_split_panes_and_a_frame_sequence() {
-    let dir = temp_dir("set");
+    let dir = scratch_dir("set");
     let out = dir.join("split.png");
     let result = spinlab()
         .args(["snapshot", "--split", "--size", "800x450", "--set"])
@@ -176,7 +171,7 @@ fn a_set_in_split_panes_and_a_frame_sequence() {
 
 #[test]
 fn a_bad_set_file_exits_2_naming_file_line_and_field() {
-    let dir = temp_dir("badset");
+    let dir = scratch_dir("badset");
     let set = dir.join("bad.toml");
     std::fs::write(&set, "[[serve]]\ncolour = \"#E69F00\"\nspeed_kmh = 900\n").unwrap();
     let out = dir.join("x.png");

@@ -288,6 +288,7 @@ fn adding_duplicating_and_deleting_a_serve_and_undoing_the_delete() {
 #[test]
 fn a_bad_set_file_is_reported_with_its_line_and_the_list_is_kept() {
     let dir = std::env::temp_dir().join(format!("spinlab-ui-set-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("bad.toml");
     std::fs::write(

@@ -3,6 +3,17 @@
 
 use std::process::{Command, Output};
 
+/// A fresh, empty scratch folder for test `name`: process ids repeat across boots, so a
+/// folder an earlier run left is emptied first, never read.
+pub fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("spinlab-cli-{name}-{}", std::process::id()));
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir).expect("an old scratch folder can be removed");
+    }
+    std::fs::create_dir_all(&dir).expect("a scratch folder can be made");
+    dir
+}
+
 /// Runs `spinlab` with `args` and returns what it did.
 pub fn spinlab(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_spinlab"))
