@@ -172,5 +172,15 @@ fn bad_service_window_input_is_refused() {
         ],
         "--out",
     );
+    refused(
+        &[
+            "service-window",
+            "--preset",
+            "flat",
+            "--out",
+            "/nonexistent-spinlab-folder/map.png",
+        ],
+        "--out",
+    );
     refused(&["service-window", "--preset", "nope"], "preset");
 }

@@ -74,22 +74,74 @@ fn bad_sizes_and_views_exit_2_with_one_line_and_no_file() {
 
 #[test]
 fn an_unwritable_path_fails_with_one_line() {
+    // /proc exists, but no file can be made in it, even by root: a failure of the write.
     let result = spinlab()
         .args([
             "snapshot",
             "--size",
             "64x36",
             "--out",
-            "/nonexistent-dir/x.png",
+            "/proc/spinlab-x.png",
         ])
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&result.stderr);
     assert_eq!(result.status.code(), Some(1), "{stderr}");
+    // (Mesa may add its own warnings about the runtime folder.)
+    let ours = stderr.lines().filter(|l| l.starts_with("spinlab:")).count();
+    assert_eq!(ours, 1, "{stderr}");
     assert!(
-        stderr.contains("/nonexistent-dir/x.png") && !stderr.contains("panicked"),
+        stderr.contains("/proc/spinlab-x.png") && !stderr.contains("panicked"),
         "{stderr}"
     );
+}
+
+#[test]
+fn a_missing_output_folder_is_refused_before_any_work() {
+    let dir = scratch_dir("folders");
+    let a_file = dir.join("a-file");
+    std::fs::write(&a_file, "not a folder").unwrap();
+    let missing = dir.join("missing");
+    for (args, names) in [
+        (
+            vec![
+                "--out".to_string(),
+                missing.join("x.png").display().to_string(),
+            ],
+            "--out",
+        ),
+        (
+            vec![
+                "--out".to_string(),
+                a_file.join("x.png").display().to_string(),
+            ],
+            "--out",
+        ),
+        (
+            vec![
+                "--frames".to_string(),
+                missing.join("frames").display().to_string(),
+            ],
+            "--frames",
+        ),
+        (
+            vec!["--frames".to_string(), a_file.display().to_string()],
+            "--frames",
+        ),
+    ] {
+        let result = spinlab()
+            .args(["snapshot", "--size", "64x36"])
+            .args(&args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert_eq!(result.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(names), "{args:?}: {stderr}");
+    }
+    // Nothing was made: no folder tree under the missing one, the file untouched.
+    assert!(!missing.exists());
+    assert_eq!(std::fs::read_to_string(&a_file).unwrap(), "not a folder");
 }
 
 #[test]

@@ -92,7 +92,8 @@ pub fn whole_number(text: &str, min: u32, max: u32, unit: &str) -> Result<u32, S
     }
 }
 
-/// Refuses an `--out` file name that does not end in `.png` (the command writes PNG).
+/// Refuses an `--out` file name that does not end in `.png` (the command writes PNG), or
+/// whose folder does not exist ([`require_folder_of`]).
 pub fn require_png(out: Option<&std::path::Path>) -> anyhow::Result<()> {
     match out {
         Some(out)
@@ -105,7 +106,27 @@ pub fn require_png(out: Option<&std::path::Path>) -> anyhow::Result<()> {
                 out.display()
             )))
         }
-        _ => Ok(()),
+        Some(out) => require_folder_of("--out", out),
+        None => Ok(()),
+    }
+}
+
+/// The folder that `path` (given as `flag`) is written into must exist and be a folder: a
+/// mistyped folder is refused before any work (exit 2), instead of failing once the picture
+/// is drawn, or of creating a tree the user did not ask for.
+pub fn require_folder_of(flag: &str, path: &std::path::Path) -> anyhow::Result<()> {
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    if folder.is_dir() {
+        Ok(())
+    } else {
+        Err(usage(format!(
+            "{flag} {}: the folder {} does not exist; accepted a path in an existing folder",
+            path.display(),
+            folder.display()
+        )))
     }
 }
 

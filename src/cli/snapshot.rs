@@ -39,7 +39,8 @@ pub struct SnapshotArgs {
     )]
     pub out: Option<PathBuf>,
     /// Write an image sequence of the replay instead: DIR/frame_00000.png, … from contact to
-    /// the end of the longest path, every serve launched together.
+    /// the end of the longest path, every serve launched together (DIR is made if missing; its
+    /// parent must exist).
     #[arg(long, value_name = "DIR")]
     pub frames: Option<PathBuf>,
     /// Frames per second of serve time for --frames, 1 to 240 (default 30).
@@ -106,6 +107,15 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         ))
     })?;
     super::require_png(args.out.as_deref())?;
+    if let Some(frames) = &args.frames {
+        super::require_folder_of("--frames", frames)?;
+        if frames.exists() && !frames.is_dir() {
+            return Err(usage(format!(
+                "--frames {}: not a folder; accepted a folder (made if missing) for frame_NNNNN.png",
+                frames.display()
+            )));
+        }
+    }
     if args.fps.is_some() && args.frames.is_none() {
         return Err(usage(
             "--fps: only with --frames (a single picture has no frame rate)",

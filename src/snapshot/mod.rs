@@ -495,10 +495,14 @@ pub fn snapshot_frames(
         )));
     }
     let simulated = simulate_coloured(serves)?;
-    std::fs::create_dir_all(directory).map_err(|e| SnapshotError::Write {
-        path: directory.display().to_string(),
-        detail: e.to_string(),
-    })?;
+    // The folder itself, not a tree above it: a mistyped parent is an error, as for a
+    // picture's path.
+    if !directory.is_dir() {
+        std::fs::create_dir(directory).map_err(|e| SnapshotError::Write {
+            path: directory.display().to_string(),
+            detail: e.to_string(),
+        })?;
+    }
     let mut snapshotter = Snapshotter::new()?;
     let end_s = replay_end_s(&simulated);
     let count = (end_s * f64::from(fps)).ceil() as usize + 1;
