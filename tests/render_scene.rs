@@ -23,6 +23,42 @@ fn broadcast(size_px: [u32; 2]) -> SnapshotOptions {
 }
 
 #[test]
+fn from_straight_above_the_net_tape_is_a_white_line_across_the_court() {
+    // The top view looks straight down: the net's strips stand edge-on to it, so what shows is
+    // the top of the tape's fold (1 cm, widened to ≥ 1.25 px), white along the whole net.
+    let mut snapshotter = snapshotter();
+    let options = SnapshotOptions {
+        view: ViewChoice::Named(ViewName::Top),
+        ..broadcast([640, 360])
+    };
+    // A wide serve (trail to the right of the centre, +x) keeps the left of the net clear.
+    let (picture, _) = picture(&mut snapshotter, &serves(&["kick"]), &options);
+    for x in [-4.5f32, -3.0, -1.5, 0.5, 2.5] {
+        let top = Vec3::new(
+            x,
+            court::NET_Y_M as f32,
+            court::net_cord_height_m(x as f64).unwrap() as f32,
+        );
+        assert!(
+            any_near(&picture, top, 1, is_white),
+            "tape at x = {x} m: {:?}",
+            around(&picture, top, 1)
+        );
+    }
+    // A metre either side of the net there is only court.
+    for dy in [-1.0f32, 1.0] {
+        let court_point = Vec3::new(-3.0, court::NET_Y_M as f32 + dy, 0.0);
+        assert!(
+            around(&picture, court_point, 1)
+                .iter()
+                .all(|(_, _, c)| is_court_blue(*c)),
+            "{:?}",
+            around(&picture, court_point, 1)
+        );
+    }
+}
+
+#[test]
 fn service_line_net_tape_trail_and_ball_are_where_the_camera_puts_them() {
     let mut snapshotter = snapshotter();
     let (picture, simulated) =

@@ -12,6 +12,9 @@ use super::palette::{self, linear_rgba};
 
 /// Depth of the tape folded over the cord (m; ITF: 5–6.35 cm each side).
 pub const TAPE_DEPTH_M: f32 = 0.06;
+/// Thickness of the tape folded over the cord, seen from above (m): the cord (ITF: at most
+/// 0.8 cm across) inside two layers of tape.
+pub const TAPE_THICKNESS_M: f32 = 0.01;
 /// Width of the centre strap (m; ITF: at most 5 cm).
 pub const STRAP_WIDTH_M: f32 = 0.05;
 /// Side of a singles stick's square section (m; ITF: at most 7.5 cm).
@@ -55,7 +58,8 @@ pub fn posts_mesh() -> Mesh<LitVertex> {
     mesh
 }
 
-/// The tape along the cord and the centre strap (white strips in the net plane).
+/// The tape along the cord (white strips in the net plane, and the fold's top across it)
+/// and the centre strap.
 pub fn tape_mesh() -> Mesh<StripVertex> {
     let mut mesh = Mesh::default();
     let white = linear_rgba(palette::LINE_WHITE_SRGB, 1.0);
@@ -76,6 +80,12 @@ pub fn tape_mesh() -> Mesh<StripVertex> {
             v(b, half_depth),
             v(a, half_depth),
         );
+        // The top of the fold, level across the net: what a camera above the net sees of
+        // the tape (the strips in the net plane are edge-on to it and would vanish).
+        let top = |x: f32| Vec3::new(x, net_y, cord_height_m(x));
+        let across = Vec3::new(0.0, TAPE_THICKNESS_M * 0.5, 0.0);
+        let (a, b) = (top(pair[0]), top(pair[1]));
+        mesh.push_quad(v(a, -across), v(b, -across), v(b, across), v(a, across));
     }
     // Centre strap, just on the server's side of the net plane so the blended mesh does not
     // draw over it from the broadcast view.
@@ -137,6 +147,18 @@ mod tests {
             let clamped = (x as f64).clamp(-itf::NET_POST_X_M, itf::NET_POST_X_M);
             let expected = itf::net_cord_height_m(clamped).unwrap() as f32;
             assert!((top - expected).abs() < 1e-5, "x {x}: {top} vs {expected}");
+        }
+        // The fold's top (side across the net) lies on the cord all the way between the posts.
+        let tops: Vec<_> = mesh
+            .vertices
+            .iter()
+            .filter(|v| v.side_m[1] != 0.0)
+            .collect();
+        assert_eq!(tops.len(), 4 * CORD_SEGMENTS);
+        for v in tops {
+            let expected = cord_height_m(v.centre_m[0]);
+            assert!((v.centre_m[2] - expected).abs() < 1e-6, "{:?}", v.centre_m);
+            assert!((v.side_m[1].abs() - TAPE_THICKNESS_M * 0.5).abs() < 1e-7);
         }
         // 0.914 m at the centre, 1.07 m at the sticks (ITF).
         assert!((cord_height_m(0.0) - 0.914).abs() < 1e-6);
