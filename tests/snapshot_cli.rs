@@ -275,3 +275,48 @@ fn bench_render_takes_the_msaa_samples_it_names() {
         );
     }
 }
+
+/// The bounding box (min x, min y, max x, max y) of the hard court's blue in a PNG.
+fn court_blue_box(path: &std::path::Path) -> [u32; 4] {
+    let image = image::open(path).unwrap().to_rgb8();
+    let mut b = [u32::MAX, u32::MAX, 0, 0];
+    for (x, y, p) in image.enumerate_pixels() {
+        let [r, _, bl] = p.0;
+        if bl as i32 > r as i32 + 40 && bl >= 100 {
+            b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+        }
+    }
+    b
+}
+
+#[test]
+fn the_frames_of_a_replay_share_one_camera() {
+    // The top view frames the paths; a frame early in the replay has drawn only a short one,
+    // but the camera is the whole replay's, so the court stays put from frame to frame.
+    let dir = scratch_dir("camera");
+    let frames = dir.join("frames");
+    let result = spinlab()
+        .args([
+            "snapshot", "--preset", "kick", "--view", "top", "--fps", "2",
+        ])
+        .args(["--size", "320x180", "--frames"])
+        .arg(&frames)
+        .output()
+        .unwrap();
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let mut names: Vec<_> = std::fs::read_dir(&frames)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    names.sort();
+    assert!(names.len() >= 3, "{names:?}");
+    let first = court_blue_box(&names[0]);
+    assert!(first[2] > first[0] + 100, "court in frame 0: {first:?}");
+    for name in &names[1..] {
+        assert_eq!(court_blue_box(name), first, "{}", name.display());
+    }
+}

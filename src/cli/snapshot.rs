@@ -146,6 +146,8 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
             Layout::Overlay
         },
         legend: !args.no_legend && (serves.len() > 1 || args.split),
+        // (`snapshot_frames` frames every frame for the whole paths itself.)
+        frame_whole_paths: false,
     };
     let result = match (&args.frames, &args.out) {
         (Some(directory), _) => {

@@ -198,6 +198,9 @@ pub struct SnapshotOptions {
     pub layout: Layout,
     /// A legend over the 3D view: each serve's colour, name and call (in split, one per pane).
     pub legend: bool,
+    /// Named views frame the whole paths even when `time_s` cuts them short, so that the
+    /// frames of a replay share one camera (a still frames the path drawn so far).
+    pub frame_whole_paths: bool,
 }
 
 impl Default for SnapshotOptions {
@@ -209,6 +212,7 @@ impl Default for SnapshotOptions {
             ui: false,
             layout: Layout::Overlay,
             legend: false,
+            frame_whole_paths: false,
         }
     }
 }
@@ -361,8 +365,13 @@ impl Snapshotter {
             .collect();
         // Named views frame every serve shown, the same in every pane, so split panes compare
         // like for like.
+        let framed_to_s = if options.frame_whole_paths {
+            None
+        } else {
+            options.time_s
+        };
         let all_points: Vec<Vec3> =
-            scene_of(serves, SurfaceLook::Hard, options.time_s).path_points_m();
+            scene_of(serves, SurfaceLook::Hard, framed_to_s).path_points_m();
         let pane_cameras: Vec<Camera> = rects
             .iter()
             .enumerate()
@@ -477,7 +486,8 @@ pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=240;
 
 /// An image sequence of the replay: `DIR/frame_00000.png`, … at `fps` frames per second of
 /// serve time from contact to the end of the longest path (the last frame at that end),
-/// every serve launched together. Each PNG is written atomically; frames of an earlier, longer
+/// every serve launched together, all seen by one camera (a named view framing the whole
+/// paths). Each PNG is written atomically; frames of an earlier, longer
 /// sequence in `DIR` (`frame_NNNNN.png` past the new last one) are removed, so that the
 /// directory holds one sequence. Returns the frame count.
 pub fn snapshot_frames(
@@ -510,6 +520,7 @@ pub fn snapshot_frames(
         let time_s = (k as f64 / f64::from(fps)).min(end_s);
         let frame = SnapshotOptions {
             time_s: Some(time_s),
+            frame_whole_paths: true,
             ..*options
         };
         let picture = snapshotter.render(&simulated, &frame)?;
@@ -581,6 +592,7 @@ pub fn render_view(
         ui: false,
         layout: ui.state.compare.layout,
         legend: true,
+        frame_whole_paths: false,
     };
     snapshotter.render_with_cameras(&serves, &options, &cameras)
 }
