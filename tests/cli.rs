@@ -223,6 +223,37 @@ fn a_misspelt_serve_file_field_is_refused_with_its_line() {
         stderr.contains(":4: cd: 7 is out of range; accepted 0.1 to 1.5"),
         "{stderr}"
     );
+    // Errors the parser words without a field name the key written on their line; a value
+    // that only the whole serve refuses (the seed model's step) names its line too.
+    for (text, expected) in [
+        (
+            "elevation_deg = -5\nspeed_kmh = \"fast\"\n",
+            ":2: speed_kmh: invalid type: string \"fast\", expected a number",
+        ),
+        (
+            "velocity_mps = [0, 40]\n",
+            ":1: velocity_mps: invalid length 2, expected an array of length 3",
+        ),
+        (
+            "speed_kmh = 100\nspeed_kmh = 120\n",
+            ":2: speed_kmh: duplicate key",
+        ),
+        (
+            "[model]\nmodel = \"seed\"\ndt_ms = 0.5\n",
+            ":3: dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
+        ),
+        (
+            "[[serve]]\nname = \"a\"\n",
+            ":1: [[serve]] tables make a serve set, not a serve file: give it with --set",
+        ),
+    ] {
+        std::fs::write(&file, text).unwrap();
+        let out = spinlab(&["simulate", "--serve", file.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{text}: {stderr}");
+        assert!(stderr.contains(expected), "{text}: {stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{text}: {stderr}");
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -88,11 +88,20 @@ fn corrupt_fields_are_refused_with_file_line_field_and_range() {
         ("topspin_rpm = \"lots\"\n", "bad.toml:8: serve 2: topspin_rpm: invalid type"),
         ("visible = \"yes\"\n", "bad.toml:8: serve 2: visible: \"yes\"; accepted true or false"),
         ("[serve.model]\nsurface = \"ice\"\n", "bad.toml:9: serve 2: surface: ice is out of range; accepted hard, clay, grass, itf-lab"),
+        // The seed model's step, refused only by the whole serve: at the step's own line.
+        ("[serve.model]\nmodel = \"seed\"\ndt_ms = 0.5\n", "bad.toml:10: serve 2: dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms"),
     ];
     for (extra, expected) in cases {
         let err = error_of(&format!("{good}{extra}"));
         assert!(err.starts_with(expected), "{extra:?}: {err}");
     }
+    // A misspelt field lists every field a set's serve takes, its own two included.
+    let err = error_of(&format!("{good}visibel = false\n"));
+    assert!(
+        err.starts_with("bad.toml:8: serve 2: unknown field `visibel`")
+            && err.ends_with("`model`, `colour`, `visible`"),
+        "{err}"
+    );
     let err = error_of("[[serve]]\nname = \"a\"\ncolour = \"orange\"\n");
     assert!(
         err.starts_with(

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use spinlab::serve_file::toml_lines::{key_of_field, line_of_key};
 use spinlab::serve_file::{
     presets, read_layer, resolve, ModelLayer, NamedServe, Naming, ServeFileError, ServeLayer,
 };
@@ -190,9 +191,41 @@ impl ServeArgs {
                     .chain(file.clone())
                     .chain(Some(flags.clone()))
                     .collect();
-                resolve(&layers)
+                resolve(&layers).map_err(|e| self.located(e))
             })
             .collect()
+    }
+
+    /// A value that only the merged serve refuses (the seed model's step, say), given in the
+    /// `--serve` file and not by a flag: with the file's path and the value's line.
+    fn located(&self, error: ServeFileError) -> ServeFileError {
+        let (ServeFileError::Input(source), Some(path)) = (&error, &self.serve) else {
+            return error;
+        };
+        let key = key_of_field(&source.field);
+        // Whether a flag set the value (then the message names the value as the flags do).
+        let flagged = self
+            .flag_layer()
+            .ok()
+            .and_then(|flags| toml::Table::try_from(flags).ok())
+            .is_some_and(|table| {
+                table.contains_key(key)
+                    || table
+                        .get("model")
+                        .and_then(|m| m.as_table())
+                        .is_some_and(|m| m.contains_key(key))
+            });
+        let line = std::fs::read_to_string(path)
+            .ok()
+            .and_then(|text| line_of_key(&text, key));
+        match (line, flagged) {
+            (Some(line), false) => ServeFileError::FileValue {
+                path: path.display().to_string(),
+                line,
+                source: source.clone(),
+            },
+            _ => error,
+        }
     }
 
     /// The single serve a command that simulates one serve takes.

@@ -205,9 +205,21 @@ fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>
     let serves: Vec<(NamedServe, u32)> = set
         .serves
         .iter()
-        .filter(|s| s.visible)
-        .map(|s| Ok((resolve(&[s.layer.clone(), flags.clone()])?, s.colour_srgb)))
-        .collect::<Result<_, spinlab::serve_file::ServeFileError>>()?;
+        .enumerate()
+        .filter(|(_, s)| s.visible)
+        .map(|(i, s)| {
+            // The set's serves were checked as they loaded: what fails here is the set's
+            // serve with the flags on top.
+            let serve = resolve(&[s.layer.clone(), flags.clone()]).map_err(|e| {
+                usage(format!(
+                    "--set {}: serve {} with the flags given: {e}",
+                    path.display(),
+                    i + 1
+                ))
+            })?;
+            Ok((serve, s.colour_srgb))
+        })
+        .collect::<anyhow::Result<_>>()?;
     if serves.is_empty() {
         return Err(usage(format!(
             "--set {}: no visible serve (set visible = true on one)",

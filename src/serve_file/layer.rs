@@ -3,6 +3,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+use super::toml_lines::{key_of_field, line_of_key, message_on_line};
 use super::{NamedServe, ServeFileError};
 use crate::physics::aero::AeroModel;
 use crate::physics::air::{density_from_weather, Air};
@@ -170,28 +171,26 @@ const MAX_KMH: f64 = 300.0;
 impl ServeLayer {
     /// Parses a TOML serve file's text; `path` names it in errors.
     pub fn parse(text: &str, path: &str) -> Result<Self, ServeFileError> {
-        let layer: ServeLayer = toml::from_str(text).map_err(|e| ServeFileError::Parse {
-            path: path.to_string(),
-            line: e.span().map_or(1, |s| {
+        let layer: ServeLayer = toml::from_str(text).map_err(|e| {
+            let line = e.span().map_or(1, |s| {
                 text[..s.start.min(text.len())].matches('\n').count() + 1
-            }),
-            message: e
-                .message()
-                .lines()
-                .next()
-                .unwrap_or("invalid TOML")
-                .to_string(),
+            });
+            let mut message = message_on_line(e.message(), text.lines().nth(line - 1));
+            if message.starts_with("unknown field `serve`") {
+                message = "[[serve]] tables make a serve set, not a serve file: give it with --set"
+                    .to_string();
+            }
+            ServeFileError::Parse {
+                path: path.to_string(),
+                line,
+                message,
+            }
         })?;
         layer.check(Naming::FileKey).map_err(|source| {
-            let key = source
-                .field
-                .split('[')
-                .next()
-                .unwrap_or_default()
-                .to_string();
+            let key = key_of_field(&source.field);
             ServeFileError::FileValue {
                 path: path.to_string(),
-                line: line_of_key(text, &key).unwrap_or(1),
+                line: line_of_key(text, key).unwrap_or(1),
                 source,
             }
         })?;
@@ -619,17 +618,6 @@ impl ModelLayer {
         model.check()?;
         Ok(model)
     }
-}
-
-/// The 1-based line where `key = …` is first written in `text`.
-fn line_of_key(text: &str, key: &str) -> Option<usize> {
-    text.lines()
-        .position(|line| {
-            let line = line.trim_start();
-            line.strip_prefix(key)
-                .is_some_and(|rest| rest.trim_start().starts_with('='))
-        })
-        .map(|i| i + 1)
 }
 
 #[cfg(test)]

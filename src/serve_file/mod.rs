@@ -31,6 +31,7 @@
 
 mod layer;
 pub mod presets;
+pub mod toml_lines;
 
 pub use layer::{ModelLayer, Naming, ServeLayer};
 

@@ -8,6 +8,7 @@ use thiserror::Error;
 
 use super::{colour, ServeSet, SetServe, MAX_SET_SERVES};
 use crate::atomic_file::write_atomic;
+use crate::serve_file::toml_lines::{key_of, key_of_field, message_on_line};
 use crate::serve_file::{Naming, ServeFileError, ServeLayer};
 
 /// Why a serve-set file could not be read, parsed or written.
@@ -103,13 +104,6 @@ fn header_of(line: &str) -> Option<String> {
     })
 }
 
-fn key_of(line: &str) -> Option<&str> {
-    let t = line.trim_start();
-    let (key, _) = t.split_once('=')?;
-    let key = key.trim();
-    (!key.is_empty() && !key.starts_with('#')).then_some(key)
-}
-
 /// Parses and checks a serve set's text; `path` names it in errors.
 pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
     let invalid = |line: usize, message: String| SetFileError::Invalid {
@@ -122,11 +116,7 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
         let line = e.span().map_or(1, |s| line_at(s.start));
         invalid(
             line,
-            e.message()
-                .lines()
-                .next()
-                .unwrap_or("invalid TOML")
-                .to_string(),
+            message_on_line(e.message(), text.lines().nth(line - 1)),
         )
     })?;
 
@@ -270,24 +260,17 @@ fn parse_serve(
         let line = e.span().map_or(section.header + 1, |s| {
             local[..s.start.min(local.len())].matches('\n').count() + 1
         });
-        let message = e.message().lines().next().unwrap_or("invalid serve");
         // A type error names no field: name the key written on its line.
-        let key = lines.get(line.wrapping_sub(1)).and_then(|l| key_of(l));
-        match key {
-            Some(key) if !message.contains(key) => {
-                invalid(line, format!("serve {number}: {key}: {message}"))
-            }
-            _ => invalid(line, format!("serve {number}: {message}")),
+        let mut message = message_on_line(e.message(), lines.get(line.wrapping_sub(1)).copied());
+        // The serve-file parser lists its own fields; a set's serve also takes these two.
+        if message.starts_with("unknown field") && message.contains("expected one of") {
+            message.push_str(", `colour`, `visible`");
         }
+        invalid(line, format!("serve {number}: {message}"))
     })?;
     let field_error = |source: crate::physics::InputError| {
-        let key = source
-            .field
-            .split('[')
-            .next()
-            .unwrap_or_default()
-            .to_string();
-        invalid(line_of(&key), format!("serve {number}: {source}"))
+        let key = key_of_field(&source.field);
+        invalid(line_of(key), format!("serve {number}: {source}"))
     };
     layer.check(Naming::FileKey).map_err(field_error)?;
     let serve = SetServe {

@@ -1,0 +1,67 @@
+//! Where in a TOML file a problem is, in the user's words: the key a line sets, the line a
+//! key is set on, and a parser message that names its key.
+
+/// The key a TOML line sets (`key = …`), if it sets one.
+pub fn key_of(line: &str) -> Option<&str> {
+    let t = line.trim_start();
+    let (key, _) = t.split_once('=')?;
+    let key = key.trim();
+    (!key.is_empty() && !key.starts_with('#') && !key.starts_with('[')).then_some(key)
+}
+
+/// The 1-based line where `key = …` is first written in `text`.
+pub fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    text.lines()
+        .position(|line| key_of(line) == Some(key))
+        .map(|i| i + 1)
+}
+
+/// The file key an [`crate::physics::InputError`]'s field names: `position_m[1]` and
+/// `dt_ms (seed model)` are set as `position_m` and `dt_ms`.
+pub fn key_of_field(field: &str) -> &str {
+    field.split(['[', ' ']).next().unwrap_or_default()
+}
+
+/// The first line of a TOML parser's `message` about line `line_text`: with the key written
+/// on that line in front where the message does not name it (a wrong type, a wrong array
+/// length, a repeated key), and the parser's type names in words.
+pub fn message_on_line(message: &str, line_text: Option<&str>) -> String {
+    let first = message.lines().next().unwrap_or("invalid TOML");
+    let words = first
+        .replace("expected f64", "expected a number")
+        .replace("expected u32", "expected a whole number")
+        .replace("expected usize", "expected a whole number");
+    match line_text.and_then(key_of) {
+        Some(key) if !words.contains(key) => format!("{key}: {words}"),
+        _ => words,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_lines_and_messages() {
+        assert_eq!(key_of("  speed_kmh = 190 # fast"), Some("speed_kmh"));
+        assert_eq!(key_of("[model]"), None);
+        assert_eq!(key_of("# a = 1"), None);
+        assert_eq!(
+            line_of_key("a = 1\n[model]\ndt_ms = 0.5\n", "dt_ms"),
+            Some(3)
+        );
+        assert_eq!(key_of_field("dt_ms (seed model)"), "dt_ms");
+        assert_eq!(key_of_field("position_m[1]"), "position_m");
+        assert_eq!(
+            message_on_line(
+                "invalid type: string \"fast\", expected f64\nmore",
+                Some("speed_kmh = \"fast\"")
+            ),
+            "speed_kmh: invalid type: string \"fast\", expected a number"
+        );
+        assert_eq!(
+            message_on_line("unknown field `sped_kmh`", Some("sped_kmh = 1")),
+            "unknown field `sped_kmh`"
+        );
+    }
+}
