@@ -414,3 +414,37 @@ fn trajectory_rows_come_every_n_ms_whatever_the_step() {
         }
     }
 }
+
+#[test]
+fn readouts_show_no_negative_zeros_nor_a_full_turn() {
+    let text = |args: &[&str]| String::from_utf8(spinlab(args).stdout).unwrap();
+    // The flat serve's heading turns by less than 0.05° at its bounces: +0.0°, not −0.0°.
+    let flat = text(&["simulate", "--preset", "flat"]);
+    assert!(flat.contains("heading +0.0°"), "{flat}");
+    for zero in ["-0.0°", "-0.00°", "-0.000,", "-0.000)"] {
+        assert!(!flat.contains(zero), "{zero}: {flat}");
+    }
+    // Served away from the net (down −y), the heading barely turns at the bounce: not +360°.
+    let back = text(&[
+        "simulate",
+        "--velocity",
+        "0,-40,0",
+        "--position",
+        "0.5,0.3,2.5",
+    ]);
+    assert!(back.contains("heading +0.0°"), "{back}");
+    // A raw velocity of zero is a ball let go: no speed or angles to print.
+    let drop = text(&[
+        "simulate",
+        "--velocity",
+        "0,0,0",
+        "--spin",
+        "0,0,0",
+        "--position",
+        "0,0,2.54",
+    ]);
+    assert!(
+        drop.contains("Launch  dropped from rest at (0.00, 0.00, 2.54) m"),
+        "{drop}"
+    );
+}

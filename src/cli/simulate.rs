@@ -1,6 +1,7 @@
 //! `spinlab simulate`: one serve's summary, readable or JSON.
 
 use clap::Args;
+use glam::DVec3;
 use serde::Serialize;
 
 use super::ServeArgs;
@@ -97,6 +98,16 @@ fn summary<'a>(serve: &'a NamedServe, t: &'a Trajectory) -> Summary<'a> {
 }
 
 /// The summary a person reads.
+/// `value`, or +0.0 where it prints as zero at `decimals` places: a readout never shows
+/// "-0.0" for a value that is zero to the digits shown.
+fn tidy(value: f64, decimals: i32) -> f64 {
+    if (value * 10f64.powi(decimals)).round() == 0.0 {
+        0.0
+    } else {
+        value
+    }
+}
+
 pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     use std::fmt::Write;
     let mut s = String::new();
@@ -113,16 +124,24 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
         m.stepping.name(),
         m.dt_s * 1e3
     );
-    let elevation = v.z.atan2(v.truncate().length()).to_degrees();
-    let azimuth = v.x.atan2(v.y).to_degrees();
-    let _ = write!(
-        s,
-        "Launch  {:.1} km/h, elevation {elevation:.2}°, azimuth {azimuth:.2}°, from ({:.2}, {:.2}, {:.2}) m",
-        v.length() * KMH_PER_MPS,
-        p.x,
-        p.y,
-        p.z
+    let elevation = tidy(v.z.atan2(v.truncate().length()).to_degrees(), 2);
+    let azimuth = tidy(v.x.atan2(v.y).to_degrees(), 2);
+    let from = format!(
+        "({:.2}, {:.2}, {:.2}) m",
+        tidy(p.x, 2),
+        tidy(p.y, 2),
+        tidy(p.z, 2)
     );
+    if v == DVec3::ZERO {
+        // A raw velocity of zero: the ball is let go (the ITF drop test), it has no direction.
+        let _ = write!(s, "Launch  dropped from rest at {from}");
+    } else {
+        let _ = write!(
+            s,
+            "Launch  {:.1} km/h, elevation {elevation:.2}°, azimuth {azimuth:.2}°, from {from}",
+            v.length() * KMH_PER_MPS,
+        );
+    }
     match serve.spec.launch {
         Launch::Angles(a) => {
             let _ = writeln!(
@@ -134,20 +153,26 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
             );
         }
         Launch::Vectors { .. } => {
-            let _ = writeln!(s, "; ω ({:.1}, {:.1}, {:.1}) rad/s", w.x, w.y, w.z);
+            let _ = writeln!(
+                s,
+                "; ω ({:.1}, {:.1}, {:.1}) rad/s",
+                tidy(w.x, 1),
+                tidy(w.y, 1),
+                tidy(w.z, 1)
+            );
         }
     }
     match &t.net {
         Some(n) => {
             let clearance = n.clearance_m.map_or("outside the posts".to_string(), |c| {
-                format!("clearance {:+.3} m over the cord", c)
+                format!("clearance {:+.3} m over the cord", tidy(c, 3))
             });
             let _ = writeln!(
                 s,
                 "Net     t {:.3} s, x {:+.2} m, centre height {:.3} m, {clearance}: {}",
                 n.t_s,
-                n.x_m,
-                n.z_m,
+                tidy(n.x_m, 2),
+                tidy(n.z_m, 3),
                 match n.outcome {
                     NetOutcome::Clear => "clear",
                     NetOutcome::Net => "into the net",
@@ -167,13 +192,13 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
             "Bounce {} t {:.3} s at ({:+.3}, {:.3}) m: in {:.1} km/h at {:.1}° down, out {:.1} km/h at {:.1}° up, heading {:+.1}°, {}, spin out {:.0} rpm",
             i + 1,
             b.t_s,
-            b.position_m.x,
-            b.position_m.y,
+            tidy(b.position_m.x, 3),
+            tidy(b.position_m.y, 3),
             b.velocity_in_mps.length() * KMH_PER_MPS,
             b.incidence_deg(),
             b.velocity_out_mps.length() * KMH_PER_MPS,
             b.rebound_deg(),
-            b.heading_change_deg(),
+            tidy(b.heading_change_deg(), 1),
             b.regime.name(),
             spin_out
         );
@@ -187,9 +212,9 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
         "End     {} at t {:.3} s, ({:+.3}, {:.3}, {:.3}) m",
         e.reason.name(),
         e.t_s,
-        e.position_m.x,
-        e.position_m.y,
-        e.position_m.z
+        tidy(e.position_m.x, 3),
+        tidy(e.position_m.y, 3),
+        tidy(e.position_m.z, 3)
     );
     let c = &t.call;
     let margin = c

@@ -82,7 +82,15 @@ impl Bounce {
     pub fn heading_change_deg(&self) -> f64 {
         let h_in = self.velocity_in_mps.x.atan2(self.velocity_in_mps.y);
         let h_out = self.velocity_out_mps.x.atan2(self.velocity_out_mps.y);
-        (h_out - h_in).to_degrees()
+        // The shorter way round, in (−180°, 180°]: a ball heading down −y has headings near
+        // ±180° on either side of the bounce.
+        let turn = (h_out - h_in).to_degrees();
+        let wrapped = turn - 360.0 * (turn / 360.0).round();
+        if wrapped <= -180.0 {
+            wrapped + 360.0
+        } else {
+            wrapped
+        }
     }
 }
 
@@ -222,5 +230,41 @@ impl Trajectory {
             phase: a.phase,
             event: false,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bounce(v_in: DVec3, v_out: DVec3) -> Bounce {
+        Bounce {
+            t_s: 0.0,
+            position_m: DVec3::ZERO,
+            velocity_in_mps: v_in,
+            velocity_out_mps: v_out,
+            spin_in_rad_s: DVec3::ZERO,
+            spin_out_rad_s: DVec3::ZERO,
+            regime: BounceRegime::Slide,
+        }
+    }
+
+    #[test]
+    fn the_heading_turn_takes_the_shorter_way_round() {
+        // Down the court, 10° toward +x after the bounce: +10° (tan 10° = 0.17633).
+        let b = bounce(DVec3::new(0.0, 20.0, -5.0), DVec3::new(3.5265, 20.0, 4.0));
+        assert!(
+            (b.heading_change_deg() - 10.0).abs() < 1e-3,
+            "{}",
+            b.heading_change_deg()
+        );
+        // Heading −y, from just left of straight back to just right of it: a small turn, not
+        // ±360° (atan2 jumps from +180° to −180° there).
+        let b = bounce(DVec3::new(1e-3, -40.0, -5.0), DVec3::new(-1e-3, -30.0, 4.0));
+        let turn = b.heading_change_deg();
+        assert!(turn.abs() < 0.01, "{turn}");
+        // A full reversal is +180°, never −180°.
+        let b = bounce(DVec3::new(0.0, 20.0, -5.0), DVec3::new(0.0, -20.0, 4.0));
+        assert_eq!(b.heading_change_deg(), 180.0);
     }
 }
