@@ -448,3 +448,43 @@ fn readouts_show_no_negative_zeros_nor_a_full_turn() {
         "{drop}"
     );
 }
+
+#[test]
+fn the_summary_echoes_every_model_input() {
+    // A run can be repeated from its output: the air, a drag coefficient, wind and a custom
+    // surface's values are all in the header and the JSON.
+    let args = [
+        "simulate",
+        "--preset",
+        "flat",
+        "--cd",
+        "0.603",
+        "--wind",
+        "1,0,0",
+        "--mu",
+        "0.3",
+        "--temperature-c",
+        "35",
+        "--altitude-m",
+        "2000",
+    ];
+    let header = String::from_utf8(spinlab(&args).stdout).unwrap();
+    let first = header.lines().next().unwrap();
+    assert!(
+        first.contains("custom (μ 0.3, e_y 0.82, e_x 0)")
+            && first.contains("air 0.885 kg/m³, C_D 0.603, wind (1, 0, 0) m/s"),
+        "{first}"
+    );
+    let d = json(&[&args[..], &["--json"]].concat());
+    let m = &d["model"];
+    assert_eq!(m["drag_coefficient"], 0.603);
+    assert_eq!(m["wind_mps"], serde_json::json!([1.0, 0.0, 0.0]));
+    assert_eq!(m["surface_mu"], 0.3);
+    assert_eq!(m["surface_e_y"], 0.82);
+    // ρ at 35 °C, 2000 m, 50 % humidity by Nathan's formula (PHYSICS.md, Air), by hand:
+    // 1.2929·(273/308·e^(−0.2434) − 0.3783·0.5·5627/101325) = 0.8849 kg/m³.
+    assert!(
+        (m["air_density_kg_m3"].as_f64().unwrap() - 0.885).abs() < 5e-4,
+        "{m}"
+    );
+}

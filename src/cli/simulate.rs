@@ -44,6 +44,12 @@ struct ModelSummary {
     stepping: spinlab::physics::Stepping,
     dt_s: f64,
     air_density_kg_m3: f64,
+    wind_mps: [f64; 3],
+    /// The drag coefficient given (`--cd`), or null for the aero model's own.
+    drag_coefficient: Option<f64>,
+    surface_mu: f64,
+    surface_e_y: f64,
+    surface_e_x: f64,
 }
 
 #[derive(Serialize)]
@@ -80,6 +86,11 @@ fn summary<'a>(serve: &'a NamedServe, t: &'a Trajectory) -> Summary<'a> {
             stepping: m.stepping,
             dt_s: m.dt_s,
             air_density_kg_m3: m.air.density_kg_m3,
+            wind_mps: m.air.wind_mps.to_array(),
+            drag_coefficient: m.drag_coefficient,
+            surface_mu: m.surface.mu,
+            surface_e_y: m.surface.e_y,
+            surface_e_x: m.surface.e_x,
         },
         launch: LaunchSummary {
             position_m: serve.spec.position_m.to_array(),
@@ -114,15 +125,33 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     let m = &serve.model;
     let (v, w) = serve.spec.initial_velocity_and_spin();
     let p = serve.spec.position_m;
+    // Everything the run depends on, so that it can be repeated from this header.
+    let surface = if m.surface.name == "custom" {
+        format!(
+            "custom (μ {}, e_y {}, e_x {})",
+            m.surface.mu, m.surface.e_y, m.surface.e_x
+        )
+    } else {
+        m.surface.name.clone()
+    };
+    let drag = m
+        .drag_coefficient
+        .map_or(String::new(), |cd| format!(", C_D {cd}"));
+    let wind = m.air.wind_mps;
+    let wind = if wind == DVec3::ZERO {
+        String::new()
+    } else {
+        format!(", wind ({}, {}, {}) m/s", wind.x, wind.y, wind.z)
+    };
     let _ = writeln!(
         s,
-        "Serve   {} ({} flight, {} bounce on {}, {} stepping, dt {} ms)",
+        "Serve   {} ({} flight, {} bounce on {surface}, {} stepping, dt {} ms; air {:.3} kg/m³{drag}{wind})",
         serve.name,
         m.aero.name(),
         m.bounce.name(),
-        m.surface.name,
         m.stepping.name(),
-        m.dt_s * 1e3
+        m.dt_s * 1e3,
+        m.air.density_kg_m3,
     );
     let elevation = tidy(v.z.atan2(v.truncate().length()).to_degrees(), 2);
     let azimuth = tidy(v.x.atan2(v.y).to_degrees(), 2);
