@@ -484,7 +484,7 @@ fn the_summary_echoes_every_model_input() {
     // ρ at 35 °C, 2000 m, 50 % humidity by Nathan's formula (PHYSICS.md, Air), by hand:
     // 1.2929·(273/308·e^(−0.2434) − 0.3783·0.5·5627/101325) = 0.8849 kg/m³.
     assert!(
-        (m["air_density_kg_m3"].as_f64().unwrap() - 0.885).abs() < 5e-4,
+        (m["air_density_kg_m3"].as_f64().unwrap() - 0.8849).abs() < 1e-4,
         "{m}"
     );
 }
