@@ -320,3 +320,25 @@ fn the_frames_of_a_replay_share_one_camera() {
         assert_eq!(court_blue_box(name), first, "{}", name.display());
     }
 }
+
+#[test]
+fn more_presets_than_trail_colours_are_refused() {
+    let mut command = spinlab();
+    command.args([
+        "snapshot",
+        "--size",
+        "64x36",
+        "--out",
+        "/tmp/never-written.png",
+    ]);
+    for _ in 0..8 {
+        command.args(["--preset", "flat"]);
+    }
+    let result = command.output().unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--preset: given 8 times; a picture draws 1 to 7"),
+        "{stderr}"
+    );
+}

@@ -192,6 +192,16 @@ fn picture_to_file(
 /// or the presets / serve file in the palette's order.
 fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>> {
     let Some(path) = &args.set else {
+        // One trail colour each, never two serves alike.
+        let colours = spinlab::render::palette::TRAIL_COLOURS_SRGB.len();
+        if args.serve.preset.len() > colours {
+            return Err(usage(format!(
+                "--preset: given {} times; a picture draws 1 to {colours} presets, one per trail \
+                 colour (a serve set, --set, takes up to {} serves in colours of its own)",
+                args.serve.preset.len(),
+                spinlab::serve_set::MAX_SET_SERVES
+            )));
+        }
         let serves = args.serve.serves()?;
         return Ok(serves
             .into_iter()
