@@ -113,6 +113,11 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
         (&["simulate", "--surface", "ice"], "--surface"),
         (&["simulate", "--topspin-rpm", "-20000"], "--topspin-rpm"),
         (&["simulate", "--position", "1,2"], "--position"),
+        // A contact inside the net, or past it: a serve is struck on the server's half.
+        (
+            &["simulate", "--position", "0.5,11.885,0.5"],
+            "--position[y]: 11.885 is out of range; accepted -10 to 11 m",
+        ),
         (
             &["simulate", "--serve", "/no/such/file.toml"],
             "/no/such/file.toml",

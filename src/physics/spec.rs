@@ -124,7 +124,8 @@ impl ServeSpec {
     pub fn check(&self) -> Result<(), InputError> {
         let p = self.position_m;
         check_range("position.x", p.x, -10.0, 10.0, "m")?;
-        check_range("position.y", p.y, -10.0, 23.77, "m")?;
+        // The server's half, short of the net (11.885 m): a serve is struck there.
+        check_range("position.y", p.y, -10.0, 11.0, "m")?;
         check_range("position.z", p.z, 0.05, 5.0, "m")?;
         match self.launch {
             Launch::Angles(a) => {

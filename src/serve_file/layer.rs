@@ -203,7 +203,7 @@ impl ServeLayer {
             naming,
             "position_m",
             self.position_m,
-            [(-10.0, 10.0), (-10.0, 23.77), (0.05, 5.0)],
+            [(-10.0, 10.0), (-10.0, 11.0), (0.05, 5.0)],
             "m",
         )?;
         // Values that say the same thing two ways: the later one would silently win.
