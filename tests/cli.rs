@@ -107,8 +107,12 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
             "dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
         ),
         (
-            &["cpr", "--model", "seed", "--dt-ms", "0.005"],
+            &["cpr", "--model", "seed", "--dt-ms", "0.5"],
             "dt_ms (seed model)",
+        ),
+        (
+            &["simulate", "--dt-ms", "0.001"],
+            "--dt-ms: 0.001 is out of range; accepted 0.01 to 10 ms",
         ),
         (&["simulate", "--surface", "ice"], "--surface"),
         (&["simulate", "--topspin-rpm", "-20000"], "--topspin-rpm"),

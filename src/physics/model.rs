@@ -68,6 +68,10 @@ impl Default for Model {
     }
 }
 
+/// The shortest step the event-located model takes (ms): a 10 s flight at 0.01 ms already
+/// keeps a million samples (88 MB); shorter steps add nothing a user can see.
+pub const MIN_DT_MS: f64 = 0.01;
+
 impl Model {
     /// The validated model: `cross2020` flight, `cross` bounce on a hard court, dt = 1 ms.
     pub fn validated() -> Self {
@@ -98,7 +102,7 @@ impl Model {
     /// Checks every parameter against its accepted range.
     pub fn check(&self) -> Result<(), InputError> {
         match self.stepping {
-            Stepping::EventLocated => check_range("dt_ms", self.dt_s * 1e3, 0.001, 10.0, "ms")?,
+            Stepping::EventLocated => check_range("dt_ms", self.dt_s * 1e3, MIN_DT_MS, 10.0, "ms")?,
             // The seed program kept at most 5,000 states a phase: below 1 ms a long phase fills
             // them before it ends, and the seed stops there. Its own step was 1 ms.
             Stepping::Seed => check_range("dt_ms (seed model)", self.dt_s * 1e3, 1.0, 10.0, "ms")?,

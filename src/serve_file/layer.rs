@@ -9,6 +9,7 @@ use crate::physics::aero::AeroModel;
 use crate::physics::air::{density_from_weather, Air};
 use crate::physics::bounce::BounceModel;
 use crate::physics::error::check_range;
+use crate::physics::model::MIN_DT_MS;
 use crate::physics::surface::SURFACE_PRESETS;
 use crate::physics::units::{kmh_to_mps, mph_to_mps, rad_s_to_rpm, rpm_to_rad_s};
 use crate::physics::{InputError, Launch, LaunchAngles, Model, ServeSpec, Surface};
@@ -501,7 +502,7 @@ impl ModelLayer {
         range(naming, "e_y", self.e_y, 0.1, 1.0, "")?;
         range(naming, "e_x", self.e_x, 0.0, 1.0, "")?;
         range(naming, "cd", self.cd, 0.1, 1.5, "")?;
-        range(naming, "dt_ms", self.dt_ms, 0.001, 10.0, "ms")?;
+        range(naming, "dt_ms", self.dt_ms, MIN_DT_MS, 10.0, "ms")?;
         range(
             naming,
             "air_density_kg_m3",
