@@ -268,19 +268,30 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
         // A snapshot is one still frame: no fade-in animation.
         .fade_in(false)
         .show(ui.ctx(), |ui| {
+            // Text sized in pixels of the picture, not only in points: below 720 lines the
+            // points shrink with the picture, and the legend would drop under 8 px a line.
+            let points_for_px = |px: f32| px / pixels_per_point;
+            let name_pt = 12.5f32.max(points_for_px(10.0));
+            let detail_pt = 9.0f32.max(points_for_px(8.0));
+            let swatch = egui::vec2(18.0, 6.0) * (name_pt / 12.5);
             egui::Frame::new()
-                .fill(Color32::from_black_alpha(170))
+                // Dark enough for the light sky of the receiver's and side views.
+                .fill(Color32::from_black_alpha(205))
                 .corner_radius(4.0)
                 .inner_margin(egui::Margin::symmetric(8, 6))
                 .show(ui, |ui| {
                     for row in &legend.rows {
                         let [r, g, b] = palette::srgb_bytes(row.colour_srgb);
                         ui.horizontal(|ui| {
-                            let (rect, _) =
-                                ui.allocate_exact_size(egui::vec2(18.0, 6.0), egui::Sense::hover());
+                            let (rect, _) = ui.allocate_exact_size(swatch, egui::Sense::hover());
                             ui.painter()
                                 .rect_filled(rect, 2.0, Color32::from_rgb(r, g, b));
-                            ui.label(RichText::new(&row.name).strong().color(Color32::WHITE));
+                            ui.label(
+                                RichText::new(&row.name)
+                                    .size(name_pt)
+                                    .strong()
+                                    .color(Color32::WHITE),
+                            );
                             let margin = row
                                 .margin_mm
                                 .map_or_else(String::new, |m| format!(" {m:+.0} mm"));
@@ -290,13 +301,14 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                                     row.speed_kmh,
                                     row.call.split(' ').next().unwrap_or_default()
                                 ))
-                                .color(Color32::from_gray(220)),
+                                .size(name_pt)
+                                .color(Color32::from_gray(225)),
                             );
                         });
                         ui.label(
                             RichText::new(&row.detail)
-                                .small()
-                                .color(Color32::from_gray(190)),
+                                .size(detail_pt)
+                                .color(Color32::from_gray(205)),
                         );
                     }
                 });
