@@ -83,13 +83,31 @@ fn corrupt_fields_are_refused_with_file_line_field_and_range() {
     let good = "[[serve]]\nname = \"a\"\ncolour = \"#E69F00\"\n\n[[serve]]\nname = \"b\"\ncolour = \"#56B4E9\"\n";
     assert!(parse(good, "ok.toml").is_ok());
     let cases = [
-        ("speed_kmh = 900\n", "bad.toml:8: serve 2: speed_kmh: 900 is out of range; accepted 1 to 300 km/h"),
-        ("elevaton_deg = 3\n", "bad.toml:8: serve 2: unknown field `elevaton_deg`"),
-        ("topspin_rpm = \"lots\"\n", "bad.toml:8: serve 2: topspin_rpm: invalid type"),
-        ("visible = \"yes\"\n", "bad.toml:8: serve 2: visible: \"yes\"; accepted true or false"),
-        ("[serve.model]\nsurface = \"ice\"\n", "bad.toml:9: serve 2: surface: ice is out of range; accepted hard, clay, grass, itf-lab"),
+        (
+            "speed_kmh = 900\n",
+            "bad.toml:8: serve 2: speed_kmh: 900 is out of range; accepted 1 to 300 km/h",
+        ),
+        (
+            "elevaton_deg = 3\n",
+            "bad.toml:8: serve 2: unknown field `elevaton_deg`",
+        ),
+        (
+            "topspin_rpm = \"lots\"\n",
+            "bad.toml:8: serve 2: topspin_rpm: invalid type",
+        ),
+        (
+            "visible = \"yes\"\n",
+            "bad.toml:8: serve 2: visible: \"yes\"; accepted true or false",
+        ),
+        (
+            "[serve.model]\nsurface = \"ice\"\n",
+            "bad.toml:9: serve 2: surface: 'ice' is unknown; accepted hard, clay, grass, itf-lab",
+        ),
         // The seed model's step, refused only by the whole serve: at the step's own line.
-        ("[serve.model]\nmodel = \"seed\"\ndt_ms = 0.5\n", "bad.toml:10: serve 2: dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms"),
+        (
+            "[serve.model]\nmodel = \"seed\"\ndt_ms = 0.5\n",
+            "bad.toml:10: serve 2: dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
+        ),
     ];
     for (extra, expected) in cases {
         let err = error_of(&format!("{good}{extra}"));

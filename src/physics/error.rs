@@ -42,6 +42,15 @@ impl InputError {
         }
     }
 
+    /// A name (`value`: a surface, a model) that is not one of the `accepted` names.
+    pub fn unknown(field: impl Into<String>, value: &str, accepted: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            value: String::new(),
+            accepted: format!("'{value}' is unknown; accepted {}", accepted.into()),
+        }
+    }
+
     /// An error for `field` with the rejected `value` and the `accepted` range.
     pub fn new(
         field: impl Into<String>,

@@ -160,9 +160,11 @@ fn one_of(
     accepted: &[&str],
 ) -> Result<(), InputError> {
     match value {
-        Some(v) if !accepted.contains(&v.as_str()) => {
-            Err(InputError::new(naming.name(key), v, accepted.join(", ")))
-        }
+        Some(v) if !accepted.contains(&v.as_str()) => Err(InputError::unknown(
+            naming.name(key),
+            v,
+            accepted.join(", "),
+        )),
         _ => Ok(()),
     }
 }
@@ -405,7 +407,8 @@ impl ServeLayer {
     /// angles must be given unless raw vectors are.
     pub fn resolve(&self) -> Result<NamedServe, InputError> {
         self.check(Naming::FileKey)?;
-        let missing = |key: &str| InputError::new(key, "nothing", "a value (or velocity_mps)");
+        let missing =
+            |key: &str| InputError::new(key, "", "missing; give a value (or velocity_mps)");
         let p = self.position_m.ok_or_else(|| missing("position_m"))?;
         let angles = if self.velocity_mps.is_none() || self.spin_rad_s.is_none() {
             let speed_mps = self
@@ -578,15 +581,15 @@ impl ModelLayer {
         };
         if let Some(a) = &self.aero {
             model.aero = AeroModel::from_name(a)
-                .ok_or_else(|| InputError::new("aero", a, "cross2020, stepanek1988, seed"))?;
+                .ok_or_else(|| InputError::unknown("aero", a, "cross2020, stepanek1988, seed"))?;
         }
         if let Some(b) = &self.bounce {
             model.bounce = BounceModel::from_name(b)
-                .ok_or_else(|| InputError::new("bounce", b, "cross, seed"))?;
+                .ok_or_else(|| InputError::unknown("bounce", b, "cross, seed"))?;
         }
         if let Some(s) = &self.surface {
             model.surface = Surface::from_name(s)
-                .ok_or_else(|| InputError::new("surface", s, SURFACE_PRESETS.join(", ")))?;
+                .ok_or_else(|| InputError::unknown("surface", s, SURFACE_PRESETS.join(", ")))?;
         }
         if self.mu.is_some() || self.e_y.is_some() || self.e_x.is_some() {
             let base = &model.surface;
@@ -648,7 +651,10 @@ mod tests {
         let err = ServeLayer::parse("[model]\nsurface = \"ice\"\n", "s.toml")
             .unwrap_err()
             .to_string();
-        assert!(err.starts_with("s.toml:2: surface: ice"), "{err}");
+        assert!(
+            err.starts_with("s.toml:2: surface: 'ice' is unknown; accepted hard"),
+            "{err}"
+        );
     }
 
     #[test]
