@@ -52,7 +52,8 @@ pub struct Cli {
 pub enum Command {
     /// Simulate one serve and print its summary (net, bounces, call).
     Simulate(simulate::SimulateArgs),
-    /// Print one serve's trajectory as CSV: t,x,y,z,vx,vy,vz,wx,wy,wz,phase (SI).
+    /// Print one serve's trajectory as CSV: t,x,y,z,vx,vy,vz,wx,wy,wz,phase (SI; phase 1
+    /// before the first bounce, 2 after it; it ends at the second bounce's contact).
     Trajectory(trajectory::TrajectoryArgs),
     /// Run the published validation cases and compare (exit 1 on a failure).
     Validate(validate::ValidateArgs),

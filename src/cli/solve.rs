@@ -76,7 +76,7 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
     ] {
         if !(lo..=hi).contains(&value) {
             return Err(usage(format!(
-                "{name}: {value} m is outside the accepted range {lo} to {hi} m"
+                "{name}: {value} is out of range; accepted {lo} to {hi} m"
             )));
         }
     }
