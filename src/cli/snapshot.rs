@@ -59,7 +59,12 @@ pub struct SnapshotArgs {
     #[arg(long)]
     pub no_legend: bool,
     /// Image size in pixels.
-    #[arg(long, value_name = "WxH", default_value = "1280x720", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "WxH",
+        default_value = "1280x720",
+        allow_hyphen_values = true
+    )]
     pub size: String,
     /// Camera: broadcast, side, top, receiver or server.
     #[arg(long, value_name = "NAME", default_value = "broadcast")]
