@@ -254,8 +254,12 @@ fn the_court_is_coloured_by_its_surface() {
             .zip(palette::srgb_bytes(hex))
             .all(|(a, b)| a.abs_diff(b) <= tolerance)
     };
-    for (surface, inside_hex, surround_hex, tolerance) in [
+    // A surface with its friction replaced (`--surface clay --mu 0.5`) is custom in the
+    // physics and in the legend, and keeps the court it was made from.
+    for (surface, mu, named, inside_hex, surround_hex, tolerance) in [
         (
+            "hard",
+            None,
             "hard",
             palette::HARD_INSIDE_SRGB,
             palette::HARD_SURROUND_SRGB,
@@ -263,24 +267,42 @@ fn the_court_is_coloured_by_its_surface() {
         ),
         (
             "clay",
+            None,
+            "clay",
             palette::CLAY_INSIDE_SRGB,
             palette::CLAY_SURROUND_SRGB,
             12,
         ),
-        ("grass", palette::GRASS_SRGB, palette::GRASS_SRGB, 20),
+        (
+            "clay",
+            Some(0.5),
+            "custom (clay)",
+            palette::CLAY_INSIDE_SRGB,
+            palette::CLAY_SURROUND_SRGB,
+            12,
+        ),
+        (
+            "grass",
+            None,
+            "grass",
+            palette::GRASS_SRGB,
+            palette::GRASS_SRGB,
+            20,
+        ),
     ] {
         let serve = serve_with(
             "flat",
             ServeLayer {
                 model: Some(spinlab::serve_file::ModelLayer {
                     surface: Some(surface.into()),
+                    mu,
                     ..Default::default()
                 }),
                 ..Default::default()
             },
         );
         let (picture, simulated) = picture(&mut snapshotter, &[serve], &broadcast([320, 180]));
-        assert_eq!(simulated[0].surface_name, surface);
+        assert_eq!(simulated[0].surface_name, named);
         let inside = around(&picture, service_box, 0)[0].2;
         let outside = around(&picture, beside, 0)[0].2;
         assert!(
@@ -407,6 +429,7 @@ fn sky_and_ground_cover_every_pixel_from_any_camera() {
     for surface in ["hard", "clay", "grass"] {
         let mut on_surface = simulated.clone();
         on_surface[0].surface_name = surface.to_string();
+        on_surface[0].court = surface.to_string();
         for view in &views {
             let options = SnapshotOptions {
                 view: *view,

@@ -460,11 +460,13 @@ impl ServeLayer {
             launch,
         };
         spec.check()?;
-        let model = self.model.clone().unwrap_or_default().resolve()?;
+        let model_layer = self.model.clone().unwrap_or_default();
+        let model = model_layer.resolve()?;
         Ok(NamedServe {
             name: self.name.clone().unwrap_or_else(|| "custom".to_string()),
             spec,
             model,
+            court: model_layer.surface.unwrap_or_else(|| "hard".to_string()),
         })
     }
 }

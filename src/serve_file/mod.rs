@@ -87,6 +87,9 @@ pub struct NamedServe {
     pub spec: ServeSpec,
     /// Its model.
     pub model: Model,
+    /// The surface preset its court is drawn as: its surface's, or for a custom surface the
+    /// preset whose values it replaced (`hard` if none).
+    pub court: String,
 }
 
 /// Reads a serve layer from a TOML file.

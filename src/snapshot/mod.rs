@@ -101,8 +101,10 @@ pub struct SimulatedServe {
     pub colour_srgb: u32,
     /// The ball's radius (m).
     pub ball_radius_m: f64,
-    /// The court surface's preset name.
+    /// The court surface's name for legends (`clay`, `custom (clay)`).
     pub surface_name: String,
+    /// The surface preset the court is drawn as (see [`NamedServe::court`]).
+    pub court: String,
     /// The model in a few words for legends ("validated model", "seed model").
     pub model_name: String,
 }
@@ -159,7 +161,12 @@ pub fn simulate_coloured(
                 trajectory,
                 colour_srgb: *colour_srgb,
                 ball_radius_m: serve.model.ball.radius_m,
-                surface_name: serve.model.surface.name.clone(),
+                surface_name: if serve.model.surface.name == serve.court {
+                    serve.court.clone()
+                } else {
+                    format!("{} ({})", serve.model.surface.name, serve.court)
+                },
+                court: serve.court.clone(),
                 model_name: model_name(&serve.model),
             })
         })
@@ -358,7 +365,7 @@ impl Snapshotter {
                     .first()
                     .and_then(|&i| serves.get(i))
                     .map_or(SurfaceLook::Hard, |s| {
-                        SurfaceLook::of_surface_name(&s.surface_name)
+                        SurfaceLook::of_surface_name(&s.court)
                     });
                 Scene::new(surface, chosen, options.time_s)
             })
@@ -575,7 +582,12 @@ pub fn render_view(
                 trajectory,
                 colour_srgb: edit.colour_srgb,
                 ball_radius_m: result.ball_radius_m,
-                surface_name: edit.conditions.surface.clone(),
+                surface_name: if edit.conditions.custom_surface.is_some() {
+                    format!("custom ({})", edit.conditions.surface)
+                } else {
+                    edit.conditions.surface.clone()
+                },
+                court: edit.conditions.surface.clone(),
                 model_name: if edit.seed_stepping {
                     "seed model".into()
                 } else {

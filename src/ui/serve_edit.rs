@@ -309,6 +309,7 @@ impl ServeEdit {
                 launch: Launch::Angles(self.launch_angles()),
             },
             model,
+            court: conditions.surface.clone(),
         }
     }
 }
