@@ -251,9 +251,19 @@ fn a_misspelt_serve_file_field_is_refused_with_its_line() {
             "[model]\nmodel = \"seed\"\ndt_ms = 0.5\n",
             ":3: dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
         ),
+        // Quoted, dotted and inline-table keys are found on their own lines.
+        (
+            "elevation_deg = -5\n\n\"speed_kmh\" = 900\n",
+            ":3: speed_kmh: 900 is out of range; accepted 1 to 300 km/h",
+        ),
+        ("speed_kmh = 100\nmodel.mu = 5\n", ":2: mu: 5 is out of range"),
+        (
+            "speed_kmh = 100\nmodel = { model = \"seed\", dt_ms = 0.5 }\n",
+            ":2: dt_ms (seed model): 0.5 is out of range",
+        ),
         (
             "[[serve]]\nname = \"a\"\n",
-            ":1: [[serve]] tables make a serve set, not a serve file: give it with --set",
+            ":1: [[serve]] tables make a serve set, not a serve file: draw it with `spinlab snapshot --set`",
         ),
     ] {
         std::fs::write(&file, text).unwrap();
@@ -442,6 +452,11 @@ fn readouts_show_no_negative_zeros_nor_a_full_turn() {
         "0.5,0.3,2.5",
     ]);
     assert!(back.contains("heading +0.0°"), "{back}");
+    let tiny_spin = text(&["simulate", "--preset", "flat", "--sidespin-rpm", "-0.3"]);
+    assert!(
+        tiny_spin.contains("spin 600 top, 0 side, 0 gyro rpm"),
+        "{tiny_spin}"
+    );
     // A raw velocity of zero is a ball let go: no speed or angles to print.
     let drop = text(&[
         "simulate",
@@ -481,7 +496,7 @@ fn the_summary_echoes_every_model_input() {
     let first = header.lines().next().unwrap();
     assert!(
         first.contains("custom (μ 0.3, e_y 0.82, e_x 0)")
-            && first.contains("air 0.885 kg/m³, C_D 0.603, wind (1, 0, 0) m/s"),
+            && first.contains("air 0.8848 kg/m³, C_D 0.603, wind (1, 0, 0) m/s"),
         "{first}"
     );
     let d = json(&[&args[..], &["--json"]].concat());
@@ -491,9 +506,9 @@ fn the_summary_echoes_every_model_input() {
     assert_eq!(m["surface_mu"], 0.3);
     assert_eq!(m["surface_e_y"], 0.82);
     // ρ at 35 °C, 2000 m, 50 % humidity by Nathan's formula (PHYSICS.md, Air), by hand:
-    // 1.2929·(273/308·e^(−0.2434) − 0.3783·0.5·5627/101325) = 0.8849 kg/m³.
+    // 1.2929·(273/308·e^(−0.2434) − 0.3783·0.5·5627/101325) = 0.8848 kg/m³.
     assert!(
-        (m["air_density_kg_m3"].as_f64().unwrap() - 0.8849).abs() < 1e-4,
+        (m["air_density_kg_m3"].as_f64().unwrap() - 0.8848).abs() < 1e-4,
         "{m}"
     );
 }

@@ -51,7 +51,7 @@ fn model() -> impl Strategy<Value = Model> {
                 Surface::itf_lab(),
             ][surface]
                 .clone();
-            // The seed model accepts 1 to 10 ms (its 5,000 states a phase), the others 0.001 to 10.
+            // The seed model accepts 1 to 10 ms (its 5,000 states a phase), the others 0.01 to 10.
             m.dt_s = if kind == 0 {
                 1.0 + (dt_ms - 0.2) * (9.0 / 9.8)
             } else {

@@ -120,6 +120,13 @@ fn corrupt_fields_are_refused_with_file_line_field_and_range() {
             && err.ends_with("`model`, `colour`, `visible`"),
         "{err}"
     );
+    // … and in [serve.model], only what a model takes.
+    let err = error_of(&format!("{good}[serve.model]\nvisible = false\n"));
+    assert!(
+        err.starts_with("bad.toml:9: serve 2: unknown field `visible`")
+            && err.ends_with("`wind_mps`"),
+        "{err}"
+    );
     let err = error_of("[[serve]]\nname = \"a\"\ncolour = \"orange\"\n");
     assert!(
         err.starts_with(

@@ -102,42 +102,37 @@ fn a_missing_output_folder_is_refused_before_any_work() {
     let a_file = dir.join("a-file");
     std::fs::write(&a_file, "not a folder").unwrap();
     let missing = dir.join("missing");
-    for (args, names) in [
+    let (m, f) = (missing.display(), a_file.display());
+    for (flag, path, expected) in [
         (
-            vec![
-                "--out".to_string(),
-                missing.join("x.png").display().to_string(),
-            ],
             "--out",
+            missing.join("x.png"),
+            format!("--out {m}/x.png: {m} does not exist; accepted a path in an existing folder"),
         ),
         (
-            vec![
-                "--out".to_string(),
-                a_file.join("x.png").display().to_string(),
-            ],
             "--out",
+            a_file.join("x.png"),
+            format!("--out {f}/x.png: {f} is not a folder; accepted a path in an existing folder"),
         ),
         (
-            vec![
-                "--frames".to_string(),
-                missing.join("frames").display().to_string(),
-            ],
             "--frames",
+            missing.join("frames"),
+            format!("--frames {m}/frames: {m} does not exist; accepted a path in an existing folder"),
         ),
         (
-            vec!["--frames".to_string(), a_file.display().to_string()],
             "--frames",
+            a_file.clone(),
+            format!("--frames {f}: not a folder; accepted a folder (made if missing) for frame_NNNNN.png"),
         ),
     ] {
         let result = spinlab()
-            .args(["snapshot", "--size", "64x36"])
-            .args(&args)
+            .args(["snapshot", "--size", "64x36", flag])
+            .arg(&path)
             .output()
             .unwrap();
         let stderr = String::from_utf8_lossy(&result.stderr);
-        assert_eq!(result.status.code(), Some(2), "{args:?}: {stderr}");
-        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
-        assert!(stderr.contains(names), "{args:?}: {stderr}");
+        assert_eq!(result.status.code(), Some(2), "{flag} {path:?}: {stderr}");
+        assert_eq!(stderr.trim(), format!("spinlab: {expected}"));
     }
     // Nothing was made: no folder tree under the missing one, the file untouched.
     assert!(!missing.exists());
@@ -323,14 +318,11 @@ fn the_frames_of_a_replay_share_one_camera() {
 
 #[test]
 fn more_presets_than_trail_colours_are_refused() {
+    let out = scratch_dir("presets").join("never.png");
     let mut command = spinlab();
-    command.args([
-        "snapshot",
-        "--size",
-        "64x36",
-        "--out",
-        "/tmp/never-written.png",
-    ]);
+    command
+        .args(["snapshot", "--size", "64x36", "--out"])
+        .arg(&out);
     for _ in 0..8 {
         command.args(["--preset", "flat"]);
     }
@@ -341,4 +333,5 @@ fn more_presets_than_trail_colours_are_refused() {
         stderr.contains("--preset: given 8 times; a picture draws 1 to 7"),
         "{stderr}"
     );
+    assert!(!out.exists());
 }

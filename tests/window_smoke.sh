@@ -11,11 +11,13 @@ set -euo pipefail
 
 bin=${1:?usage: window_smoke.sh SPINLAB_BINARY [OUT_DIR]}
 out=${2:-$(mktemp -d -t spinlab-smoke.XXXXXX)}
-# A fresh state every run: a window.toml left by an earlier run (the service-window panel saved
-# open, say) would change what the checks below see.
-rm -rf "$out/config" "$out/runtime"
-mkdir -p "$out/config" "$out/runtime"
-chmod 700 "$out/runtime"
+# A fresh state every run, in folders of its own (never a folder the caller had): a window.toml
+# left by an earlier run (the service-window panel saved open, say) would change what the
+# checks below see.
+mkdir -p "$out"
+config=$(mktemp -d "$out/config.XXXXXX")
+runtime=$(mktemp -d "$out/runtime.XXXXXX")
+chmod 700 "$runtime"
 # /usr/local/bin/convert can be a stand-in on some machines: use ImageMagick's own.
 convert=/usr/bin/convert
 [ -x "$convert" ] || convert=$(command -v convert)
@@ -41,8 +43,8 @@ xvfb_pid=$!
 for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$display" ] && break; sleep 0.1; done
 [ -e "/tmp/.X11-unix/X$display" ] || { echo "smoke: Xvfb did not start" >&2; cat "$out/xvfb.log" >&2; exit 1; }
 
-export DISPLAY=":$display" WINIT_X11_SCALE_FACTOR=1 SPINLAB_CONFIG_DIR="$out/config" \
-    XDG_RUNTIME_DIR="$out/runtime" SPINLAB_FRAME_STATS=1 LIBGL_ALWAYS_SOFTWARE=1
+export DISPLAY=":$display" WINIT_X11_SCALE_FACTOR=1 SPINLAB_CONFIG_DIR="$config" \
+    XDG_RUNTIME_DIR="$runtime" SPINLAB_FRAME_STATS=1 LIBGL_ALWAYS_SOFTWARE=1
 unset WAYLAND_DISPLAY WAYLAND_SOCKET
 "$bin" >"$out/spinlab.log" 2>&1 &
 app_pid=$!
@@ -100,6 +102,6 @@ app_pid_was=$app_pid
 app_pid=
 [ -n "$status" ] || { echo "smoke: spinlab ($app_pid_was) did not exit after Ctrl+Q" >&2; kill "$app_pid_was"; exit 1; }
 [ "$status" = 0 ] || { echo "smoke: spinlab exited with $status" >&2; cat "$out/spinlab.log" >&2; exit 1; }
-[ -s "$out/config/window.toml" ] || { echo "smoke: no state saved in $out/config" >&2; exit 1; }
+[ -s "$config/window.toml" ] || { echo "smoke: no state saved in $config" >&2; exit 1; }
 grep -h "frame stats" "$out/spinlab.log" || true
 echo "smoke: ok ($out/shot.png)"

@@ -53,7 +53,8 @@ pub enum Command {
     /// Simulate one serve and print its summary (net, bounces, call).
     Simulate(simulate::SimulateArgs),
     /// Print one serve's trajectory as CSV: t,x,y,z,vx,vy,vz,wx,wy,wz,phase (SI; phase 1
-    /// before the first bounce, 2 after it; it ends at the second bounce's contact).
+    /// before the first bounce, 2 after it; it ends where the serve does: the second
+    /// bounce's contact, the net, or the 10 s cap).
     Trajectory(trajectory::TrajectoryArgs),
     /// Run the published validation cases and compare (exit 1 on a failure).
     Validate(validate::ValidateArgs),
@@ -120,14 +121,32 @@ pub fn require_folder_of(flag: &str, path: &std::path::Path) -> anyhow::Result<(
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => std::path::Path::new("."),
     };
-    if folder.is_dir() {
-        Ok(())
+    let problem = if folder.is_dir() {
+        return Ok(());
+    } else if folder.exists() {
+        "is not a folder"
     } else {
-        Err(usage(format!(
-            "{flag} {}: the folder {} does not exist; accepted a path in an existing folder",
-            path.display(),
-            folder.display()
-        )))
+        "does not exist"
+    };
+    Err(usage(format!(
+        "{flag} {}: {} {problem}; accepted a path in an existing folder",
+        path.display(),
+        folder.display()
+    )))
+}
+
+/// `value`, or +0.0 where it prints as zero at `decimals` places: a readout never shows
+/// "-0.0" for a value that is zero to the digits shown.
+pub fn tidy(value: f64, decimals: usize) -> f64 {
+    let text = format!("{value:.decimals$}");
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        0.0
+    } else {
+        value
     }
 }
 

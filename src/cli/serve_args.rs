@@ -6,7 +6,8 @@ use clap::Args;
 
 use spinlab::serve_file::toml_lines::{key_of_field, line_of_key};
 use spinlab::serve_file::{
-    presets, read_layer, resolve, ModelLayer, NamedServe, Naming, ServeFileError, ServeLayer,
+    presets, read_layer_and_text, resolve, ModelLayer, NamedServe, Naming, ServeFileError,
+    ServeLayer,
 };
 
 /// Parses `N` comma-separated numbers ("X,Y,Z"); `form` names them in the error ("X,Y,Z").
@@ -174,7 +175,9 @@ impl ServeArgs {
     /// alone), each with the file and flags on top.
     pub fn serves(&self) -> Result<Vec<NamedServe>, ServeFileError> {
         let flags = self.flag_layer()?;
-        let file = self.serve.as_deref().map(read_layer).transpose()?;
+        let file = self.serve.as_deref().map(read_layer_and_text).transpose()?;
+        let text = file.as_ref().map(|(_, text)| text.as_str());
+        let file = file.as_ref().map(|(layer, _)| layer.clone());
         let bases: Vec<Option<ServeLayer>> = if self.preset.is_empty() {
             vec![None]
         } else {
@@ -191,19 +194,20 @@ impl ServeArgs {
                     .chain(file.clone())
                     .chain(Some(flags.clone()))
                     .collect();
-                resolve(&layers).map_err(|e| self.located(e))
+                resolve(&layers).map_err(|e| self.located(e, text))
             })
             .collect()
     }
 
     /// A value that only the merged serve refuses (the seed model's step, say), given in the
     /// `--serve` file and not by a flag: with the file's path and the value's line.
-    fn located(&self, error: ServeFileError) -> ServeFileError {
-        let (ServeFileError::Input(source), Some(path)) = (&error, &self.serve) else {
+    fn located(&self, error: ServeFileError, text: Option<&str>) -> ServeFileError {
+        let (ServeFileError::Input(source), Some(path), Some(text)) = (&error, &self.serve, text)
+        else {
             return error;
         };
         let key = key_of_field(&source.field);
-        // Whether a flag set the value (then the message names the value as the flags do).
+        // Whether a flag set the value: then it is not the file's to locate.
         let flagged = self
             .flag_layer()
             .ok()
@@ -215,10 +219,7 @@ impl ServeArgs {
                         .and_then(|m| m.as_table())
                         .is_some_and(|m| m.contains_key(key))
             });
-        let line = std::fs::read_to_string(path)
-            .ok()
-            .and_then(|text| line_of_key(&text, key));
-        match (line, flagged) {
+        match (line_of_key(text, key), flagged) {
             (Some(line), false) => ServeFileError::FileValue {
                 path: path.display().to_string(),
                 line,

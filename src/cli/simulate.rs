@@ -4,7 +4,7 @@ use clap::Args;
 use glam::DVec3;
 use serde::Serialize;
 
-use super::ServeArgs;
+use super::{tidy, ServeArgs};
 use spinlab::physics::units::{rad_s_to_rpm, KMH_PER_MPS};
 use spinlab::physics::{
     simulate, Bounce, Call, End, Launch, Miss, NetCrossing, NetOutcome, Trajectory,
@@ -109,16 +109,6 @@ fn summary<'a>(serve: &'a NamedServe, t: &'a Trajectory) -> Summary<'a> {
 }
 
 /// The summary a person reads.
-/// `value`, or +0.0 where it prints as zero at `decimals` places: a readout never shows
-/// "-0.0" for a value that is zero to the digits shown.
-fn tidy(value: f64, decimals: i32) -> f64 {
-    if (value * 10f64.powi(decimals)).round() == 0.0 {
-        0.0
-    } else {
-        value
-    }
-}
-
 pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     use std::fmt::Write;
     let mut s = String::new();
@@ -145,13 +135,13 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     };
     let _ = writeln!(
         s,
-        "Serve   {} ({} flight, {} bounce on {surface}, {} stepping, dt {} ms; air {:.3} kg/m³{drag}{wind})",
+        "Serve   {} ({} flight, {} bounce on {surface}, {} stepping, dt {} ms; air {} kg/m³{drag}{wind})",
         serve.name,
         m.aero.name(),
         m.bounce.name(),
         m.stepping.name(),
         m.dt_s * 1e3,
-        m.air.density_kg_m3,
+        spinlab::physics::error::readable(m.air.density_kg_m3),
     );
     let elevation = tidy(v.z.atan2(v.truncate().length()).to_degrees(), 2);
     let azimuth = tidy(v.x.atan2(v.y).to_degrees(), 2);
@@ -176,9 +166,9 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
             let _ = writeln!(
                 s,
                 "; spin {:.0} top, {:.0} side, {:.0} gyro rpm",
-                rad_s_to_rpm(a.topspin_rad_s),
-                rad_s_to_rpm(a.sidespin_rad_s),
-                rad_s_to_rpm(a.gyro_rad_s)
+                tidy(rad_s_to_rpm(a.topspin_rad_s), 0),
+                tidy(rad_s_to_rpm(a.sidespin_rad_s), 0),
+                tidy(rad_s_to_rpm(a.gyro_rad_s), 0)
             );
         }
         Launch::Vectors { .. } => {

@@ -4,7 +4,7 @@ use clap::Args;
 use glam::DVec2;
 use serde::Serialize;
 
-use super::{usage, ServeArgs};
+use super::{tidy, usage, ServeArgs};
 use spinlab::analysis::aim::{solve_aim, AimSolution};
 use spinlab::physics::{Call, Launch};
 
@@ -138,22 +138,22 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
         }
         say!(
             "  elevation {:+.4}°   azimuth {:+.4}°",
-            aim.elevation_deg,
-            aim.azimuth_deg
+            tidy(aim.elevation_deg, 4),
+            tidy(aim.azimuth_deg, 4)
         )?;
         if aim.miss_m.is_finite() {
             say!(
                 "  lands      ({:.4}, {:.4}) m, {:.3} mm from the target",
-                aim.landing_m.x,
-                aim.landing_m.y,
+                tidy(aim.landing_m.x, 4),
+                tidy(aim.landing_m.y, 4),
                 aim.miss_m * 1e3
             )?;
         } else {
             // It never lands: the net (or the time cap) stopped it there.
             say!(
                 "  stops      at ({:.4}, {:.4}) m, without landing",
-                aim.landing_m.x,
-                aim.landing_m.y
+                tidy(aim.landing_m.x, 4),
+                tidy(aim.landing_m.y, 4)
             )?;
         }
         match aim.trajectory.net {

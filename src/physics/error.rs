@@ -3,15 +3,16 @@
 use thiserror::Error;
 
 /// A value outside what the model accepts, named as the user knows it: "`field`: `value` is
-/// out of range; accepted `accepted`", or, for two values that cannot be given together
-/// ([`InputError::conflict`], `value` empty), "`field`: `accepted`".
+/// out of range; accepted `accepted`", or, with `value` empty, "`field`: `accepted`" (two
+/// values that cannot be given together, [`InputError::conflict`]; a name not in a list,
+/// [`InputError::unknown`]; a value not given, [`InputError::missing`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputError {
     /// The field or flag, as the user wrote it (`speed_kmh`, `surface.mu`, …).
     pub field: String,
-    /// The rejected value, as text.
+    /// The rejected value, as text (empty where `accepted` says it all).
     pub value: String,
-    /// The accepted range or values, with the unit.
+    /// The accepted range or values, with the unit (or the whole message after the field).
     pub accepted: String,
 }
 
@@ -48,6 +49,15 @@ impl InputError {
             field: field.into(),
             value: String::new(),
             accepted: format!("'{value}' is unknown; accepted {}", accepted.into()),
+        }
+    }
+
+    /// `field` was not given, and must be (`what` says what can stand in for it).
+    pub fn missing(field: impl Into<String>, what: &str) -> Self {
+        Self {
+            field: field.into(),
+            value: String::new(),
+            accepted: format!("missing; give {what}"),
         }
     }
 

@@ -179,8 +179,10 @@ impl ServeLayer {
                 text[..s.start.min(text.len())].matches('\n').count() + 1
             });
             let mut message = message_on_line(e.message(), text.lines().nth(line - 1));
-            if message.starts_with("unknown field `serve`") {
-                message = "[[serve]] tables make a serve set, not a serve file: give it with --set"
+            let set_tables = text.lines().any(|l| l.trim().starts_with("[[serve]]"));
+            if set_tables && message.starts_with("unknown field `serve`") {
+                message = "[[serve]] tables make a serve set, not a serve file: draw it with \
+                           `spinlab snapshot --set`, or open it in the window"
                     .to_string();
             }
             ServeFileError::Parse {
@@ -407,8 +409,7 @@ impl ServeLayer {
     /// angles must be given unless raw vectors are.
     pub fn resolve(&self) -> Result<NamedServe, InputError> {
         self.check(Naming::FileKey)?;
-        let missing =
-            |key: &str| InputError::new(key, "", "missing; give a value (or velocity_mps)");
+        let missing = |key: &str| InputError::missing(key, "a value (or velocity_mps)");
         let p = self.position_m.ok_or_else(|| missing("position_m"))?;
         let angles = if self.velocity_mps.is_none() || self.spin_rad_s.is_none() {
             let speed_mps = self

@@ -94,11 +94,18 @@ pub struct NamedServe {
 
 /// Reads a serve layer from a TOML file.
 pub fn read_layer(path: &std::path::Path) -> Result<ServeLayer, ServeFileError> {
+    read_layer_and_text(path).map(|(layer, _)| layer)
+}
+
+/// [`read_layer`], and the file's text as it was read (to locate a value that only the
+/// merged serve refuses, without reading the file again).
+pub fn read_layer_and_text(path: &std::path::Path) -> Result<(ServeLayer, String), ServeFileError> {
     let text = std::fs::read_to_string(path).map_err(|source| ServeFileError::Io {
         path: path.display().to_string(),
         source,
     })?;
-    ServeLayer::parse(&text, &path.display().to_string())
+    let layer = ServeLayer::parse(&text, &path.display().to_string())?;
+    Ok((layer, text))
 }
 
 /// Resolves a stack of layers, lowest first, on top of the `flat` preset.

@@ -1,18 +1,32 @@
 //! Where in a TOML file a problem is, in the user's words: the key a line sets, the line a
 //! key is set on, and a parser message that names its key.
 
-/// The key a TOML line sets (`key = …`), if it sets one.
+/// The key a TOML line sets (`key = …`), if it sets one: for a dotted key (`model.mu`) its
+/// last part, without quotes (`"speed_kmh"` is `speed_kmh`).
 pub fn key_of(line: &str) -> Option<&str> {
     let t = line.trim_start();
+    if t.starts_with('#') || t.starts_with('[') {
+        return None;
+    }
     let (key, _) = t.split_once('=')?;
-    let key = key.trim();
-    (!key.is_empty() && !key.starts_with('#') && !key.starts_with('[')).then_some(key)
+    let last = key.rsplit('.').next()?.trim();
+    let last = last.trim_matches(|c| c == '"' || c == '\'');
+    (!last.is_empty()).then_some(last)
 }
 
-/// The 1-based line where `key = …` is first written in `text`.
+/// The 1-based line where `key = …` is first written in `text`: as a line of its own, or
+/// else inside an inline table (`model = { dt_ms = 0.5 }`).
 pub fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    let inline = |line: &str| {
+        line.match_indices(key).any(|(at, _)| {
+            let before = line[..at].trim_end();
+            let after = line[at + key.len()..].trim_start();
+            (before.ends_with('{') || before.ends_with(',')) && after.starts_with('=')
+        })
+    };
     text.lines()
         .position(|line| key_of(line) == Some(key))
+        .or_else(|| text.lines().position(inline))
         .map(|i| i + 1)
 }
 

@@ -262,8 +262,16 @@ fn parse_serve(
         });
         // A type error names no field: name the key written on its line.
         let mut message = message_on_line(e.message(), lines.get(line.wrapping_sub(1)).copied());
-        // The serve-file parser lists its own fields; a set's serve also takes these two.
-        if message.starts_with("unknown field") && message.contains("expected one of") {
+        // The serve-file parser lists its own fields; a set's serve also takes these two (in
+        // its own table, not in [serve.model]).
+        let in_model_table = lines
+            [section.header + 1..line.saturating_sub(1).max(section.header + 1)]
+            .iter()
+            .any(|l| header_of(l).as_deref() == Some("[serve.model]"));
+        if !in_model_table
+            && message.starts_with("unknown field")
+            && message.contains("expected one of")
+        {
             message.push_str(", `colour`, `visible`");
         }
         invalid(line, format!("serve {number}: {message}"))
