@@ -165,7 +165,7 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
         // Named as the user gave them, not as the angles they turn into.
         (
             &["solve", "--target", "0,0"],
-            "target: y 0 m is out of range; accepted a point in front of the server",
+            "--target y: 0 is out of range; accepted above 0.3 m (in front of the server, up to 40 m)",
         ),
         (
             &["service-window", "--velocity", "0,-40,0"],

@@ -93,6 +93,17 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
     let serve = args.serve.single()?;
     serve.spec.check()?;
     serve.model.check()?;
+    // A serve goes toward the net: the target must lie in front of the contact point.
+    let contact_y_m = serve.spec.position_m.y;
+    if args.target[1] <= contact_y_m {
+        return Err(usage(format!(
+            "--target y: {} is out of range; accepted above {} m (in front of the server, \
+             up to {} m)",
+            spinlab::physics::error::readable(args.target[1]),
+            spinlab::physics::error::readable(contact_y_m),
+            TARGET_Y_RANGE_M.1
+        )));
+    }
     let angles = serve.spec.launch.angles();
     let target = DVec2::from(args.target);
     let solution = solve_aim(
