@@ -159,3 +159,37 @@ fn a_loaded_serve_keeps_its_file_fields_across_a_restart_of_the_window() {
     assert_eq!(restored.named_serves(), state.named_serves());
     assert!(restored.serves.iter().all(|s| s.origin.is_some()));
 }
+
+#[test]
+fn showing_a_serve_beyond_a_sliders_range_keeps_it_as_loaded() {
+    // Files take 1–300 km/h; the speed slider spans 54–270. Selecting either serve draws its
+    // editor, which must not pull the speed onto the rail.
+    let dir = temp_dir("beyond");
+    let input = dir.join("edge.toml");
+    std::fs::write(
+        &input,
+        "[[serve]]\nname = \"fast\"\ncolour = \"#E69F00\"\nspeed_kmh = 290\n\n\
+         [[serve]]\nname = \"crawl\"\ncolour = \"#56B4E9\"\nspeed_kmh = 20\n",
+    )
+    .unwrap();
+    let original = load(&input).unwrap();
+    let mut harness = window_harness(paused(), [1280.0, 900.0]);
+    harness.run_steps(2);
+    click_set_button(&mut harness, "Load", &input);
+    for i in [0, 1, 0] {
+        harness.state_mut().state.selected = i;
+        harness.run_steps(3);
+    }
+    let window = harness.state().state.named_serves();
+    for (serve, kmh) in window.iter().zip([290.0, 20.0]) {
+        let speed_kmh = serve.spec.launch.angles().speed_mps * 3.6;
+        assert!(
+            (speed_kmh - kmh).abs() < 1e-9,
+            "{}: {speed_kmh}",
+            serve.name
+        );
+    }
+    let output = dir.join("out.toml");
+    click_set_button(&mut harness, "Save", &output);
+    assert_same_fields(&load(&output).unwrap(), &original);
+}

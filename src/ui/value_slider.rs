@@ -1,5 +1,7 @@
 //! A slider that shows its value and unit, can be typed into (click the number), and clamps
-//! an out-of-range typed value to its range with a visible note under it.
+//! an out-of-range typed value to its range with a visible note under it. A value that was
+//! beyond the range before the user touched it (a serve file's 290 km/h on a 270 km/h
+//! slider) is kept as it is, with a note saying so: showing a serve never changes it.
 
 use std::ops::RangeInclusive;
 
@@ -32,6 +34,7 @@ pub fn value_slider(
     };
     // Never clamp inside the widget, so a typed value out of range reaches us and the user
     // is told what happened to it; the rail itself always stays inside the range.
+    let before = *value;
     let mut response = ui.add(
         Slider::new(value, range)
             .text(label)
@@ -44,7 +47,18 @@ pub fn value_slider(
     // typed value is applied) and the slider's after, and the note must outlive the switch.
     let note_id = ui.scope_id().with(("clamp note", label));
     let now_s = ui.input(|i| i.time);
-    if !(lo..=hi).contains(value) {
+    let edited = value.to_bits() != before.to_bits();
+    if !edited && value.is_finite() && !(lo..=hi).contains(value) {
+        // Loaded from a file (which accepts more than the rail shows): kept, and said.
+        ui.label(
+            RichText::new(format!(
+                "{:.decimals$} {unit}, as loaded: beyond this slider's {lo:.decimals$}–{hi:.decimals$}; kept",
+                *value
+            ))
+            .small()
+            .color(Color32::from_rgb(0x56, 0xB4, 0xE9)),
+        );
+    } else if !(lo..=hi).contains(value) {
         let typed = *value;
         *value = if typed.is_nan() {
             lo
