@@ -178,6 +178,14 @@ fn keys_play_restart_scrub_pick_views_and_show_the_help() {
     // One frame step is 1/60 s of serve time.
     let stepped = harness.state().state.playback.time_s - paused_at;
     assert!((stepped - 1.0 / 60.0).abs() < 1e-9, "{stepped}");
+    // Shift+→ and Shift+← go 0.1 s (six frames) on and back, as the help says.
+    for (key, sign) in [(egui::Key::ArrowRight, 1.0), (egui::Key::ArrowLeft, -1.0)] {
+        let before = harness.state().state.playback.time_s;
+        harness.key_press_modifiers(egui::Modifiers::SHIFT, key);
+        harness.run_steps(1);
+        let moved = harness.state().state.playback.time_s - before;
+        assert!((moved - sign * 0.1).abs() < 1e-9, "{key:?}: {moved}");
+    }
     harness.key_press(egui::Key::R);
     harness.run_steps(1);
     assert!(harness.state().state.playback.playing);

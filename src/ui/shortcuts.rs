@@ -52,17 +52,19 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
     if pressed(Key::R) {
         app.state.playback.restart();
     }
-    if pressed(Key::ArrowLeft) {
-        app.state.playback.step(-1.0, end_s);
-    }
-    if pressed(Key::ArrowRight) {
-        app.state.playback.step(1.0, end_s);
-    }
+    // Shifted first: egui's plain match ignores a held Shift, so it would take Shift+→ as
+    // one frame.
     if shifted(Key::ArrowLeft) {
         app.state.playback.step(-6.0, end_s);
     }
     if shifted(Key::ArrowRight) {
         app.state.playback.step(6.0, end_s);
+    }
+    if pressed(Key::ArrowLeft) {
+        app.state.playback.step(-1.0, end_s);
+    }
+    if pressed(Key::ArrowRight) {
+        app.state.playback.step(1.0, end_s);
     }
     let question = ctx.input(|i| {
         i.events
