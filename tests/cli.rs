@@ -452,6 +452,12 @@ fn readouts_show_no_negative_zeros_nor_a_full_turn() {
         "0.5,0.3,2.5",
     ]);
     assert!(back.contains("heading +0.0°"), "{back}");
+    // Bounced short of the net (54 km/h lands at y ≈ 8.6 m): its net crossing comes later.
+    let short = text(&["simulate", "--preset", "flat", "--speed-kmh", "54"]);
+    assert!(
+        short.contains("Net     after the first bounce, t "),
+        "{short}"
+    );
     let tiny_spin = text(&["simulate", "--preset", "flat", "--sidespin-rpm", "-0.3"]);
     assert!(
         tiny_spin.contains("spin 600 top, 0 side, 0 gyro rpm"),

@@ -128,3 +128,25 @@ fn an_unknown_preset_names_the_accepted_ones() {
         "{err}"
     );
 }
+
+#[test]
+fn a_serve_that_bounces_short_has_no_net_clearance() {
+    // The flat preset at 54 km/h lands at y ≈ 8.6 m, short of the net (11.885 m), and crosses
+    // the net plane on its way up again: that crossing is recorded but is no clearance of the
+    // serve, in the readouts or the comparison.
+    let mut s = presets::serve("flat").unwrap();
+    if let Launch::Angles(a) = &mut s.spec.launch {
+        a.speed_mps = kmh_to_mps(54.0);
+    }
+    let t = simulate(&s.spec, &s.model).unwrap();
+    let bounce_y_m = t.first_bounce().unwrap().position_m.y;
+    assert!(bounce_y_m < 11.0, "{bounce_y_m}");
+    assert!(t.net.is_some_and(|n| n.t_s > t.first_bounce().unwrap().t_s));
+    assert!(t.serve_net().is_none());
+    let rows = spinlab::ui::readouts::readout_rows(&t, spinlab::ui::units::SpeedUnit::Kmh);
+    let net = rows.iter().find(|(k, _)| *k == "Net clearance").unwrap();
+    assert_eq!(net.1, "bounced before the net");
+    // The flat preset itself clears the net on the way in: its own crossing.
+    let flat = run("flat");
+    assert_eq!(flat.serve_net(), flat.net.as_ref());
+}

@@ -186,9 +186,15 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
             let clearance = n.clearance_m.map_or("outside the posts".to_string(), |c| {
                 format!("clearance {:+.3} m over the cord", tidy(c, 3))
             });
+            // A ball that bounced short crosses the net plane on its way up again.
+            let when = if t.serve_net().is_none() {
+                "after the first bounce, "
+            } else {
+                ""
+            };
             let _ = writeln!(
                 s,
-                "Net     t {:.3} s, x {:+.2} m, centre height {:.3} m, {clearance}: {}",
+                "Net     {when}t {:.3} s, x {:+.2} m, centre height {:.3} m, {clearance}: {}",
                 n.t_s,
                 tidy(n.x_m, 2),
                 tidy(n.z_m, 3),

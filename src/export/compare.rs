@@ -47,7 +47,7 @@ impl CompareRow {
                 .first()
                 .map_or(0.0, |s| s.velocity_mps.length()),
             bounce_speed_mps: bounce.map(|b| b.velocity_in_mps.length()),
-            net_clearance_m: trajectory.net.and_then(|n| n.clearance_m),
+            net_clearance_m: trajectory.serve_net().and_then(|n| n.clearance_m),
             landing_x_m: bounce.map(|b| b.position_m.x),
             landing_y_m: bounce.map(|b| b.position_m.y),
             call: trajectory.call.result.name().to_string(),

@@ -186,6 +186,17 @@ impl Trajectory {
         self.bounces.first()
     }
 
+    /// The net-plane crossing on the way to the first bounce: the serve's own, whose clearance
+    /// a readout means. A ball that bounces short of the net may cross it after the bounce;
+    /// that crossing is in [`Trajectory::net`] but is none of the serve's.
+    pub fn serve_net(&self) -> Option<&NetCrossing> {
+        let net = self.net.as_ref()?;
+        match self.first_bounce() {
+            Some(b) if b.t_s < net.t_s => None,
+            _ => Some(net),
+        }
+    }
+
     /// Flight time to the first bounce (s).
     pub fn flight_time_s(&self) -> Option<f64> {
         self.first_bounce().map(|b| b.t_s)

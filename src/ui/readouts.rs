@@ -60,7 +60,9 @@ pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static 
         rows.push(("Launch speed", units.format(v.length())));
         rows.push(("Launch angle", format!("{angle:+.1}°")));
     }
-    let net = match trajectory.net {
+    let bounced_short = trajectory.net.is_some() && trajectory.serve_net().is_none();
+    let net = match trajectory.serve_net() {
+        _ if bounced_short => "bounced before the net".to_string(),
         Some(net) => match (net.outcome, net.clearance_m) {
             (NetOutcome::Clear, Some(c)) => format!("{:.0} cm over the cord", c * 100.0),
             (NetOutcome::Net, _) => "into the net".to_string(),
