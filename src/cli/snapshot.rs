@@ -153,6 +153,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         legend: !args.no_legend && (serves.len() > 1 || args.split),
         // (`snapshot_frames` frames every frame for the whole paths itself.)
         frame_whole_paths: false,
+        speed_unit: spinlab::ui::units::SpeedUnit::Kmh,
     };
     let result = match (&args.frames, &args.out) {
         (Some(directory), _) => {

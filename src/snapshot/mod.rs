@@ -208,6 +208,8 @@ pub struct SnapshotOptions {
     /// Named views frame the whole paths even when `time_s` cuts them short, so that the
     /// frames of a replay share one camera (a still frames the path drawn so far).
     pub frame_whole_paths: bool,
+    /// The unit of the speeds in legends and panels (the window's choice; km/h otherwise).
+    pub speed_unit: crate::ui::units::SpeedUnit,
 }
 
 impl Default for SnapshotOptions {
@@ -220,6 +222,7 @@ impl Default for SnapshotOptions {
             layout: Layout::Overlay,
             legend: false,
             frame_whole_paths: false,
+            speed_unit: crate::ui::units::SpeedUnit::Kmh,
         }
     }
 }
@@ -422,7 +425,10 @@ impl Snapshotter {
             .encode_panes(&self.gpu, &mut encoder, &target.view, size_px, &panes);
         let mut extra = Vec::new();
         if options.ui || options.legend {
-            let rows: Vec<ServeRow> = serves.iter().map(ServeRow::of_serve).collect();
+            let rows: Vec<ServeRow> = serves
+                .iter()
+                .map(|s| ServeRow::of_serve(s, options.speed_unit))
+                .collect();
             let legends: Vec<overlay::Legend> = if options.legend {
                 groups
                     .iter()
@@ -605,6 +611,7 @@ pub fn render_view(
         layout: ui.state.compare.layout,
         legend: true,
         frame_whole_paths: false,
+        speed_unit: ui.state.units,
     };
     snapshotter.render_with_cameras(&serves, &options, &cameras)
 }

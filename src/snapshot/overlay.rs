@@ -18,8 +18,8 @@ pub struct ServeRow {
     pub name: String,
     /// Trail colour (sRGB 0xRRGGBB).
     pub colour_srgb: u32,
-    /// Launch speed (km/h).
-    pub speed_kmh: f64,
+    /// Launch speed, in the unit asked for ("190 km/h", "118 mph").
+    pub speed: String,
     /// "IN", "OUT" or "NET" and the box.
     pub call: String,
     /// Margin to the nearest line (mm; positive = in), if it landed.
@@ -30,7 +30,7 @@ pub struct ServeRow {
 
 impl ServeRow {
     /// The row of a simulated serve.
-    pub fn of_serve(serve: &SimulatedServe) -> Self {
+    pub fn of_serve(serve: &SimulatedServe, unit: crate::ui::units::SpeedUnit) -> Self {
         let trajectory = &serve.trajectory;
         let speed_mps = trajectory
             .samples
@@ -45,7 +45,7 @@ impl ServeRow {
         Self {
             name: serve.name.clone(),
             colour_srgb: serve.colour_srgb,
-            speed_kmh: speed_mps * 3.6,
+            speed: unit.format(speed_mps),
             call: format!("{verdict} ({} box)", call.box_side.name()),
             margin_mm: call.margin_mm,
             detail: format!("{}, {}", serve.surface_name, serve.model_name),
@@ -247,7 +247,7 @@ fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
                         .rect_filled(rect, 3.0, Color32::from_rgb(r, g, b));
                     ui.label(RichText::new(&row.name).strong());
                 });
-                ui.label(format!("{:.0} km/h", row.speed_kmh));
+                ui.label(&row.speed);
                 let margin = row
                     .margin_mm
                     .map_or_else(|| "no bounce".to_string(), |m| format!("{m:+.0} mm"));
@@ -297,8 +297,8 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                                 .map_or_else(String::new, |m| format!(" {m:+.0} mm"));
                             ui.label(
                                 RichText::new(format!(
-                                    "{:.0} km/h · {}{margin}",
-                                    row.speed_kmh,
+                                    "{} · {}{margin}",
+                                    row.speed,
                                     row.call.split(' ').next().unwrap_or_default()
                                 ))
                                 .size(name_pt)
@@ -335,4 +335,22 @@ pub(super) fn still_input(
         .or_default()
         .native_pixels_per_point = Some(pixels_per_point);
     input
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ui::units::SpeedUnit;
+
+    #[test]
+    fn legend_rows_give_speeds_in_the_unit_asked_for() {
+        // The window exports in its own unit, the command line in km/h: the flat preset's
+        // 190 km/h is 118.06 mph and 52.78 m/s.
+        let flat = crate::serve_file::presets::serve("flat").unwrap();
+        let simulated = super::super::simulate_serves(&[flat]).unwrap();
+        let speed = |unit| ServeRow::of_serve(&simulated[0], unit).speed;
+        assert_eq!(speed(SpeedUnit::Kmh), "190 km/h");
+        assert_eq!(speed(SpeedUnit::Mph), "118 mph");
+        assert_eq!(speed(SpeedUnit::Mps), "52.8 m/s");
+    }
 }
