@@ -323,14 +323,14 @@ fn more_presets_than_trail_colours_are_refused() {
     command
         .args(["snapshot", "--size", "64x36", "--out"])
         .arg(&out);
-    for _ in 0..8 {
+    for _ in 0..9 {
         command.args(["--preset", "flat"]);
     }
     let result = command.output().unwrap();
     let stderr = String::from_utf8_lossy(&result.stderr);
     assert_eq!(result.status.code(), Some(2), "{stderr}");
     assert!(
-        stderr.contains("--preset: given 8 times; a picture draws 1 to 7"),
+        stderr.contains("--preset: given 9 times; a picture draws 1 to 8"),
         "{stderr}"
     );
     assert!(!out.exists());

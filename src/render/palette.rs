@@ -2,9 +2,11 @@
 //! and their conversion to the linear values the shaders light.
 
 /// Okabe–Ito palette (Okabe & Ito 2008, "Color Universal Design"), ordered for trails on a
-/// blue or green court: the blue (#0072B2) comes last because it is the one that sinks
-/// into a hard court, and the yellow late because it is close to the ball.
-pub const TRAIL_COLOURS_SRGB: [u32; 7] = [
+/// blue or green court: the blue (#0072B2) comes last of its seven colours because it is the
+/// one that sinks into a hard court, and the yellow late because it is close to the ball. An
+/// eighth, for a full set of eight serves: the palette's black, lightened to a mid grey that
+/// shows on every court.
+pub const TRAIL_COLOURS_SRGB: [u32; 8] = [
     0xE69F00, // orange
     0x56B4E9, // sky blue
     0xCC79A7, // reddish purple
@@ -12,9 +14,10 @@ pub const TRAIL_COLOURS_SRGB: [u32; 7] = [
     0x009E73, // bluish green
     0xF0E442, // yellow
     0x0072B2, // blue
+    0xA0A0A0, // grey
 ];
 
-/// Trail colour of the `index`-th serve (the palette repeats after seven serves).
+/// Trail colour of the `index`-th serve (the palette repeats after eight serves).
 pub fn trail_colour_srgb(index: usize) -> u32 {
     TRAIL_COLOURS_SRGB[index % TRAIL_COLOURS_SRGB.len()]
 }
@@ -105,6 +108,14 @@ pub fn mix(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_full_serve_set_gets_eight_different_trail_colours() {
+        let colours: std::collections::BTreeSet<u32> = (0..crate::serve_set::MAX_SET_SERVES)
+            .map(trail_colour_srgb)
+            .collect();
+        assert_eq!(colours.len(), crate::serve_set::MAX_SET_SERVES);
+    }
 
     #[test]
     fn srgb_round_numbers_convert_as_the_standard_says() {
