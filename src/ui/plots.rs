@@ -2,7 +2,7 @@
 //! serve in its trail colour, with the playback time marked.
 
 use egui::Ui;
-use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
+use egui_plot::{uniform_grid_spacer, GridInput, Line, Plot, PlotPoints, Points, VLine};
 
 use crate::physics::court::{NET_CENTRE_HEIGHT_M, NET_Y_M};
 
@@ -10,6 +10,29 @@ use super::SpinLabUi;
 
 /// At most this many points per curve (the trajectories hold one sample per ms).
 pub const MAX_POINTS_PER_CURVE: usize = 400;
+
+/// The smallest of 1, 2 and 5 times a power of ten that is at least `x` (> 0).
+pub fn nice_step(x: f64) -> f64 {
+    let power = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&s| s >= x * (1.0 - 1e-12))
+        .unwrap_or(10.0 * power)
+}
+
+/// Grid lines every 1, 2 or 5 × 10ⁿ, the labelled ones at least `label_px` apart (what
+/// egui_plot needs to print a tick label: 20 px on y, 60 px on x). Its own powers of ten
+/// left a short plot with one label, "0", when 1 m was too dense and 10 m too sparse.
+fn labelled_spacer(label_px: f64) -> impl Fn(GridInput) -> Vec<egui_plot::GridMark> {
+    // egui_plot's base step is the data distance of its minimum grid spacing, 8 px.
+    const MIN_GRID_PX: f64 = 8.0;
+    uniform_grid_spacer(move |input: GridInput| {
+        let per_px = input.base_step_size / MIN_GRID_PX;
+        let labelled = nice_step(per_px * label_px);
+        [nice_step(input.base_step_size), labelled, labelled * 5.0]
+    })
+}
 
 /// Draws both plots side by side.
 pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
@@ -25,6 +48,8 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .height(height - 4.0)
                 .x_axis_label("distance down the court (m)")
                 .y_axis_label("height (m)")
+                .x_grid_spacer(labelled_spacer(60.0))
+                .y_grid_spacer(labelled_spacer(20.0))
                 .include_x(0.0)
                 .include_x(24.0)
                 .include_y(0.0)
@@ -65,7 +90,10 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
             Plot::new("speed against time")
                 .height(height - 4.0)
                 .x_axis_label("time (s)")
-                .y_axis_label(format!("speed ({})", units.symbol()))
+                // As short as "height (m)": a longer title is cut by the plot's top.
+                .y_axis_label(format!("speed {}", units.symbol()))
+                .x_grid_spacer(labelled_spacer(60.0))
+                .y_grid_spacer(labelled_spacer(20.0))
                 .include_x(0.0)
                 .include_y(0.0)
                 .allow_scroll(false)
@@ -83,6 +111,25 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                 });
         });
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nice_step;
+
+    #[test]
+    fn steps_round_up_to_one_two_or_five() {
+        for (x, step) in [
+            (0.7, 1.0),
+            (1.0, 1.0),
+            (1.3, 2.0),
+            (2.5, 5.0),
+            (6.0, 10.0),
+            (0.03, 0.05),
+        ] {
+            assert!((nice_step(x) - step).abs() < 1e-12, "{x}: {}", nice_step(x));
+        }
+    }
 }
 
 fn decimated(
