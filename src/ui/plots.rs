@@ -113,6 +113,22 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
     });
 }
 
+fn decimated(
+    trajectory: &crate::physics::Trajectory,
+    point: impl Fn(&crate::physics::Sample) -> [f64; 2],
+) -> Vec<[f64; 2]> {
+    let samples = &trajectory.samples;
+    let step = samples.len().div_ceil(MAX_POINTS_PER_CURVE).max(1);
+    let mut points: Vec<[f64; 2]> = samples.iter().step_by(step).map(&point).collect();
+    // Keep every event row (net plane, bounce in and out) so the kink at the bounce is sharp.
+    points.extend(samples.iter().filter(|s| s.event).map(&point));
+    if let Some(last) = samples.last() {
+        points.push(point(last));
+    }
+    points.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    points
+}
+
 #[cfg(test)]
 mod tests {
     use super::nice_step;
@@ -130,20 +146,4 @@ mod tests {
             assert!((nice_step(x) - step).abs() < 1e-12, "{x}: {}", nice_step(x));
         }
     }
-}
-
-fn decimated(
-    trajectory: &crate::physics::Trajectory,
-    point: impl Fn(&crate::physics::Sample) -> [f64; 2],
-) -> Vec<[f64; 2]> {
-    let samples = &trajectory.samples;
-    let step = samples.len().div_ceil(MAX_POINTS_PER_CURVE).max(1);
-    let mut points: Vec<[f64; 2]> = samples.iter().step_by(step).map(&point).collect();
-    // Keep every event row (net plane, bounce in and out) so the kink at the bounce is sharp.
-    points.extend(samples.iter().filter(|s| s.event).map(&point));
-    if let Some(last) = samples.last() {
-        points.push(point(last));
-    }
-    points.sort_by(|a, b| a[0].total_cmp(&b[0]));
-    points
 }
