@@ -532,3 +532,16 @@ fn screenshots_are_written_off_the_ui_thread_each_to_its_own_file() {
     assert_eq!(shots.pending(), 0);
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
 }
+
+#[test]
+fn in_split_the_top_bar_keeps_every_control_in_a_1280_px_window() {
+    // Split adds the "Linked cameras" box to the bar; it wraps rather than push Export and
+    // the help button past the window's right edge.
+    let mut harness = harness();
+    harness.state_mut().state.compare.layout = spinlab::render::Layout::Split;
+    harness.run_steps(3);
+    for label in ["Export…", "?", "Linked cameras"] {
+        let rect = harness.get_by_label(label).rect();
+        assert!(rect.max.x <= 1280.0, "{label}: {rect:?}");
+    }
+}

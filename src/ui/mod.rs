@@ -674,7 +674,8 @@ impl SpinLabUi {
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("top bar").show(ui, |ui| {
-            ui.horizontal(|ui| {
+            // Wrapped: in Split the extra checkbox would push Export and ? off a 1280 px window.
+            ui.horizontal_wrapped(|ui| {
                 ui.strong("SpinLab");
                 ui.separator();
                 ui.label("Speed in");
