@@ -545,3 +545,30 @@ fn in_split_the_top_bar_keeps_every_control_in_a_1280_px_window() {
         assert!(rect.max.x <= 1280.0, "{label}: {rect:?}");
     }
 }
+
+#[test]
+fn split_keeps_the_selected_serve_on_screen_and_says_how_many_are_shown() {
+    let mut harness = harness();
+    {
+        let state = &mut harness.state_mut().state;
+        let first = state.serves[0].clone();
+        while state.serves.len() < 5 {
+            state.serves.push(first.clone());
+        }
+        state.compare.layout = spinlab::render::Layout::Split;
+        state.selected = 4;
+    }
+    harness.run_steps(2);
+    // Four panes: the first three visible serves and the selected fifth.
+    assert_eq!(
+        harness.state().state.pane_groups(),
+        vec![vec![0], vec![1], vec![2], vec![4]]
+    );
+    harness.get_by_label("4 of 5 visible in panes");
+    harness.state_mut().state.selected = 1;
+    harness.run_steps(1);
+    assert_eq!(
+        harness.state().state.pane_groups(),
+        vec![vec![0], vec![1], vec![2], vec![3]]
+    );
+}

@@ -167,17 +167,23 @@ impl UiState {
     }
 
     /// The serves each pane of the view shows: one pane with every visible serve, or in
-    /// split one pane per visible serve (the first four).
+    /// split one pane per visible serve: the first four, the last of them given to the
+    /// selected serve when it is visible and later in the list (the one being edited is
+    /// always on screen).
     pub fn pane_groups(&self) -> Vec<Vec<usize>> {
         let visible = self.visible();
         match self.compare.layout {
             Layout::Overlay => vec![visible],
             Layout::Split if visible.is_empty() => vec![Vec::new()],
-            Layout::Split => visible
-                .into_iter()
-                .take(MAX_SPLIT_PANES)
-                .map(|i| vec![i])
-                .collect(),
+            Layout::Split => {
+                let mut shown: Vec<usize> = visible.iter().copied().take(MAX_SPLIT_PANES).collect();
+                if visible.contains(&self.selected) && !shown.contains(&self.selected) {
+                    if let Some(last) = shown.last_mut() {
+                        *last = self.selected;
+                    }
+                }
+                shown.into_iter().map(|i| vec![i]).collect()
+            }
         }
     }
 
@@ -691,6 +697,14 @@ impl SpinLabUi {
                 ui.selectable_value(&mut self.state.compare.layout, Layout::Split, "Split")
                     .on_hover_text("One pane per visible serve (up to four), on one clock");
                 if self.state.compare.layout == Layout::Split {
+                    let visible = self.state.visible().len();
+                    if visible > MAX_SPLIT_PANES {
+                        ui.label(format!("{MAX_SPLIT_PANES} of {visible} visible in panes"))
+                            .on_hover_text(
+                                "Split has four panes: the first visible serves, and the \
+                                 selected one; hide serves to choose",
+                            );
+                    }
                     let linked = ui
                         .checkbox(&mut self.state.compare.linked_cameras, "Linked cameras")
                         .on_hover_text("Moving one pane's camera moves all");
