@@ -49,79 +49,82 @@ pub fn compare_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .weak(),
         );
     });
-    egui::ScrollArea::horizontal().show(ui, |ui| {
-        egui::Grid::new("comparison")
-            .striped(true)
-            .num_columns(9)
-            .show(ui, |ui| {
-                for heading in [
-                    "Serve",
-                    "Launch",
-                    "At bounce",
-                    "Net clearance",
-                    "Landing (x, y)",
-                    "Call",
-                    "Margin",
-                    "Bounce height",
-                    "Flight time",
-                ] {
-                    ui.label(RichText::new(heading).weak());
-                }
-                ui.end_row();
-                for s in &table.serves {
-                    let (r, d) = (&s.row, &s.minus_selected);
-                    let is_reference = r.name == table.selected;
-                    ui.horizontal(|ui| {
-                        let colour = crate::serve_set::parse_colour(&r.colour).unwrap_or(0);
-                        let (rect, _) =
-                            ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-                        ui.painter()
-                            .rect_filled(rect, 2.0, SpinLabUi::egui_colour(colour));
-                        ui.label(RichText::new(&r.name).strong());
-                    });
-                    let cell = |value: String, delta: String| {
-                        if is_reference {
-                            value
-                        } else {
-                            format!("{value} ({delta})")
-                        }
-                    };
-                    ui.label(cell(
-                        plain(speed(Some(r.launch_speed_mps)), speed_decimals, &u),
-                        signed(speed(d.launch_speed_mps), speed_decimals, ""),
-                    ));
-                    ui.label(cell(
-                        plain(speed(r.bounce_speed_mps), speed_decimals, &u),
-                        signed(speed(d.bounce_speed_mps), speed_decimals, ""),
-                    ));
-                    ui.label(cell(
-                        plain(r.net_clearance_m.map(|m| m * 100.0), 0, " cm"),
-                        signed(d.net_clearance_m.map(|m| m * 100.0), 0, ""),
-                    ));
-                    let landing = match (r.landing_x_m, r.landing_y_m) {
-                        (Some(x), Some(y)) => format!("{x:+.2}, {y:.2} m"),
-                        _ => "–".into(),
-                    };
-                    let landing_delta = match (d.landing_x_m, d.landing_y_m) {
-                        (Some(x), Some(y)) => format!("{x:+.2}, {y:+.2}"),
-                        _ => "–".into(),
-                    };
-                    ui.label(cell(landing, landing_delta));
-                    ui.label(&r.call);
-                    ui.label(cell(
-                        plain(r.margin_mm, 0, " mm"),
-                        signed(d.margin_mm, 0, ""),
-                    ));
-                    ui.label(cell(
-                        plain(r.bounce_height_m, 2, " m"),
-                        signed(d.bounce_height_m, 2, ""),
-                    ));
-                    ui.label(cell(
-                        plain(r.flight_time_s, 3, " s"),
-                        signed(d.flight_time_s, 3, ""),
-                    ));
+    // The bar always shows: a column cut at the panel's edge must look scrollable.
+    egui::ScrollArea::horizontal()
+        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
+        .show(ui, |ui| {
+            egui::Grid::new("comparison")
+                .striped(true)
+                .num_columns(9)
+                .show(ui, |ui| {
+                    for heading in [
+                        "Serve",
+                        "Launch",
+                        "At bounce",
+                        "Net clearance",
+                        "Landing (x, y)",
+                        "Call",
+                        "Margin",
+                        "Bounce height",
+                        "Flight time",
+                    ] {
+                        ui.label(RichText::new(heading).weak());
+                    }
                     ui.end_row();
-                }
-            });
-    });
+                    for s in &table.serves {
+                        let (r, d) = (&s.row, &s.minus_selected);
+                        let is_reference = r.name == table.selected;
+                        ui.horizontal(|ui| {
+                            let colour = crate::serve_set::parse_colour(&r.colour).unwrap_or(0);
+                            let (rect, _) = ui
+                                .allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+                            ui.painter()
+                                .rect_filled(rect, 2.0, SpinLabUi::egui_colour(colour));
+                            ui.label(RichText::new(&r.name).strong());
+                        });
+                        let cell = |value: String, delta: String| {
+                            if is_reference {
+                                value
+                            } else {
+                                format!("{value} ({delta})")
+                            }
+                        };
+                        ui.label(cell(
+                            plain(speed(Some(r.launch_speed_mps)), speed_decimals, &u),
+                            signed(speed(d.launch_speed_mps), speed_decimals, ""),
+                        ));
+                        ui.label(cell(
+                            plain(speed(r.bounce_speed_mps), speed_decimals, &u),
+                            signed(speed(d.bounce_speed_mps), speed_decimals, ""),
+                        ));
+                        ui.label(cell(
+                            plain(r.net_clearance_m.map(|m| m * 100.0), 0, " cm"),
+                            signed(d.net_clearance_m.map(|m| m * 100.0), 0, ""),
+                        ));
+                        let landing = match (r.landing_x_m, r.landing_y_m) {
+                            (Some(x), Some(y)) => format!("{x:+.2}, {y:.2} m"),
+                            _ => "–".into(),
+                        };
+                        let landing_delta = match (d.landing_x_m, d.landing_y_m) {
+                            (Some(x), Some(y)) => format!("{x:+.2}, {y:+.2}"),
+                            _ => "–".into(),
+                        };
+                        ui.label(cell(landing, landing_delta));
+                        ui.label(&r.call);
+                        ui.label(cell(
+                            plain(r.margin_mm, 0, " mm"),
+                            signed(d.margin_mm, 0, ""),
+                        ));
+                        ui.label(cell(
+                            plain(r.bounce_height_m, 2, " m"),
+                            signed(d.bounce_height_m, 2, ""),
+                        ));
+                        ui.label(cell(
+                            plain(r.flight_time_s, 3, " s"),
+                            signed(d.flight_time_s, 3, ""),
+                        ));
+                        ui.end_row();
+                    }
+                });
+        });
 }
