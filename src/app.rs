@@ -376,7 +376,10 @@ impl Running {
                     done.request.path.display(),
                     done.elapsed_ms
                 ),
-                Err(e) => format!("screenshot not saved: {e}"),
+                Err(e) => {
+                    self.ui.release_shot_path(&done.request.path);
+                    format!("screenshot not saved: {e}")
+                }
             });
         }
         let raw_input = self.egui_state.take_egui_input(&self.window);

@@ -572,3 +572,23 @@ fn split_keeps_the_selected_serve_on_screen_and_says_how_many_are_shown() {
         vec![vec![0], vec![1], vec![2], vec![3]]
     );
 }
+
+#[test]
+fn a_screenshot_that_failed_gives_its_number_back() {
+    // Names are reserved while a screenshot is on its way (the file does not exist yet); one
+    // that could not be written (a missing folder) frees its name for the next.
+    let mut harness = harness();
+    let missing = std::env::temp_dir().join(format!("spinlab-no-folder-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&missing);
+    harness.state_mut().state.export.directory = missing.display().to_string();
+    let mut next = |harness: &mut Harness<'static, SpinLabUi>| {
+        harness.state_mut().request_screenshot();
+        harness.state_mut().screenshot_request.take().unwrap().path
+    };
+    let first = next(&mut harness);
+    assert!(first.ends_with("spinlab-shot-001.png"), "{first:?}");
+    // While it is on its way, the next one takes 002.
+    assert!(next(&mut harness).ends_with("spinlab-shot-002.png"));
+    harness.state_mut().release_shot_path(&first);
+    assert!(next(&mut harness).ends_with("spinlab-shot-001.png"));
+}

@@ -99,6 +99,12 @@ impl SpinLabUi {
         });
     }
 
+    /// A screenshot that could not be written gives its name back: the next one takes it,
+    /// rather than leaving a gap in the numbering.
+    pub fn release_shot_path(&mut self, path: &Path) {
+        self.shot_paths.retain(|p| p != path);
+    }
+
     /// The visible serves' trajectories as CSV (the `spinlab trajectory` columns after a
     /// `serve` column).
     pub fn trajectories_csv(&self) -> String {
@@ -177,6 +183,11 @@ fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             app.notice = Some(saved(&path, save_text(&path, &text)));
         }
     });
+    // What the last export did, here too: the window covers the top bar's notice.
+    if let Some(notice) = &app.notice {
+        ui.separator();
+        ui.add(egui::Label::new(RichText::new(notice).small()).wrap());
+    }
 }
 
 fn saved(path: &Path, result: Result<(), crate::atomic_file::WriteError>) -> String {
