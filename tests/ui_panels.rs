@@ -581,7 +581,7 @@ fn a_screenshot_that_failed_gives_its_number_back() {
     let missing = std::env::temp_dir().join(format!("spinlab-no-folder-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&missing);
     harness.state_mut().state.export.directory = missing.display().to_string();
-    let mut next = |harness: &mut Harness<'static, SpinLabUi>| {
+    let next = |harness: &mut Harness<'static, SpinLabUi>| {
         harness.state_mut().request_screenshot();
         harness.state_mut().screenshot_request.take().unwrap().path
     };
