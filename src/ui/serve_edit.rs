@@ -62,6 +62,13 @@ pub struct ServeEdit {
     pub origin: Option<Box<LoadedServe>>,
 }
 
+/// A value back from a unit conversion to twelve significant digits: a preset's 2800 rpm
+/// goes through rad/s and returns as 2799.9999999999995, which the editor would show and a
+/// saved set would write; no value a user types has more digits than this keeps.
+fn as_typed(value: f64) -> f64 {
+    format!("{value:.11e}").parse().unwrap_or(value)
+}
+
 impl Default for ServeEdit {
     fn default() -> Self {
         // The `flat` preset is embedded in the binary and its test resolves it.
@@ -121,14 +128,14 @@ impl ServeEdit {
         Self {
             name: serve.name.clone(),
             speed_mps: angles.speed_mps,
-            elevation_deg: angles.elevation_rad.to_degrees(),
-            azimuth_deg: angles.azimuth_rad.to_degrees(),
+            elevation_deg: as_typed(angles.elevation_rad.to_degrees()),
+            azimuth_deg: as_typed(angles.azimuth_rad.to_degrees()),
             contact_height_m: p.z,
             lateral_m: p.x,
             forward_m: p.y,
-            topspin_rpm: rad_s_to_rpm(angles.topspin_rad_s),
-            sidespin_rpm: rad_s_to_rpm(angles.sidespin_rad_s),
-            gyro_rpm: rad_s_to_rpm(angles.gyro_rad_s),
+            topspin_rpm: as_typed(rad_s_to_rpm(angles.topspin_rad_s)),
+            sidespin_rpm: as_typed(rad_s_to_rpm(angles.sidespin_rad_s)),
+            gyro_rpm: as_typed(rad_s_to_rpm(angles.gyro_rad_s)),
             aero: serve.model.aero,
             bounce: serve.model.bounce,
             drag_coefficient: serve.model.drag_coefficient,
@@ -451,6 +458,8 @@ mod tests {
         let edit = ServeEdit::from_named_serve(&preset);
         assert!((edit.speed_mps * 3.6 - 150.0).abs() < 1e-9);
         assert!((edit.gyro_rpm - 2200.0).abs() < 1e-9);
+        // The file's own numbers, not their round trip through rad/s (2799.9999999999995).
+        assert_eq!(edit.topspin_rpm, 2800.0);
         let back = edit.to_named_serve(&Conditions::default());
         assert_eq!(back.spec.position_m, preset.spec.position_m);
         let (v0, w0) = preset.spec.initial_velocity_and_spin();
