@@ -203,6 +203,9 @@ fn keys_play_restart_scrub_pick_views_and_show_the_help() {
     harness.key_press(egui::Key::F1);
     harness.run_steps(1);
     harness.get_by_label("Keyboard shortcuts");
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(1);
+    assert!(!harness.state().show_help, "Esc closes the help");
 }
 
 #[test]

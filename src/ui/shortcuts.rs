@@ -8,7 +8,7 @@ use crate::render::ViewName;
 use super::SpinLabUi;
 
 /// Every shortcut and what it does, as the help window lists them.
-pub const SHORTCUTS: [(&str, &str); 16] = [
+pub const SHORTCUTS: [(&str, &str); 17] = [
     ("Space", "play / pause"),
     ("R", "restart"),
     ("Left / Right arrow", "one frame back / on"),
@@ -24,6 +24,7 @@ pub const SHORTCUTS: [(&str, &str); 16] = [
     ("Ctrl + click the court", "aim the selected serve there"),
     ("Ctrl + Z", "undo the last change to the serve list"),
     ("F1 or ?", "this help"),
+    ("Esc", "close this help, or the Export window"),
     ("Ctrl + Q", "quit (the state is saved)"),
 ];
 
@@ -73,6 +74,13 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
     });
     if pressed(Key::F1) || question {
         app.show_help = !app.show_help;
+    }
+    if (app.show_help || app.show_export) && pressed(Key::Escape) {
+        if app.show_help {
+            app.show_help = false;
+        } else {
+            app.show_export = false;
+        }
     }
     let views = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
     for (key, view) in views.into_iter().zip(ViewName::ALL) {
