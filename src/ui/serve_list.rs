@@ -178,9 +178,10 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
     });
     if count >= MAX_SERVES {
         ui.label(
-            RichText::new(format!("At most {MAX_SERVES} serves."))
-                .small()
-                .weak(),
+            RichText::new(format!(
+                "At most {MAX_SERVES} serves: delete one to add another."
+            ))
+            .color(egui::Color32::from_rgb(0xE6, 0x9F, 0x00)),
         );
     }
     set_file_row(ui, app);

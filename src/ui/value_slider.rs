@@ -55,7 +55,6 @@ pub fn value_slider(
                 "{:.decimals$} {unit}, as loaded: beyond this slider's {lo:.decimals$}–{hi:.decimals$}; kept",
                 *value
             ))
-            .small()
             .color(Color32::from_rgb(0x56, 0xB4, 0xE9)),
         );
     } else if !(lo..=hi).contains(value) {
@@ -83,11 +82,7 @@ pub fn value_slider(
     }
     if let Some(note) = ui.data(|d| d.get_temp::<ClampNote>(note_id)) {
         if now_s < note.until_s {
-            ui.label(
-                RichText::new(note.text.clone())
-                    .small()
-                    .color(Color32::from_rgb(0xE6, 0x9F, 0x00)),
-            );
+            ui.label(RichText::new(note.text.clone()).color(Color32::from_rgb(0xE6, 0x9F, 0x00)));
             ui.ctx()
                 .request_repaint_after(std::time::Duration::from_secs_f64(note.until_s - now_s));
         } else {
