@@ -595,3 +595,39 @@ fn a_screenshot_that_failed_gives_its_number_back() {
     harness.state_mut().release_shot_path(&first);
     assert!(next(&mut harness).ends_with("spinlab-shot-001.png"));
 }
+
+#[test]
+fn a_named_view_is_refitted_when_split_changes_the_panes_shape() {
+    let mut harness = harness();
+    {
+        let state = &mut harness.state_mut().state;
+        let first = state.serves[0].clone();
+        state.serves.push(first);
+    }
+    harness.run_steps(2);
+    harness.key_press(egui::Key::Num1);
+    for _ in 0..300 {
+        harness.run_steps(1);
+        if harness.state().rig.goal.is_none() {
+            break;
+        }
+    }
+    assert!(
+        harness.state().rig.goal.is_none(),
+        "the move to broadcast ends"
+    );
+    let overlay_pose = harness.state().rig.pose;
+    // Two narrow panes: the broadcast view is framed again for their shape.
+    harness.state_mut().state.compare.layout = spinlab::render::Layout::Split;
+    harness.run_steps(2);
+    let goal = harness
+        .state()
+        .rig
+        .goal
+        .expect("a move to the refitted view starts");
+    assert!(goal != overlay_pose, "{goal:?}");
+    assert_eq!(
+        harness.state().rig.view,
+        Some(spinlab::render::ViewName::Broadcast)
+    );
+}

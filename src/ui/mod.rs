@@ -264,6 +264,8 @@ pub struct SpinLabUi {
     last_view: Option<ViewRequest>,
     /// Screenshot files asked for (newest last), whose names are not given out again.
     shot_paths: Vec<std::path::PathBuf>,
+    /// The layout (overlay, split with how many panes) the named view was last framed for.
+    framed_for: Option<(Layout, usize)>,
 }
 
 impl SpinLabUi {
@@ -286,6 +288,7 @@ impl SpinLabUi {
             last_sent: None,
             last_view: None,
             shot_paths: Vec::new(),
+            framed_for: None,
         }
     }
 
@@ -675,6 +678,15 @@ impl SpinLabUi {
         self.window_panel(&ctx);
         self.state.camera = self.rig.pose;
         self.last_view = Some(request.clone());
+        // A named view follows the panes' new shape (Split's narrow panes, or back to one):
+        // refit once this frame has laid them out.
+        let layout = (self.state.compare.layout, request.panes.len());
+        if self.framed_for.is_some_and(|framed| framed != layout) {
+            if let Some(view) = self.rig.view {
+                self.go_to_view(view);
+            }
+        }
+        self.framed_for = Some(layout);
         request
     }
 
