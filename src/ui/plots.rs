@@ -2,7 +2,7 @@
 //! serve in its trail colour, with the playback time marked.
 
 use egui::Ui;
-use egui_plot::{uniform_grid_spacer, GridInput, Line, Plot, PlotPoints, Points, VLine};
+use egui_plot::{uniform_grid_spacer, GridInput, GridMark, Line, Plot, PlotPoints, Points, VLine};
 
 use crate::physics::court::{NET_CENTRE_HEIGHT_M, NET_Y_M};
 
@@ -12,7 +12,7 @@ use super::SpinLabUi;
 pub const MAX_POINTS_PER_CURVE: usize = 400;
 
 /// The smallest of 1, 2 and 5 times a power of ten that is at least `x` (> 0).
-pub fn nice_step(x: f64) -> f64 {
+fn nice_step(x: f64) -> f64 {
     let power = 10f64.powf(x.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
         .into_iter()
@@ -34,6 +34,19 @@ fn labelled_spacer(label_px: f64) -> impl Fn(GridInput) -> Vec<egui_plot::GridMa
     })
 }
 
+/// A tick's label with the decimals its step needs: egui_plot's own rounds the step's power
+/// of ten, so a 0.5 s step printed "0" for 0.5.
+fn tick_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = (-mark.step_size.log10().floor()).max(0.0) as usize;
+    // The zero tick can come out of the step arithmetic as −1e-17.
+    let value = if (mark.value / mark.step_size).abs() < 1e-9 {
+        0.0
+    } else {
+        mark.value
+    };
+    format!("{value:.decimals$}")
+}
+
 /// Draws both plots side by side.
 pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
     let t_s = app.state.playback.time_s;
@@ -50,6 +63,8 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .y_axis_label("height (m)")
                 .x_grid_spacer(labelled_spacer(60.0))
                 .y_grid_spacer(labelled_spacer(20.0))
+                .x_axis_formatter(tick_label)
+                .y_axis_formatter(tick_label)
                 .include_x(0.0)
                 .include_x(24.0)
                 .include_y(0.0)
@@ -94,6 +109,8 @@ pub fn plots_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .y_axis_label(format!("speed {}", units.symbol()))
                 .x_grid_spacer(labelled_spacer(60.0))
                 .y_grid_spacer(labelled_spacer(20.0))
+                .x_axis_formatter(tick_label)
+                .y_axis_formatter(tick_label)
                 .include_x(0.0)
                 .include_y(0.0)
                 .allow_scroll(false)
@@ -132,6 +149,17 @@ fn decimated(
 #[cfg(test)]
 mod tests {
     use super::nice_step;
+    use egui_plot::GridMark;
+
+    #[test]
+    fn tick_labels_have_the_decimals_of_their_step() {
+        let label =
+            |value, step_size| super::tick_label(GridMark { value, step_size }, &(0.0..=1.0));
+        assert_eq!(label(0.5, 0.5), "0.5");
+        assert_eq!(label(20.0, 20.0), "20");
+        assert_eq!(label(0.25, 0.05), "0.25");
+        assert_eq!(label(-1e-17, 0.2), "0.0");
+    }
 
     #[test]
     fn steps_round_up_to_one_two_or_five() {

@@ -87,11 +87,22 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
                 .filter(|&i| i == app.state.selected)
                 .collect()
         };
-        call_labels(&pane_painter, app, &to_screen, &camera, &labelled);
+        // The legend first; each label then takes a place clear of what is already there,
+        // inside the pane.
+        let mut taken: Vec<Rect> = legend(&pane_painter, app, area, group)
+            .into_iter()
+            .collect();
+        call_labels(
+            &pane_painter,
+            app,
+            &to_screen,
+            &camera,
+            &labelled,
+            &mut taken,
+        );
         if group.contains(&app.state.selected) {
-            spin_arrow(&pane_painter, app, &to_screen, time_s);
+            spin_arrow(&pane_painter, app, &to_screen, time_s, &taken);
         }
-        legend(&pane_painter, app, area, group);
         panes.push(PaneRequest {
             viewport_px: *r,
             camera,
@@ -129,9 +140,9 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
 
 /// The pane's serves in the top left corner: a swatch of each colour, the name, the court and
 /// model, and the call.
-fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize]) {
+fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize]) -> Option<Rect> {
     if group.is_empty() {
-        return;
+        return None;
     }
     let font = FontId::proportional(13.0);
     let mut lines = Vec::new();
@@ -161,11 +172,8 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
     let width = lines.iter().map(|(_, g)| g.size().x).fold(0.0, f32::max) + 30.0;
     let height = lines.iter().map(|(_, g)| g.size().y + 2.0).sum::<f32>() + 8.0;
     let origin = area.min + egui::vec2(8.0, 8.0);
-    painter.rect_filled(
-        Rect::from_min_size(origin, egui::vec2(width, height)),
-        4.0,
-        Color32::from_black_alpha(160),
-    );
+    let frame = Rect::from_min_size(origin, egui::vec2(width, height));
+    painter.rect_filled(frame, 4.0, Color32::from_black_alpha(160));
     let mut y = origin.y + 4.0;
     for (i, galley) in lines {
         let h = galley.size().y;
@@ -177,6 +185,31 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
         painter.galley(Pos2::new(origin.x + 24.0, y), galley, Color32::WHITE);
         y += h + 2.0;
     }
+    Some(frame)
+}
+
+/// Where a label of `rect` goes: inside `clip`, and above (else below) any of `taken` it
+/// would cover.
+fn placed(mut rect: Rect, taken: &[Rect], clip: Rect) -> Rect {
+    let inside = |r: Rect| {
+        let dx = (clip.min.x - r.min.x).max(0.0) + (clip.max.x - r.max.x).min(0.0);
+        let dy = (clip.min.y - r.min.y).max(0.0) + (clip.max.y - r.max.y).min(0.0);
+        r.translate(egui::vec2(dx, dy))
+    };
+    rect = inside(rect);
+    for _ in 0..taken.len() * 2 {
+        let Some(other) = taken.iter().find(|t| t.intersects(rect)) else {
+            break;
+        };
+        let above = rect.translate(egui::vec2(0.0, other.min.y - 2.0 - rect.max.y));
+        rect = if above.min.y >= clip.min.y {
+            above
+        } else {
+            rect.translate(egui::vec2(0.0, other.max.y + 2.0 - rect.min.y))
+        };
+        rect = inside(rect);
+    }
+    rect
 }
 
 fn camera_input(
@@ -232,6 +265,7 @@ fn call_labels(
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     camera: &Camera,
     serves: &[usize],
+    taken: &mut Vec<Rect>,
 ) {
     let t_s = app.state.playback.time_s;
     for (i, trajectory) in app.trajectories() {
@@ -259,6 +293,8 @@ fn call_labels(
         let box_rect = Align2::CENTER_BOTTOM
             .anchor_size(anchor, galley.size())
             .expand2(egui::vec2(5.0, 2.0));
+        let box_rect = placed(box_rect, taken, painter.clip_rect());
+        taken.push(box_rect);
         painter.rect_filled(box_rect, 3.0, verdict_colour(call.result));
         painter.rect_stroke(
             box_rect,
@@ -277,6 +313,7 @@ fn spin_arrow(
     app: &SpinLabUi,
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     time_s: f64,
+    taken: &[Rect],
 ) {
     let selected = app.state.selected;
     let (centre, spin) = match app.trajectory(selected).and_then(|t| t.state_at(time_s)) {
@@ -310,11 +347,39 @@ fn spin_arrow(
     );
     painter.arrow(tail, tip - tail, stroke);
     let rpm = crate::physics::units::rad_s_to_rpm(f64::from(spin.length()));
-    painter.text(
-        tip + egui::vec2(0.0, -10.0),
-        Align2::CENTER_BOTTOM,
+    let galley = painter.layout_no_wrap(
         format!("spin axis {rpm:.0} rpm"),
         FontId::proportional(12.0),
         Color32::WHITE,
     );
+    let rect = Align2::CENTER_BOTTOM.anchor_size(tip + egui::vec2(0.0, -10.0), galley.size());
+    let rect = placed(rect, taken, painter.clip_rect());
+    painter.galley(rect.min, galley, Color32::WHITE);
+}
+
+#[cfg(test)]
+mod placement_tests {
+    use super::placed;
+    use egui::{pos2, Rect};
+
+    #[test]
+    fn a_label_moves_clear_of_others_and_stays_in_its_pane() {
+        let clip = Rect::from_min_max(pos2(0.0, 0.0), pos2(400.0, 300.0));
+        let call = Rect::from_min_max(pos2(100.0, 100.0), pos2(200.0, 120.0));
+        // Over the call label: moved to end 2 px above it.
+        let spin = Rect::from_min_max(pos2(120.0, 110.0), pos2(220.0, 124.0));
+        let moved = placed(spin, &[call], clip);
+        assert_eq!(
+            moved,
+            Rect::from_min_max(pos2(120.0, 84.0), pos2(220.0, 98.0))
+        );
+        // No room above (the pane's top): below it instead.
+        let high = Rect::from_min_max(pos2(100.0, 0.0), pos2(200.0, 20.0));
+        let spin = Rect::from_min_max(pos2(120.0, 5.0), pos2(220.0, 19.0));
+        let moved = placed(spin, &[high], clip);
+        assert_eq!(moved.min.y, 22.0);
+        // Past the pane's right edge: pulled in whole.
+        let edge = Rect::from_min_max(pos2(380.0, 50.0), pos2(450.0, 64.0));
+        assert_eq!(placed(edge, &[], clip).max.x, 400.0);
+    }
 }
