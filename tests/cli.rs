@@ -108,7 +108,11 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
         ),
         (
             &["cpr", "--model", "seed", "--dt-ms", "0.5"],
-            "dt_ms (seed model)",
+            "--dt-ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
+        ),
+        (
+            &["simulate", "--preset", "seed-kick", "--dt-ms", "0.5"],
+            "--dt-ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
         ),
         (
             &["simulate", "--dt-ms", "0.001"],

@@ -16,7 +16,19 @@ pub struct CprArgs {
 }
 
 pub fn run(args: &CprArgs) -> anyhow::Result<()> {
-    let model = args.model.layer()?.unwrap_or_default().resolve()?;
+    // Every value here came from a flag: a refused one is named as its flag.
+    let model = args
+        .model
+        .layer()?
+        .unwrap_or_default()
+        .resolve()
+        .map_err(|mut e| {
+            let key = spinlab::serve_file::toml_lines::key_of_field(&e.field).to_string();
+            e.field = e
+                .field
+                .replacen(&key, &spinlab::serve_file::Naming::Flag.name(&key), 1);
+            e
+        })?;
     let pace = court_pace_rating(&model.surface, &model)?;
     if args.json {
         say!(

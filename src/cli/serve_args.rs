@@ -199,11 +199,10 @@ impl ServeArgs {
             .collect()
     }
 
-    /// A value that only the merged serve refuses (the seed model's step, say), given in the
-    /// `--serve` file and not by a flag: with the file's path and the value's line.
+    /// A value that only the merged serve refuses (the seed model's step, say), named where
+    /// it was given: as its flag when a flag set it, else at its line of the `--serve` file.
     fn located(&self, error: ServeFileError, text: Option<&str>) -> ServeFileError {
-        let (ServeFileError::Input(source), Some(path), Some(text)) = (&error, &self.serve, text)
-        else {
+        let ServeFileError::Input(source) = &error else {
             return error;
         };
         let key = key_of_field(&source.field);
@@ -219,8 +218,13 @@ impl ServeArgs {
                         .and_then(|m| m.as_table())
                         .is_some_and(|m| m.contains_key(key))
             });
-        match (line_of_key(text, key), flagged) {
-            (Some(line), false) => ServeFileError::FileValue {
+        if flagged {
+            let mut source = source.clone();
+            source.field = source.field.replacen(key, &Naming::Flag.name(key), 1);
+            return ServeFileError::Input(source);
+        }
+        match (&self.serve, text.and_then(|text| line_of_key(text, key))) {
+            (Some(path), Some(line)) => ServeFileError::FileValue {
                 path: path.display().to_string(),
                 line,
                 source: source.clone(),
