@@ -104,7 +104,7 @@ fn bad_input_is_refused_with_one_line_and_exit_2() {
         // The seed program keeps 5,000 states a phase: it steps 1 to 10 ms.
         (
             &["simulate", "--model", "seed", "--dt-ms", "0.5"],
-            "dt_ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
+            "--dt-ms (seed model): 0.5 is out of range; accepted 1 to 10 ms",
         ),
         (
             &["cpr", "--model", "seed", "--dt-ms", "0.5"],
