@@ -12,9 +12,9 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use clap::Parser;
 
 /// Help and version go to stdout as usual; a bad flag is one line on stderr and exit 2
-/// (clap's own message, without its usage block and tip).
+/// (clap's own message, without its usage block, with its suggestion if it has one).
 fn exit_on_parse_error(error: clap::Error) -> ! {
-    use clap::error::ErrorKind;
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
     if matches!(
         error.kind(),
         ErrorKind::DisplayHelp
@@ -30,8 +30,21 @@ fn exit_on_parse_error(error: clap::Error) -> ! {
         .take_while(|l| !l.trim().is_empty())
         .map(str::trim)
         .collect();
+    // A misspelt flag or subcommand: clap's nearest name, "did you mean".
+    let suggestion = [
+        ContextKind::SuggestedArg,
+        ContextKind::SuggestedSubcommand,
+        ContextKind::SuggestedValue,
+    ]
+    .into_iter()
+    .find_map(|kind| match error.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        Some(ContextValue::Strings(v)) if !v.is_empty() => Some(v.join("' or '")),
+        _ => None,
+    })
+    .map_or(String::new(), |s| format!(" (did you mean '{s}'?)"));
     eprintln!(
-        "spinlab: {}",
+        "spinlab: {}{suggestion}",
         message.join(" ").trim_start_matches("error: ")
     );
     std::process::exit(2);

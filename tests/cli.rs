@@ -522,3 +522,21 @@ fn the_summary_echoes_every_model_input() {
         "{m}"
     );
 }
+
+#[test]
+fn a_misspelt_flag_or_subcommand_gets_its_nearest_name() {
+    for (args, expected) in [
+        (
+            &["simulate", "--sped-kmh", "100"][..],
+            "spinlab: unexpected argument '--sped-kmh' found (did you mean '--speed-kmh'?)",
+        ),
+        (
+            &["simulat"][..],
+            "spinlab: unrecognized subcommand 'simulat' (did you mean 'simulate'?)",
+        ),
+    ] {
+        let out = spinlab(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert_eq!(String::from_utf8_lossy(&out.stderr).trim(), expected);
+    }
+}
