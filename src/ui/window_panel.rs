@@ -139,8 +139,11 @@ impl WindowPanel {
         }
         let mut action = None;
         if let Some(p) = response.hover_pos() {
+            // The cell under the pointer, read and aimed at its own angles: a click gives the
+            // landing the hover shows.
             let (el, az) = to_angles(p);
             let (row, column) = grid.nearest_cell(el, az);
+            let (el, az) = (grid.elevation_deg(row), grid.azimuth_deg(column));
             let cell = map.cell(row, column);
             let text = match (cell.landing_m, cell.margin_mm) {
                 (Some(l), Some(m)) => format!(
