@@ -182,38 +182,29 @@ fn a_set_in_split_panes_and_a_frame_sequence() {
     // (`spinlab simulate --preset kick --model seed --json`, end.t_s). At 10 fps that is the
     // frames at 0.0, 0.1 … 1.5 s and one at 1.579 s: 17 frames.
     let frames = dir.join("frames");
-    let result = spinlab()
-        .args(["snapshot", "--size", "160x90", "--fps", "10", "--set"])
-        .arg(example_set())
-        .arg("--frames")
-        .arg(&frames)
-        .output()
-        .unwrap();
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
+    let paths = frame_sequence(
+        spinlab()
+            .args(["snapshot", "--size", "160x90", "--fps", "10", "--set"])
+            .arg(example_set()),
+        &frames,
     );
-    let mut names: Vec<String> = std::fs::read_dir(&frames)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+    let names: Vec<String> = paths
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
         .collect();
-    names.sort();
     assert_eq!(names.first().map(String::as_str), Some("frame_00000.png"));
     assert_eq!(names.len(), 17, "{names:?}");
     assert_eq!(png_size(&frames.join("frame_00016.png")), Some((160, 90)));
 
     // A shorter sequence into the same directory replaces it whole: at 2 fps, frames at 0.0,
     // 0.5, 1.0, 1.5 and 1.579 s, and none of the 17 left past them.
-    let result = spinlab()
-        .args(["snapshot", "--size", "160x90", "--fps", "2", "--set"])
-        .arg(example_set())
-        .arg("--frames")
-        .arg(&frames)
-        .output()
-        .unwrap();
-    assert!(result.status.success());
-    assert_eq!(std::fs::read_dir(&frames).unwrap().count(), 5);
+    let shorter = frame_sequence(
+        spinlab()
+            .args(["snapshot", "--size", "160x90", "--fps", "2", "--set"])
+            .arg(example_set()),
+        &frames,
+    );
+    assert_eq!(shorter.len(), 5, "{shorter:?}");
 }
 
 #[test]
@@ -271,6 +262,23 @@ fn bench_render_takes_the_msaa_samples_it_names() {
     }
 }
 
+/// Runs `command` with `--frames frames`, checks it succeeded, and returns the files it left
+/// in `frames`, sorted.
+fn frame_sequence(command: &mut Command, frames: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let result = command.arg("--frames").arg(frames).output().unwrap();
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let mut paths: Vec<_> = std::fs::read_dir(frames)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    paths.sort();
+    paths
+}
+
 /// The bounding box (min x, min y, max x, max y) of the hard court's blue in a PNG.
 fn court_blue_box(path: &std::path::Path) -> [u32; 4] {
     let image = image::open(path).unwrap().to_rgb8();
@@ -290,24 +298,14 @@ fn the_frames_of_a_replay_share_one_camera() {
     // but the camera is the whole replay's, so the court stays put from frame to frame.
     let dir = scratch_dir("camera");
     let frames = dir.join("frames");
-    let result = spinlab()
-        .args([
-            "snapshot", "--preset", "kick", "--view", "top", "--fps", "2",
-        ])
-        .args(["--size", "320x180", "--frames"])
-        .arg(&frames)
-        .output()
-        .unwrap();
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
+    let names = frame_sequence(
+        spinlab()
+            .args([
+                "snapshot", "--preset", "kick", "--view", "top", "--fps", "2",
+            ])
+            .args(["--size", "320x180"]),
+        &frames,
     );
-    let mut names: Vec<_> = std::fs::read_dir(&frames)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    names.sort();
     assert!(names.len() >= 3, "{names:?}");
     let first = court_blue_box(&names[0]);
     assert!(first[2] > first[0] + 100, "court in frame 0: {first:?}");
