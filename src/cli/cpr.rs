@@ -22,13 +22,7 @@ pub fn run(args: &CprArgs) -> anyhow::Result<()> {
         .layer()?
         .unwrap_or_default()
         .resolve()
-        .map_err(|mut e| {
-            let key = spinlab::serve_file::toml_lines::key_of_field(&e.field).to_string();
-            e.field = e
-                .field
-                .replacen(&key, &spinlab::serve_file::Naming::Flag.name(&key), 1);
-            e
-        })?;
+        .map_err(|e| spinlab::serve_file::Naming::Flag.rename(e))?;
     let pace = court_pace_rating(&model.surface, &model)?;
     if args.json {
         say!(

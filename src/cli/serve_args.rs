@@ -175,9 +175,10 @@ impl ServeArgs {
     /// alone), each with the file and flags on top.
     pub fn serves(&self) -> Result<Vec<NamedServe>, ServeFileError> {
         let flags = self.flag_layer()?;
-        let file = self.serve.as_deref().map(read_layer_and_text).transpose()?;
-        let text = file.as_ref().map(|(_, text)| text.as_str());
-        let file = file.as_ref().map(|(layer, _)| layer.clone());
+        let (file, text) = match self.serve.as_deref().map(read_layer_and_text).transpose()? {
+            Some((layer, text)) => (Some(layer), Some(text)),
+            None => (None, None),
+        };
         let bases: Vec<Option<ServeLayer>> = if self.preset.is_empty() {
             vec![None]
         } else {
@@ -194,34 +195,33 @@ impl ServeArgs {
                     .chain(file.clone())
                     .chain(Some(flags.clone()))
                     .collect();
-                resolve(&layers).map_err(|e| self.located(e, text))
+                resolve(&layers).map_err(|e| self.located(e, &flags, text.as_deref()))
             })
             .collect()
     }
 
     /// A value that only the merged serve refuses (the seed model's step, say), named where
     /// it was given: as its flag when a flag set it, else at its line of the `--serve` file.
-    fn located(&self, error: ServeFileError, text: Option<&str>) -> ServeFileError {
+    fn located(
+        &self,
+        error: ServeFileError,
+        flags: &ServeLayer,
+        text: Option<&str>,
+    ) -> ServeFileError {
         let ServeFileError::Input(source) = &error else {
             return error;
         };
         let key = key_of_field(&source.field);
         // Whether a flag set the value: then it is not the file's to locate.
-        let flagged = self
-            .flag_layer()
-            .ok()
-            .and_then(|flags| toml::Table::try_from(flags).ok())
-            .is_some_and(|table| {
-                table.contains_key(key)
-                    || table
-                        .get("model")
-                        .and_then(|m| m.as_table())
-                        .is_some_and(|m| m.contains_key(key))
-            });
+        let flagged = toml::Table::try_from(flags).ok().is_some_and(|table| {
+            table.contains_key(key)
+                || table
+                    .get("model")
+                    .and_then(|m| m.as_table())
+                    .is_some_and(|m| m.contains_key(key))
+        });
         if flagged {
-            let mut source = source.clone();
-            source.field = source.field.replacen(key, &Naming::Flag.name(key), 1);
-            return ServeFileError::Input(source);
+            return ServeFileError::Input(Naming::Flag.rename(source.clone()));
         }
         match (&self.serve, text.and_then(|text| line_of_key(text, key))) {
             (Some(path), Some(line)) => ServeFileError::FileValue {

@@ -6,9 +6,7 @@ use serde::Serialize;
 
 use super::{tidy, ServeArgs};
 use spinlab::physics::units::{rad_s_to_rpm, KMH_PER_MPS};
-use spinlab::physics::{
-    simulate, Bounce, Call, End, Launch, Miss, NetCrossing, NetOutcome, Trajectory,
-};
+use spinlab::physics::{simulate, Bounce, Call, End, Launch, NetCrossing, NetOutcome, Trajectory};
 use spinlab::serve_file::NamedServe;
 
 /// Flags of `spinlab simulate`.
@@ -245,16 +243,9 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     let margin = c
         .margin_mm
         .map_or(String::new(), |m| format!(", margin {m:+.0} mm"));
-    let miss = c.miss.map_or(String::new(), |m| {
-        let words = match m {
-            Miss::Long => "long",
-            Miss::Wide => "wide",
-            Miss::LongAndWide => "long and wide",
-            Miss::Short => "short of the net",
-            Miss::NoBounce => "no bounce",
-        };
-        format!(" ({words})")
-    });
+    let miss = c
+        .miss
+        .map_or(String::new(), |m| format!(" ({})", m.words()));
     let _ = writeln!(
         s,
         "Call    {}{miss}, {} box{margin}",

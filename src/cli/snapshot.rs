@@ -14,7 +14,6 @@ use spinlab::snapshot::{
 
 use super::{usage, ServeArgs};
 
-/// Flags of `spinlab snapshot`.
 /// Frames per second of `--frames` when `--fps` is not given.
 const DEFAULT_FPS: u32 = 30;
 
@@ -28,6 +27,7 @@ fn fps(text: &str) -> Result<u32, String> {
     )
 }
 
+/// Flags of `spinlab snapshot`.
 #[derive(Args, Debug)]
 pub struct SnapshotArgs {
     /// The PNG to write (written atomically: a temporary file, then a rename).

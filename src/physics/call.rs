@@ -100,6 +100,19 @@ pub enum Miss {
     NoBounce,
 }
 
+impl Miss {
+    /// In words, for readouts ("long and wide", "short of the net").
+    pub fn words(self) -> &'static str {
+        match self {
+            Miss::Long => "long",
+            Miss::Wide => "wide",
+            Miss::LongAndWide => "long and wide",
+            Miss::Short => "short of the net",
+            Miss::NoBounce => "no bounce",
+        }
+    }
+}
+
 /// The footprint ellipse on the court.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Footprint {

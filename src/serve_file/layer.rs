@@ -3,7 +3,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::toml_lines::{key_of_field, line_of_key, message_on_line};
+use super::toml_lines::{key_of_field, line_at, line_of_key, message_on_line};
 use super::{NamedServe, ServeFileError};
 use crate::physics::aero::AeroModel;
 use crate::physics::air::{density_from_weather, Air};
@@ -92,6 +92,14 @@ pub enum Naming {
 }
 
 impl Naming {
+    /// `error` with the key in its field named this way (`dt_ms (seed model)` as
+    /// `--dt-ms (seed model)`): for a value refused only once the whole serve is resolved.
+    pub fn rename(self, mut error: InputError) -> InputError {
+        let key = key_of_field(&error.field).to_string();
+        error.field = error.field.replacen(&key, &self.name(&key), 1);
+        error
+    }
+
     /// The name of `key` (a file key) in this style.
     pub fn name(self, key: &str) -> String {
         match self {
@@ -175,9 +183,7 @@ impl ServeLayer {
     /// Parses a TOML serve file's text; `path` names it in errors.
     pub fn parse(text: &str, path: &str) -> Result<Self, ServeFileError> {
         let layer: ServeLayer = toml::from_str(text).map_err(|e| {
-            let line = e.span().map_or(1, |s| {
-                text[..s.start.min(text.len())].matches('\n').count() + 1
-            });
+            let line = e.span().map_or(1, |s| line_at(text, s.start));
             let mut message = message_on_line(e.message(), text.lines().nth(line - 1));
             let set_tables = text.lines().any(|l| l.trim().starts_with("[[serve]]"));
             if set_tables && message.starts_with("unknown field `serve`") {

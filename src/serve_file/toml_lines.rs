@@ -30,6 +30,11 @@ pub fn line_of_key(text: &str, key: &str) -> Option<usize> {
         .map(|i| i + 1)
 }
 
+/// The 1-based line of byte `offset` in `text` (a TOML error's span start).
+pub fn line_at(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
 /// The file key an [`crate::physics::InputError`]'s field names: `position_m[1]` and
 /// `dt_ms (seed model)` are set as `position_m` and `dt_ms`.
 pub fn key_of_field(field: &str) -> &str {

@@ -8,7 +8,7 @@ use thiserror::Error;
 
 use super::{colour, ServeSet, SetServe, MAX_SET_SERVES};
 use crate::atomic_file::write_atomic;
-use crate::serve_file::toml_lines::{key_of, key_of_field, message_on_line};
+use crate::serve_file::toml_lines::{key_of, key_of_field, line_at, message_on_line};
 use crate::serve_file::{Naming, ServeFileError, ServeLayer};
 
 /// Why a serve-set file could not be read, parsed or written.
@@ -111,9 +111,8 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
         line,
         message,
     };
-    let line_at = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
     let document: toml::Table = toml::from_str(text).map_err(|e| {
-        let line = e.span().map_or(1, |s| line_at(s.start));
+        let line = e.span().map_or(1, |s| line_at(text, s.start));
         invalid(
             line,
             message_on_line(e.message(), text.lines().nth(line - 1)),
@@ -257,9 +256,9 @@ fn parse_serve(
         local.push('\n');
     }
     let layer: ServeLayer = toml::from_str(&local).map_err(|e| {
-        let line = e.span().map_or(section.header + 1, |s| {
-            local[..s.start.min(local.len())].matches('\n').count() + 1
-        });
+        let line = e
+            .span()
+            .map_or(section.header + 1, |s| line_at(&local, s.start));
         // A type error names no field: name the key written on its line.
         let mut message = message_on_line(e.message(), lines.get(line.wrapping_sub(1)).copied());
         // The serve-file parser lists its own fields; a set's serve also takes these two (in

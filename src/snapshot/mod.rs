@@ -161,16 +161,22 @@ pub fn simulate_coloured(
                 trajectory,
                 colour_srgb: *colour_srgb,
                 ball_radius_m: serve.model.ball.radius_m,
-                surface_name: if serve.model.surface.name == serve.court {
-                    serve.court.clone()
-                } else {
-                    format!("{} ({})", serve.model.surface.name, serve.court)
-                },
+                surface_name: surface_label(serve.model.surface.name != serve.court, &serve.court),
                 court: serve.court.clone(),
                 model_name: model_name(&serve.model),
             })
         })
         .collect()
+}
+
+/// A serve's surface as a legend names it: its court's preset, or `custom (clay)` for a
+/// custom surface made from that preset.
+fn surface_label(custom: bool, court: &str) -> String {
+    if custom {
+        format!("custom ({court})")
+    } else {
+        court.to_string()
+    }
 }
 
 /// The model in a few words: "seed model" for the seed program's, else "validated model".
@@ -588,11 +594,10 @@ pub fn render_view(
                 trajectory,
                 colour_srgb: edit.colour_srgb,
                 ball_radius_m: result.ball_radius_m,
-                surface_name: if edit.conditions.custom_surface.is_some() {
-                    format!("custom ({})", edit.conditions.surface)
-                } else {
-                    edit.conditions.surface.clone()
-                },
+                surface_name: surface_label(
+                    edit.conditions.custom_surface.is_some(),
+                    &edit.conditions.surface,
+                ),
                 court: edit.conditions.surface.clone(),
                 model_name: if edit.seed_stepping {
                     "seed model".into()

@@ -5,7 +5,7 @@ use egui::{Color32, RichText, Ui};
 use glam::DVec3;
 
 use crate::physics::units::rad_s_to_rpm;
-use crate::physics::{CallResult, Miss, NetOutcome, Trajectory};
+use crate::physics::{CallResult, NetOutcome, Trajectory};
 
 use super::{SpeedUnit, SpinLabUi};
 
@@ -27,22 +27,12 @@ pub fn verdict_colour(result: CallResult) -> Color32 {
     }
 }
 
-fn miss_text(miss: Miss) -> &'static str {
-    match miss {
-        Miss::Long => "long",
-        Miss::Wide => "wide",
-        Miss::LongAndWide => "long and wide",
-        Miss::Short => "short of the net",
-        Miss::NoBounce => "no bounce",
-    }
-}
-
 /// The call line: "out (long), deuce box, −123 mm".
 pub fn call_text(trajectory: &Trajectory) -> String {
     let call = &trajectory.call;
     let mut text = call.result.name().to_string();
     if let Some(miss) = call.miss {
-        text += &format!(" ({})", miss_text(miss));
+        text += &format!(" ({})", miss.words());
     }
     text += &format!(", {} box", call.box_side.name());
     if let Some(margin) = call.margin_mm {
