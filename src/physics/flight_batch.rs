@@ -16,7 +16,7 @@ use super::court::NET_Y_M;
 use super::error::SimError;
 use super::flight::{FlightLent, FlightRun};
 use super::integrate::{rk4_soa_in_place, LaneStates};
-use super::lane_records::LaneRecords;
+use super::lane_records::{LaneRecords, OrdinarySteps};
 use super::model::Model;
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
@@ -41,17 +41,24 @@ pub(super) fn drive(
     let mut ledger = Ledger::EMPTY;
     let mut states = LaneStates::<LANES>::ZERO;
     let mut hs = [0.0; LANES];
+    let mut step = OrdinarySteps::NONE;
     loop {
         lanes.fill(&mut runs, &mut failures, &mut ledger, &mut states, &mut hs);
         if !lanes.busy() {
             break;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        let (ordinary, t_s) = step_lanes(params, &mut states, &mut hs, &mut ledger, &limits);
+        step_lanes(
+            params,
+            &mut states,
+            &mut hs,
+            &mut ledger,
+            &limits,
+            &mut step,
+        );
+        ledger.records.push_ordinary(&step, &states);
         for k in 0..LANES {
-            if ordinary[k] {
-                ledger.records.push_step(k, t_s[k], &states.get(k));
-            } else {
+            if !step.ordinary[k] {
                 lanes.through_run(
                     k,
                     &mut runs,
@@ -74,8 +81,8 @@ struct Limits {
 }
 
 /// One RK4 step of every lane, and which lanes took an ordinary step and when
-/// ([`Ledger::ordinary_steps`], which also sets those lanes' next step lengths), in the
-/// widest vector registers the processor has.
+/// ([`Ledger::ordinary_steps`], into `step`, which also sets those lanes' next step lengths),
+/// in the widest vector registers the processor has.
 #[inline(always)]
 fn step_lanes(
     params: &AeroParams,
@@ -83,17 +90,16 @@ fn step_lanes(
     hs: &mut [f64; LANES],
     ledger: &mut Ledger,
     limits: &Limits,
-) -> ([bool; LANES], [f64; LANES]) {
+    step: &mut OrdinarySteps,
+) {
     ledger.before = *states;
-    let mut sorted = ([false; LANES], [0.0; LANES]);
     on_widest_vectors(
         #[inline(always)]
         || {
             rk4_soa_in_place(params, states, hs);
-            sorted = ledger.ordinary_steps(states, hs, limits);
+            ledger.ordinary_steps(states, hs, limits, step);
         },
     );
-    sorted
 }
 
 /// Every lane's loan, field by field, so that the test for an ordinary step and what such a
@@ -140,28 +146,28 @@ impl Ledger {
         })
     }
 
-    /// Which lanes' steps from `self.before` to `after` were ordinary, and the times they ended;
-    /// takes those steps into the clocks, the peaks and the next step lengths `hs` (their
-    /// samples are the caller's to push). Lanes without a loan never are.
+    /// Which lanes' steps from `self.before` to `after` were ordinary, and the times they ended
+    /// (into `step`); takes those steps into the clocks, the peaks and the next step lengths
+    /// `hs` (their samples are the caller's to push). Lanes without a loan never are.
     ///
     /// The test is [`FlightRun::accept`]'s and [`Run::pending`]'s, without short-circuits:
     /// no first crossing of the net plane, no ground contact (the centre going below one
     /// radius), no apex (vertical velocity turning from up to not up), a finite height, and
     /// the next step still before the time cap.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // Lane k indexes the states, steps and lengths alike.
     fn ordinary_steps(
         &mut self,
         after: &LaneStates<LANES>,
         hs: &mut [f64; LANES],
         limits: &Limits,
-    ) -> ([bool; LANES], [f64; LANES]) {
+        step: &mut OrdinarySteps,
+    ) {
         let Limits {
             dt_s,
             time_cap_s,
             radius_m,
         } = *limits;
-        let mut ordinary = [false; LANES];
-        let mut t_s = [0.0; LANES];
         for k in 0..LANES {
             let before = &self.before;
             let (y0, z0, vz0) = (before.p.y[k], before.p.z[k], before.v.z[k]);
@@ -180,8 +186,8 @@ impl Ledger {
             // What the lane's run would do, as selects and whole-array stores (they
             // vectorize): the clock moves to the step's end, and the next step ends on the
             // grid point after it.
-            ordinary[k] = yes;
-            t_s[k] = t_next;
+            step.ordinary[k] = yes;
+            step.t_s[k] = t_next;
             self.n[k] = if yes { n } else { self.n[k] };
             self.t_s[k] = if yes { t_next } else { self.t_s[k] };
             hs[k] = if yes {
@@ -190,8 +196,7 @@ impl Ledger {
                 hs[k]
             };
         }
-        self.records.note_heights(&ordinary, &after.p.z);
-        (ordinary, t_s)
+        self.records.note_heights(&step.ordinary, &after.p.z);
     }
 }
 

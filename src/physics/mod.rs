@@ -24,6 +24,7 @@ pub mod forces;
 pub mod integrate;
 mod lane_records;
 pub mod model;
+mod sample_rows;
 mod seed;
 mod seed_batch;
 pub mod spec;

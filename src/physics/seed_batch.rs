@@ -19,7 +19,7 @@ use super::forces::SeedSpin;
 use super::integrate::{
     rk4_general_soa, rk4_seed_soa_with, seed_shortcut_applies, LaneStates, StageFractions,
 };
-use super::lane_records::LaneRecords;
+use super::lane_records::{LaneRecords, OrdinarySteps};
 use super::model::Model;
 use super::seed::{ordinary_step, Lent, SeedRun};
 use super::spec::ServeSpec;
@@ -48,6 +48,7 @@ pub(super) fn drive(
     let fractions = StageFractions::of(&hs);
     let mut spin = SeedSpin::of(params, &states.w);
     let mut spins_changed = true;
+    let mut step = OrdinarySteps::NONE;
     loop {
         spins_changed |= lanes.fill(&mut runs, &mut failures, &mut ledger, &mut states, &mut hs);
         if !lanes.busy() {
@@ -62,7 +63,7 @@ pub(super) fn drive(
             spins_changed = false;
         }
         // Idle lanes step whatever state they last held; their results are dropped.
-        let (ordinary, t_s) = step_lanes(
+        step_lanes(
             params,
             &mut states,
             &hs,
@@ -70,11 +71,11 @@ pub(super) fn drive(
             &spin,
             &mut ledger,
             [dt_s, time_cap_s],
+            &mut step,
         );
+        ledger.records.push_ordinary(&step, &states);
         for k in 0..LANES {
-            if ordinary[k] {
-                ledger.records.push_step(k, t_s[k], &states.get(k));
-            } else if lanes.lane[k].is_some() {
+            if !step.ordinary[k] && lanes.lane[k].is_some() {
                 spins_changed = true;
                 lanes.through_run(
                     k,
@@ -91,9 +92,10 @@ pub(super) fn drive(
 }
 
 /// One RK4 step of every lane (see [`rk4_seed_soa_with`]), and which lanes took an ordinary
-/// step and when ([`Ledger::ordinary_steps`]), in the widest vector registers the processor
-/// has.
+/// step and when ([`Ledger::ordinary_steps`], into `step`), in the widest vector registers the
+/// processor has.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn step_lanes(
     params: &AeroParams,
     states: &mut LaneStates<LANES>,
@@ -102,8 +104,8 @@ fn step_lanes(
     spin: &SeedSpin<LANES>,
     ledger: &mut Ledger,
     [dt_s, time_cap_s]: [f64; 2],
-) -> ([bool; LANES], [f64; LANES]) {
-    let mut sorted = ([false; LANES], [0.0; LANES]);
+    step: &mut OrdinarySteps,
+) {
     on_widest_vectors(
         #[inline(always)]
         || {
@@ -112,10 +114,9 @@ fn step_lanes(
             if !shortcut {
                 rk4_general_soa(params, states, hs);
             }
-            sorted = ledger.ordinary_steps(states, dt_s, time_cap_s);
+            ledger.ordinary_steps(states, dt_s, time_cap_s, step);
         },
     );
-    sorted
 }
 
 /// Every lane's loan, field by field, so that the test for an ordinary step and what such a
@@ -166,18 +167,18 @@ impl Ledger {
     }
 
     /// Which lanes' steps, just taken into `states`, were ordinary ([`ordinary_step`]), and
-    /// their times; takes those steps into the counts, the peaks and where the next step
-    /// begins (their samples are the caller's to push). Lanes without a loan never are.
+    /// their times, into `step`; takes those steps into the counts, the peaks and where the
+    /// next step begins (their samples are the caller's to push). Lanes without a loan never
+    /// are.
     #[inline(always)]
     fn ordinary_steps(
         &mut self,
         states: &LaneStates<LANES>,
         dt_s: f64,
         time_cap_s: f64,
-    ) -> ([bool; LANES], [f64; LANES]) {
+        step: &mut OrdinarySteps,
+    ) {
         let (y_m, z_m) = (&states.p.y, &states.p.z);
-        let mut ordinary = [false; LANES];
-        let mut t_s = [0.0; LANES];
         for k in 0..LANES {
             let (y, z) = (y_m[k], z_m[k]);
             let n = self.n[k] + 1.0;
@@ -195,8 +196,8 @@ impl Ledger {
                 );
             // What the lane's run would do for the step, as selects and whole-array stores,
             // which vectorize.
-            ordinary[k] = yes;
-            t_s[k] = t;
+            step.ordinary[k] = yes;
+            step.t_s[k] = t;
             self.n[k] = if yes { n } else { self.n[k] };
             self.states_in_phase[k] = if yes {
                 states_in_phase
@@ -206,8 +207,7 @@ impl Ledger {
             self.before_y_m[k] = if yes { y } else { self.before_y_m[k] };
         }
         // An ordinary step is above the court: its height is finite.
-        self.records.note_heights(&ordinary, z_m);
-        (ordinary, t_s)
+        self.records.note_heights(&step.ordinary, z_m);
     }
 }
 

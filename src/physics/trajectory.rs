@@ -6,7 +6,10 @@ use serde::{Deserialize, Serialize};
 use super::call::Call;
 
 /// The ball's state at one instant.
+///
+/// `repr(C)`: a batch writes samples as whole rows of bytes (see `physics::sample_rows`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[repr(C)]
 pub struct Sample {
     /// Time since contact with the racket (s).
     pub t_s: f64,
