@@ -170,6 +170,11 @@ pub(super) struct LaneRuns {
     pub lane: [Option<usize>; LANES],
     next_run: usize,
     steps: usize,
+    /// Lanes stepping a run (what [`Self::busy`] asks, kept so that no step scans the lanes).
+    active: usize,
+    /// A lane has come free since the last [`Self::fill`] (once every lane is open, only then
+    /// can a fill give one a run).
+    freed: bool,
 }
 
 impl LaneRuns {
@@ -178,6 +183,8 @@ impl LaneRuns {
         lane: [None; LANES],
         next_run: 0,
         steps: 0,
+        active: 0,
+        freed: false,
     };
 
     /// Before a step: gives every idle lane that is open ([`first_wave_lanes`]) the next run
@@ -193,25 +200,33 @@ impl LaneRuns {
         states: &mut LaneStates<LANES>,
         hs: &mut [f64; LANES],
     ) -> bool {
+        let open = first_wave_lanes(self.steps);
+        self.steps = self.steps.saturating_add(1);
+        // With every lane open and none freed since the last fill, every lane either steps a
+        // run or found no run left to take: nothing to give.
+        if open == LANES && !std::mem::take(&mut self.freed) && self.steps > LANES {
+            return false;
+        }
         let mut started = false;
-        for k in 0..first_wave_lanes(self.steps) {
+        for k in 0..open {
             if self.lane[k].is_none() {
                 if let Some((i, state, h)) = next_pending(runs, failures, &mut self.next_run) {
                     self.lane[k] = Some(i);
                     states.set(k, &state);
                     hs[k] = h;
                     loans.lend_from(k, &mut runs[i]);
+                    self.active += 1;
                     started = true;
                 }
             }
         }
-        self.steps = self.steps.saturating_add(1);
         started
     }
 
     /// Whether any lane steps a run (`false`: the batch is done).
+    #[inline(always)]
     pub fn busy(&self) -> bool {
-        self.lane.iter().any(Option::is_some)
+        self.active > 0
     }
 
     /// Lane `k`'s step that was not ordinary (a bounce, the net, the end, …): the loan goes
@@ -233,6 +248,8 @@ impl LaneRuns {
             loans.lend_from(k, &mut runs[i]);
         } else {
             self.lane[k] = None;
+            self.active -= 1;
+            self.freed = true;
         }
     }
 }
