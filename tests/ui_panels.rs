@@ -228,6 +228,37 @@ fn typing_into_the_number_field_applies_on_enter_and_clamps_with_a_note() {
 }
 
 #[test]
+fn typing_text_that_is_not_a_number_keeps_the_value_with_a_note() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    let before = harness.state().state.serves[0].topspin_rpm;
+    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+    field.click();
+    harness.run_steps(2);
+    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+    field.type_text("abc");
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    // egui alone keeps the value and says nothing; the note names the slider and its range
+    // (−2000 to 5000 rpm, `ranges::TOPSPIN_RPM` in src/ui/editor.rs).
+    assert_eq!(harness.state().state.serves[0].topspin_rpm, before);
+    harness.get_by_label_contains(&format!(
+        "'abc' is not a number: Topspin takes -2000 to 5000 rpm; kept {before:.0} rpm"
+    ));
+    // A number with the slider's unit after it reads as the number.
+    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+    field.click();
+    harness.run_steps(2);
+    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+    field.type_text("1500 rpm");
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.serves[0].topspin_rpm, 1500.0);
+}
+
+#[test]
 fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();
     harness.run_steps(2);

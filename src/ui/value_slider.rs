@@ -1,8 +1,10 @@
 //! A slider that shows its value and unit, can be typed into (click the number), and clamps
-//! an out-of-range typed value to its range with a visible note under it. A value that was
+//! an out-of-range typed value to its range with a visible note under it; typed text that is
+//! not a number keeps the value, with a note naming the slider and its range. A value that was
 //! beyond the range before the user touched it (a serve file's 290 km/h on a 270 km/h
 //! slider) is kept as it is, with a note saying so: showing a serve never changes it.
 
+use std::cell::RefCell;
 use std::ops::RangeInclusive;
 
 use egui::{Color32, Response, RichText, Slider, SliderClamping, Ui};
@@ -35,20 +37,37 @@ pub fn value_slider(
     // Never clamp inside the widget, so a typed value out of range reaches us and the user
     // is told what happened to it; the rail itself always stays inside the range.
     let before = *value;
+    // egui keeps the value when the typed text does not parse, and says nothing: the parser
+    // keeps the text it could not read, for the note below.
+    let unread = RefCell::new(None::<String>);
     let mut response = ui.add(
         Slider::new(value, range)
             .text(label)
             .suffix(suffix)
             .fixed_decimals(decimals)
             .clamping(SliderClamping::Never)
-            .update_while_editing(false),
+            .update_while_editing(false)
+            .custom_parser(|text| {
+                let number = parse_typed(text, unit);
+                if number.is_none() {
+                    *unread.borrow_mut() = Some(text.trim().to_owned());
+                }
+                number
+            }),
     );
     // Not the response's id: that is the number field's while it has focus (the frame a
     // typed value is applied) and the slider's after, and the note must outlive the switch.
     let note_id = ui.scope_id().with(("clamp note", label));
     let now_s = ui.input(|i| i.time);
     let edited = value.to_bits() != before.to_bits();
-    if !edited && value.is_finite() && !(lo..=hi).contains(value) {
+    if let Some(text) = unread.into_inner() {
+        let text = format!(
+            "'{text}' is not a number: {label} takes {lo:.decimals$} to {hi:.decimals$} {unit}; kept {:.decimals$} {unit}",
+            *value
+        );
+        let until_s = now_s + CLAMP_NOTE_S;
+        ui.data_mut(|d| d.insert_temp(note_id, ClampNote { text, until_s }));
+    } else if !edited && value.is_finite() && !(lo..=hi).contains(value) {
         // Loaded from a file (which accepts more than the rail shows): kept, and said.
         ui.label(
             RichText::new(format!(
@@ -90,4 +109,37 @@ pub fn value_slider(
         }
     }
     response
+}
+
+/// A number typed into a slider's box, as egui reads one (spaces anywhere ignored, the minus
+/// sign U+2212 taken for a hyphen), with the slider's own unit allowed after it ("190 km/h").
+/// `None` for anything else.
+fn parse_typed(text: &str, unit: &str) -> Option<f64> {
+    let text = text.trim();
+    let number = match text.strip_suffix(unit) {
+        Some(number) if !unit.is_empty() => number,
+        _ => text,
+    };
+    let number: String = number
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == '\u{2212}' { '-' } else { c })
+        .collect();
+    number.parse().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_typed;
+
+    #[test]
+    fn a_typed_number_reads_as_egui_reads_it_with_the_unit_allowed() {
+        assert_eq!(parse_typed(" 190 ", "km/h"), Some(190.0));
+        assert_eq!(parse_typed("190 km/h", "km/h"), Some(190.0));
+        assert_eq!(parse_typed("\u{2212}3.5", "°"), Some(-3.5));
+        assert_eq!(parse_typed("2 800", "rpm"), Some(2800.0));
+        assert_eq!(parse_typed("abc", "km/h"), None);
+        assert_eq!(parse_typed("190 mph", "km/h"), None);
+        assert_eq!(parse_typed("", ""), None);
+    }
 }
