@@ -258,6 +258,44 @@ fn typing_text_that_is_not_a_number_keeps_the_value_with_a_note() {
     assert_eq!(harness.state().state.serves[0].topspin_rpm, 1500.0);
 }
 
+/// Types `text` into the export window's size box showing `shown` px, and presses Enter.
+fn type_into_size_box(harness: &mut Harness<'static, SpinLabUi>, shown: f64, text: &str) {
+    let boxes: Vec<_> = harness
+        .get_all_by_role(Role::SpinButton)
+        .filter(|b| b.accesskit_node().numeric_value() == Some(shown))
+        .collect();
+    assert_eq!(boxes.len(), 1, "one box shows {shown} px");
+    // Clicking the box turns it into a text field, focused (still a spin button to AccessKit).
+    boxes[0].click();
+    harness.run_steps(2);
+    let field = harness
+        .get_all_by_role(Role::SpinButton)
+        .find(|f| f.is_focused())
+        .expect("the clicked box takes the typing");
+    field.type_text(text);
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+}
+
+#[test]
+fn the_screenshot_size_boxes_say_what_they_did_with_bad_typing() {
+    let mut harness = harness();
+    harness.state_mut().state.export.size_px = [1920, 1080];
+    harness.state_mut().show_export = true;
+    harness.run_steps(2);
+    type_into_size_box(&mut harness, 1920.0, "abc");
+    assert_eq!(harness.state().state.export.size_px, [1920, 1080]);
+    // MIN_SCREENSHOT_PX and MAX_SCREENSHOT_PX in src/ui/export_panel.rs.
+    harness.get_by_label_contains(
+        "'abc' is not a number: the width takes 16 to 3840 px; kept 1920 px",
+    );
+    type_into_size_box(&mut harness, 1080.0, "9000");
+    assert_eq!(harness.state().state.export.size_px, [1920, 2160]);
+    harness
+        .get_by_label_contains("9000 px is out of range: the height set to the maximum, 2160 px");
+}
+
 #[test]
 fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();

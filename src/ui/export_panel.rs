@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::export::{save_text, trajectory_csv::serves_csv};
 
+use super::value_slider::{count_box, show_note};
 use super::SpinLabUi;
 
 /// The largest screenshot (px).
@@ -131,20 +132,17 @@ pub fn export_window(ctx: &egui::Context, app: &mut SpinLabUi) {
 fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
     ui.label(RichText::new("Screenshot (S)").strong());
     let export = &mut app.state.export;
+    let note_id = ui.scope_id().with("screenshot size note");
     ui.horizontal(|ui| {
         ui.label("Size");
-        ui.add(
-            egui::DragValue::new(&mut export.size_px[0])
-                .range(MIN_SCREENSHOT_PX..=MAX_SCREENSHOT_PX[0])
-                .suffix(" px"),
-        );
+        let [width, height] = &mut export.size_px;
+        let widths = MIN_SCREENSHOT_PX..=MAX_SCREENSHOT_PX[0];
+        count_box(ui, "the width", width, widths, "px", note_id);
         ui.label("×");
-        ui.add(
-            egui::DragValue::new(&mut export.size_px[1])
-                .range(MIN_SCREENSHOT_PX..=MAX_SCREENSHOT_PX[1])
-                .suffix(" px"),
-        );
+        let heights = MIN_SCREENSHOT_PX..=MAX_SCREENSHOT_PX[1];
+        count_box(ui, "the height", height, heights, "px", note_id);
     });
+    show_note(ui, note_id);
     ui.horizontal(|ui| {
         for size in [[1280, 720], [1920, 1080], [2560, 1440], [3840, 2160]] {
             if ui

@@ -58,15 +58,13 @@ pub fn value_slider(
     // Not the response's id: that is the number field's while it has focus (the frame a
     // typed value is applied) and the slider's after, and the note must outlive the switch.
     let note_id = ui.scope_id().with(("clamp note", label));
-    let now_s = ui.input(|i| i.time);
     let edited = value.to_bits() != before.to_bits();
     if let Some(text) = unread.into_inner() {
         let text = format!(
             "'{text}' is not a number: {label} takes {lo:.decimals$} to {hi:.decimals$} {unit}; kept {:.decimals$} {unit}",
             *value
         );
-        let until_s = now_s + CLAMP_NOTE_S;
-        ui.data_mut(|d| d.insert_temp(note_id, ClampNote { text, until_s }));
+        set_note(ui, note_id, text);
     } else if !edited && value.is_finite() && !(lo..=hi).contains(value) {
         // Loaded from a file (which accepts more than the rail shows): kept, and said.
         ui.label(
@@ -88,17 +86,66 @@ pub fn value_slider(
             "{typed:.decimals$} {unit} is out of range: set to the {bound}, {:.decimals$} {unit}",
             *value
         );
-        ui.data_mut(|d| {
-            d.insert_temp(
-                note_id,
-                ClampNote {
-                    text,
-                    until_s: now_s + CLAMP_NOTE_S,
-                },
-            )
-        });
+        set_note(ui, note_id, text);
         response.mark_changed();
     }
+    show_note(ui, note_id);
+    response
+}
+
+/// A box for a whole number in `unit` over `range` (a screenshot's side), typed into or
+/// dragged, named `label` in its notes: a typed value beyond the range is set to the nearer
+/// end and text that is not a number keeps the value, each with a note stored under
+/// `note_id` for [`show_note`] to draw (a row of boxes shares one note line below it).
+pub fn count_box(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut u32,
+    range: RangeInclusive<u32>,
+    unit: &str,
+    note_id: egui::Id,
+) -> Response {
+    let (lo, hi) = (*range.start(), *range.end());
+    // What was typed, read or not: egui clamps a typed number to the range without a word.
+    let typed = RefCell::new(None::<Result<f64, String>>);
+    let response = ui.add(
+        egui::DragValue::new(value)
+            .range(range)
+            .suffix(format!(" {unit}"))
+            .update_while_editing(false)
+            .custom_parser(|text| {
+                let number = parse_typed(text, unit);
+                *typed.borrow_mut() = Some(number.ok_or_else(|| text.trim().to_owned()));
+                number
+            }),
+    );
+    let note = match typed.into_inner() {
+        Some(Err(text)) => Some(format!(
+            "'{text}' is not a number: {label} takes {lo} to {hi} {unit}; kept {value} {unit}"
+        )),
+        Some(Ok(number)) if !(f64::from(lo)..=f64::from(hi)).contains(&number) => {
+            let bound = if *value == hi { "maximum" } else { "minimum" };
+            Some(format!(
+                "{number} {unit} is out of range: {label} set to the {bound}, {value} {unit}"
+            ))
+        }
+        _ => None,
+    };
+    if let Some(text) = note {
+        set_note(ui, note_id, text);
+    }
+    response
+}
+
+/// Keeps `text` under `note_id` for [`CLAMP_NOTE_S`] seconds.
+fn set_note(ui: &Ui, note_id: egui::Id, text: String) {
+    let until_s = ui.input(|i| i.time) + CLAMP_NOTE_S;
+    ui.data_mut(|d| d.insert_temp(note_id, ClampNote { text, until_s }));
+}
+
+/// Draws the note stored under `note_id` while it lasts (and forgets it after).
+pub fn show_note(ui: &mut Ui, note_id: egui::Id) {
+    let now_s = ui.input(|i| i.time);
     if let Some(note) = ui.data(|d| d.get_temp::<ClampNote>(note_id)) {
         if now_s < note.until_s {
             ui.label(RichText::new(note.text.clone()).color(Color32::from_rgb(0xE6, 0x9F, 0x00)));
@@ -108,7 +155,6 @@ pub fn value_slider(
             ui.data_mut(|d| d.remove::<ClampNote>(note_id));
         }
     }
-    response
 }
 
 /// A number typed into a slider's box, as egui reads one (spaces anywhere ignored, the minus
