@@ -297,6 +297,40 @@ fn the_screenshot_size_boxes_say_what_they_did_with_bad_typing() {
 }
 
 #[test]
+fn the_named_view_is_lit_from_the_first_start_and_remembered() {
+    use spinlab::render::ViewName;
+    let mut harness = harness();
+    harness.run_steps(2);
+    // A first start shows the broadcast view, and says so in the top bar.
+    assert_eq!(harness.state().rig.view, Some(ViewName::Broadcast));
+    assert_eq!(
+        harness.get_by_label("broadcast").accesskit_node().toggled(),
+        Some(egui::accesskit::Toggled::True)
+    );
+    harness.key_press(egui::Key::Num3);
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.view, Some(ViewName::Top));
+    // Saved and read back (window.toml), the view comes back lit.
+    let text = toml::to_string(&harness.state().state).unwrap();
+    assert!(text.contains("view = \"top\""), "{text}");
+    let restored: spinlab::ui::UiState = toml::from_str(&text).unwrap();
+    let mut harness = window_harness(restored, [1280.0, 800.0]);
+    harness.run_steps(2);
+    assert_eq!(harness.state().rig.view, Some(ViewName::Top));
+    assert_eq!(
+        harness.get_by_label("top").accesskit_node().toggled(),
+        Some(egui::accesskit::Toggled::True)
+    );
+    // A moved camera is no named view, and is saved as none.
+    harness.state_mut().rig.orbit([30.0, 0.0]);
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.view, None);
+    let text = toml::to_string(&harness.state().state).unwrap();
+    let restored: spinlab::ui::UiState = toml::from_str(&text).unwrap();
+    assert_eq!(restored.view, None);
+}
+
+#[test]
 fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();
     harness.run_steps(2);

@@ -140,8 +140,9 @@ impl OrbitCamera {
     }
 }
 
-/// The named views of the snapshot and the window.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// The named views of the snapshot and the window (saved by the window by their names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ViewName {
     /// Behind and above the server, as on TV.
     Broadcast,

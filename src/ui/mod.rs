@@ -117,6 +117,10 @@ pub struct UiState {
     pub units: SpeedUnit,
     /// Camera.
     pub camera: OrbitPose,
+    /// The named view the camera shows, lit in the top bar: broadcast on a first start, none
+    /// once the user has moved the camera (and none for a file from before it was saved).
+    #[serde(default)]
+    pub view: Option<crate::render::ViewName>,
     /// Panels.
     pub layout: PanelLayout,
     /// Slow-motion rate (time and play state start fresh).
@@ -135,6 +139,7 @@ impl Default for UiState {
             export: ExportSettings::default(),
             units: SpeedUnit::default(),
             camera: OrbitPose::default(),
+            view: Some(crate::render::ViewName::Broadcast),
             layout: PanelLayout::default(),
             playback: Playback::default(),
             window_panel: window_panel::WindowPanelState::default(),
@@ -273,7 +278,10 @@ impl SpinLabUi {
     pub fn new(state: UiState) -> Self {
         let state = state.sanitized();
         Self {
-            rig: CameraRig::at(state.camera),
+            rig: CameraRig {
+                view: state.view,
+                ..CameraRig::at(state.camera)
+            },
             pane_rigs: Vec::new(),
             undo: Vec::new(),
             screenshot_request: None,
@@ -677,6 +685,7 @@ impl SpinLabUi {
         }
         self.window_panel(&ctx);
         self.state.camera = self.rig.pose;
+        self.state.view = self.rig.view;
         self.last_view = Some(request.clone());
         // A named view follows the panes' new shape (Split's narrow panes, or back to one):
         // refit once this frame has laid them out.
