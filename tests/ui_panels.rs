@@ -292,8 +292,9 @@ fn the_screenshot_size_boxes_say_what_they_did_with_bad_typing() {
     );
     type_into_size_box(&mut harness, 1080.0, "9000");
     assert_eq!(harness.state().state.export.size_px, [1920, 2160]);
-    harness
-        .get_by_label_contains("9000 px is out of range: the height set to the maximum, 2160 px");
+    harness.get_by_label_contains(
+        "9000 px is out of range: the height is set to the maximum, 2160 px",
+    );
 }
 
 #[test]

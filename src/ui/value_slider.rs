@@ -126,7 +126,7 @@ pub fn count_box(
         Some(Ok(number)) if !(f64::from(lo)..=f64::from(hi)).contains(&number) => {
             let bound = if *value == hi { "maximum" } else { "minimum" };
             Some(format!(
-                "{number} {unit} is out of range: {label} set to the {bound}, {value} {unit}"
+                "{number} {unit} is out of range: {label} is set to the {bound}, {value} {unit}"
             ))
         }
         _ => None,
