@@ -298,6 +298,53 @@ fn the_screenshot_size_boxes_say_what_they_did_with_bad_typing() {
 }
 
 #[test]
+fn escape_cancels_typing_without_a_note() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    let before = harness.state().state.serves[0].topspin_rpm;
+    // Text that is not a number, then a number in range: Escape drops both (egui alone
+    // applies the text a frame after Escape takes the focus).
+    for typed in ["abc", "3000"] {
+        let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+        field.click();
+        harness.run_steps(2);
+        let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
+        field.type_text(typed);
+        harness.run_steps(1);
+        harness.key_press(egui::Key::Escape);
+        harness.run_steps(3);
+        assert_eq!(
+            harness.state().state.serves[0].topspin_rpm,
+            before,
+            "{typed}"
+        );
+        assert!(
+            harness.query_by_label_contains("is not a number").is_none(),
+            "{typed}: no note"
+        );
+    }
+    // The export window's size boxes alike.
+    harness.state_mut().state.export.size_px = [1920, 1080];
+    harness.state_mut().show_export = true;
+    harness.run_steps(2);
+    let boxes: Vec<_> = harness
+        .get_all_by_role(Role::SpinButton)
+        .filter(|b| b.accesskit_node().numeric_value() == Some(1920.0))
+        .collect();
+    boxes[0].click();
+    harness.run_steps(2);
+    let field = harness
+        .get_all_by_role(Role::SpinButton)
+        .find(|f| f.is_focused())
+        .expect("the clicked box takes the typing");
+    field.type_text("640");
+    harness.run_steps(1);
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.export.size_px, [1920, 1080]);
+}
+
+#[test]
 fn the_named_view_is_lit_from_the_first_start_and_remembered() {
     use spinlab::render::ViewName;
     let mut harness = harness();

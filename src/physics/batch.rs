@@ -172,8 +172,8 @@ pub(super) struct LaneRuns {
     steps: usize,
     /// Lanes stepping a run (what [`Self::busy`] asks, kept so that no step scans the lanes).
     active: usize,
-    /// A lane has come free since the last [`Self::fill`] (once every lane is open, only then
-    /// can a fill give one a run).
+    /// A lane has come free since the last [`Self::fill`] that found every lane open (only
+    /// then can a later fill give one a run).
     freed: bool,
 }
 

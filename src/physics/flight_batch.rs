@@ -103,7 +103,8 @@ fn step_lanes(
 }
 
 /// Every lane's loan, field by field, so that the test for an ordinary step and what such a
-/// step changes run for all lanes at once; only the samples are pushed lane by lane.
+/// step changes run for all lanes at once; the samples go in by groups of lanes
+/// ([`LaneRecords::push_ordinary`]).
 struct Ledger {
     /// The records, phases and peaks.
     records: LaneRecords,

@@ -6,6 +6,7 @@
 //! [`Record::step_sample`](super::builder::Record::step_sample): the same values, −0.0 turned
 //! to 0.0 in the velocity and spin, `event` false.
 
+#[cfg(target_arch = "x86_64")]
 use super::integrate::LaneStates;
 use super::trajectory::Sample;
 
@@ -13,7 +14,9 @@ use super::trajectory::Sample;
 pub const GROUP: usize = 8;
 
 // The layout the writer stores into: `Sample` is `repr(C)` (and glam's `DVec3` too), so the
-// ten f64 come first in order, then `phase` and `event`, then padding.
+// ten f64 come first in order, then `phase` and `event`, then padding (on x86_64, where the
+// writer exists: a 32-bit target aligns f64 to 4 bytes and has no padding).
+#[cfg(target_arch = "x86_64")]
 const _: () = {
     use std::mem::{offset_of, size_of};
     assert!(size_of::<glam::DVec3>() == 24);

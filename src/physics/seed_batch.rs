@@ -7,9 +7,10 @@
 //! what an ordinary step reads and writes (step count, phase, the samples and peaks: a
 //! [`Lent`]), kept field by field across the lanes (a [`Ledger`]) so that the test for an
 //! ordinary step and its counts and peaks run as whole-array arithmetic, in the same
-//! vector-unit function as the RK4 step; only the samples are pushed lane by lane, and only
-//! the rare other steps (a bounce, the net, the end) go back to the run. Each serve's arithmetic and
-//! records are exactly those of [`SeedRun`] alone. Like all of `physics`, it depends on no
+//! vector-unit function as the RK4 step; the samples are written eight lanes at a time
+//! ([`LaneRecords::push_ordinary`]), and only the rare other steps (a bounce, the net, the
+//! end) go back to the run. Each serve's arithmetic and records are exactly those of
+//! [`SeedRun`] alone. Like all of `physics`, it depends on no
 //! rendering, UI or thread code.
 
 use super::aero::AeroParams;
@@ -120,8 +121,8 @@ fn step_lanes(
 }
 
 /// Every lane's loan, field by field, so that the test for an ordinary step and what such a
-/// step changes (see [`Lent`]) run for all lanes at once; only the samples are pushed lane
-/// by lane.
+/// step changes (see [`Lent`]) run for all lanes at once; the samples go in by groups of
+/// lanes ([`LaneRecords::push_ordinary`]).
 struct Ledger {
     /// The records, phases and peaks.
     records: LaneRecords,

@@ -684,7 +684,9 @@ impl SpinLabUi {
             export_panel::export_window(&ctx, self);
         }
         self.window_panel(&ctx);
-        self.state.camera = self.rig.pose;
+        // Where the camera is heading, if it moves: a named view saved mid-move would come
+        // back lit on a camera short of it.
+        self.state.camera = self.rig.goal.unwrap_or(self.rig.pose);
         self.state.view = self.rig.view;
         self.last_view = Some(request.clone());
         // A named view follows the panes' new shape (Split's narrow panes, or back to one):

@@ -58,14 +58,18 @@ pub fn value_slider(
     // Not the response's id: that is the number field's while it has focus (the frame a
     // typed value is applied) and the slider's after, and the note must outlive the switch.
     let note_id = ui.scope_id().with(("clamp note", label));
-    let edited = value.to_bits() != before.to_bits();
-    if let Some(text) = unread.into_inner() {
+    if escaped(ui, note_id) {
+        // Escape cancels the typing: egui still applies the text a frame later.
+        *value = before;
+    } else if let Some(text) = unread.into_inner() {
         let text = format!(
             "'{text}' is not a number: {label} takes {lo:.decimals$} to {hi:.decimals$} {unit}; kept {:.decimals$} {unit}",
             *value
         );
         set_note(ui, note_id, text);
-    } else if !edited && value.is_finite() && !(lo..=hi).contains(value) {
+    }
+    let edited = value.to_bits() != before.to_bits();
+    if !edited && value.is_finite() && !(lo..=hi).contains(value) {
         // Loaded from a file (which accepts more than the rail shows): kept, and said.
         ui.label(
             RichText::new(format!(
@@ -108,6 +112,7 @@ pub fn count_box(
     let (lo, hi) = (*range.start(), *range.end());
     // What was typed, read or not: egui clamps a typed number to the range without a word.
     let typed = RefCell::new(None::<Result<f64, String>>);
+    let before = *value;
     let response = ui.add(
         egui::DragValue::new(value)
             .range(range)
@@ -119,6 +124,11 @@ pub fn count_box(
                 number
             }),
     );
+    if escaped(ui, note_id.with(label)) {
+        // Escape cancels the typing: egui still applies the text a frame later.
+        *value = before;
+        return response;
+    }
     let note = match typed.into_inner() {
         Some(Err(text)) => Some(format!(
             "'{text}' is not a number: {label} takes {lo} to {hi} {unit}; kept {value} {unit}"
@@ -135,6 +145,20 @@ pub fn count_box(
         set_note(ui, note_id, text);
     }
     response
+}
+
+/// Whether Escape was pressed in this frame or the one before (remembered under `id`): egui
+/// applies a number box's text in the frame after the box lost its focus, even when Escape
+/// took the focus, so the widgets undo that (and say nothing) to make Escape cancel.
+fn escaped(ui: &Ui, id: egui::Id) -> bool {
+    let frame = ui.ctx().cumulative_frame_nr();
+    let key = id.with("escape frame");
+    if ui.input(|i| i.key_pressed(egui::Key::Escape)) {
+        ui.data_mut(|d| d.insert_temp(key, frame));
+        return true;
+    }
+    ui.data(|d| d.get_temp::<u64>(key))
+        .is_some_and(|pressed| frame <= pressed + 1)
 }
 
 /// Keeps `text` under `note_id` for [`CLAMP_NOTE_S`] seconds.
