@@ -98,6 +98,11 @@ fn trajectory_csv_has_the_columns_and_event_rows() {
 fn bad_input_is_refused_with_one_line_and_exit_2() {
     let cases: &[(&[&str], &str)] = &[
         (&["simulate", "--speed-kmh", "NaN"], "--speed-kmh"),
+        // The km/h range (1 to 300) in mph: 0.6 mph is 0.97 km/h.
+        (
+            &["simulate", "--speed-mph", "0.6"],
+            "--speed-mph: 0.6 is out of range; accepted 0.6214 to 186.4114 mph",
+        ),
         (&["simulate", "--elevation-deg", "200"], "--elevation-deg"),
         (&["simulate", "--preset", "no-such-serve"], "no-such-serve"),
         (&["simulate", "--dt-ms", "0"], "--dt-ms"),
@@ -245,7 +250,25 @@ fn a_misspelt_serve_file_field_is_refused_with_its_line() {
         ),
         (
             "velocity_mps = [0, 40]\n",
-            ":1: velocity_mps: invalid length 2, expected an array of length 3",
+            ":1: velocity_mps: invalid length 2, expected an array of 3 numbers, [x, y, z]",
+        ),
+        // serde alone reads the first three numbers and lets a fourth pass.
+        (
+            "position_m = [0.5, 0.3, 2.84, 1]\n",
+            ":1: position_m: invalid length 4, expected an array of 3 numbers, [x, y, z]",
+        ),
+        (
+            "speed_kmh = 180\n[model]\nwind_mps = [0, -3, 0, 7]\n",
+            ":3: wind_mps: invalid length 4",
+        ),
+        // TOML refuses 1e999 before any range is checked: the range is still said.
+        (
+            "speed_kmh = 1e999\n",
+            ":1: speed_kmh: 1e999 overflows a number; accepted 1 to 300 km/h",
+        ),
+        (
+            "speed_kmh = 150\nmodel = \"seed\"\n",
+            ":2: model: expected a [model] table: model settings go under [model]",
         ),
         (
             "speed_kmh = 100\nspeed_kmh = 120\n",
@@ -277,6 +300,11 @@ fn a_misspelt_serve_file_field_is_refused_with_its_line() {
         assert!(stderr.contains(expected), "{text}: {stderr}");
         assert_eq!(stderr.trim().lines().count(), 1, "{text}: {stderr}");
     }
+    // A blank name (as a set saved with its name cleared has) reads as no name.
+    std::fs::write(&file, "name = \"  \"\nspeed_kmh = 150\n").unwrap();
+    let out = spinlab(&["simulate", "--serve", file.to_str().unwrap()]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.starts_with("Serve   custom ("), "{stdout}");
     std::fs::remove_dir_all(&dir).ok();
 }
 

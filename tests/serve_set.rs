@@ -103,6 +103,15 @@ fn corrupt_fields_are_refused_with_file_line_field_and_range() {
             "[serve.model]\nsurface = \"ice\"\n",
             "bad.toml:9: serve 2: surface: 'ice' is unknown; accepted hard, clay, grass, itf-lab",
         ),
+        // A number beyond what a float holds: its range too, not the parser's word alone.
+        (
+            "speed_kmh = 1e999\n",
+            "bad.toml:8: serve 2: speed_kmh: 1e999 overflows a number; accepted 1 to 300 km/h",
+        ),
+        (
+            "position_m = [0.5, 0.3, 2.84, 1]\n",
+            "bad.toml:8: serve 2: position_m: invalid length 4, expected an array of 3 numbers",
+        ),
         // The seed model's step, refused only by the whole serve: at the step's own line.
         (
             "[serve.model]\nmodel = \"seed\"\ndt_ms = 0.5\n",

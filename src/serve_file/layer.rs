@@ -3,7 +3,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::toml_lines::{key_of_field, line_at, line_of_key, message_on_line};
+use super::toml_lines::{key_of_field, line_at, line_of_key, message_on_line, overflow_reworded};
 use super::{NamedServe, ServeFileError};
 use crate::physics::aero::AeroModel;
 use crate::physics::air::{density_from_weather, Air};
@@ -11,7 +11,7 @@ use crate::physics::bounce::BounceModel;
 use crate::physics::error::check_range;
 use crate::physics::model::MIN_DT_MS;
 use crate::physics::surface::SURFACE_PRESETS;
-use crate::physics::units::{kmh_to_mps, mph_to_mps, rad_s_to_rpm, rpm_to_rad_s};
+use crate::physics::units::{kmh_to_mps, mph_to_mps, rad_s_to_rpm, rpm_to_rad_s, MPH_PER_MPS};
 use crate::physics::{InputError, Launch, LaunchAngles, Model, ServeSpec, Surface};
 
 /// Serve settings; every field optional, so layers can override one another.
@@ -23,6 +23,7 @@ pub struct ServeLayer {
     /// One line on what the serve is.
     pub description: Option<String>,
     /// Ball centre at contact (m).
+    #[serde(deserialize_with = "three_numbers")]
     pub position_m: Option<[f64; 3]>,
     /// Launch speed (km/h).
     pub speed_kmh: Option<f64>,
@@ -41,8 +42,10 @@ pub struct ServeLayer {
     /// Gyro spin about the launch direction (rpm).
     pub gyro_rpm: Option<f64>,
     /// Raw velocity (m/s), instead of speed and angles.
+    #[serde(deserialize_with = "three_numbers")]
     pub velocity_mps: Option<[f64; 3]>,
     /// Raw physical angular velocity (rad/s), instead of the launch-frame spins.
+    #[serde(deserialize_with = "three_numbers")]
     pub spin_rad_s: Option<[f64; 3]>,
     /// Model settings.
     pub model: Option<ModelLayer>,
@@ -79,7 +82,19 @@ pub struct ModelLayer {
     /// Relative humidity (%), for the density.
     pub humidity_percent: Option<f64>,
     /// Wind (m/s, world frame).
+    #[serde(deserialize_with = "three_numbers")]
     pub wind_mps: Option<[f64; 3]>,
+}
+
+/// An `[x, y, z]` array of exactly three numbers (serde's own array reading takes the first
+/// three and lets a fourth pass unread).
+fn three_numbers<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[f64; 3]>, D::Error> {
+    let numbers = Vec::<f64>::deserialize(d)?;
+    <[f64; 3]>::try_from(numbers.as_slice())
+        .map(Some)
+        .map_err(|_| {
+            serde::de::Error::invalid_length(numbers.len(), &"an array of 3 numbers, [x, y, z]")
+        })
 }
 
 /// How errors name a field: as a file key or as a command-line flag.
@@ -191,6 +206,19 @@ impl ServeLayer {
                            `spinlab snapshot --set`, or open it in the window"
                     .to_string();
             }
+            if message.contains("expected struct ModelLayer") {
+                message = "model: expected a [model] table: model settings go under [model] \
+                           (e.g. [model] then model = \"seed\" on the next line)"
+                    .to_string();
+            }
+            if let Some(said) = overflow_reworded(&message, text, line, |fixed| {
+                Self::parse(fixed, "").err().map(|e| match e {
+                    ServeFileError::FileValue { source, .. } => source.to_string(),
+                    other => other.to_string(),
+                })
+            }) {
+                message = said;
+            }
             ServeFileError::Parse {
                 path: path.to_string(),
                 line,
@@ -257,7 +285,16 @@ impl ServeLayer {
             kmh_to_mps(MAX_KMH),
             "m/s",
         )?;
-        range(naming, "speed_mph", self.speed_mph, 0.6, 186.0, "mph")?;
+        // The km/h range in mph (0.6214 to 186.4114), so every unit accepts the same speeds.
+        let mph = |kmh: f64| kmh_to_mps(kmh) * MPH_PER_MPS;
+        range(
+            naming,
+            "speed_mph",
+            self.speed_mph,
+            mph(1.0),
+            mph(MAX_KMH),
+            "mph",
+        )?;
         range(
             naming,
             "elevation_deg",
@@ -470,7 +507,12 @@ impl ServeLayer {
         let model_layer = self.model.clone().unwrap_or_default();
         let model = model_layer.resolve()?;
         Ok(NamedServe {
-            name: self.name.clone().unwrap_or_else(|| "custom".to_string()),
+            // A blank name (a set saved from the window with its name cleared) reads as none.
+            name: self
+                .name
+                .clone()
+                .filter(|n| !n.trim().is_empty())
+                .unwrap_or_else(|| "custom".to_string()),
             spec,
             model,
             court: model_layer.surface.unwrap_or_else(|| "hard".to_string()),

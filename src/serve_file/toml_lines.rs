@@ -56,6 +56,46 @@ pub fn message_on_line(message: &str, line_text: Option<&str>) -> String {
     }
 }
 
+/// For a parse error `message` about a number on `line` of `text` beyond what a float holds
+/// (`1e999`, which TOML refuses before any range is checked): the message `reparse` gives for
+/// the text with that number at the largest float, reworded for the number written
+/// ("speed_kmh: 1e999 overflows a number; accepted 1 to 300 km/h"). `None` for any other
+/// error, or where the reparse names no range.
+pub fn overflow_reworded(
+    message: &str,
+    text: &str,
+    line: usize,
+    reparse: impl Fn(&str) -> Option<String>,
+) -> Option<String> {
+    if !message.contains("overflowed") {
+        return None;
+    }
+    let line_text = text.lines().nth(line.checked_sub(1)?)?;
+    let number = line_text
+        .split(|c: char| c.is_whitespace() || "=,[]{}".contains(c))
+        .find(|word| word.parse::<f64>().is_ok_and(f64::is_infinite))?;
+    let largest = if number.starts_with('-') {
+        "-1e308"
+    } else {
+        "1e308"
+    };
+    let fixed: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i + 1 == line {
+                l.replacen(number, largest, 1)
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    let said = reparse(&fixed.join("\n"))?;
+    let out_of_range = format!("{largest} is out of range");
+    said.contains(&out_of_range)
+        .then(|| said.replacen(&out_of_range, &format!("{number} overflows a number"), 1))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

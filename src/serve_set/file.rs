@@ -8,7 +8,9 @@ use thiserror::Error;
 
 use super::{colour, ServeSet, SetServe, MAX_SET_SERVES};
 use crate::atomic_file::write_atomic;
-use crate::serve_file::toml_lines::{key_of, key_of_field, line_at, message_on_line};
+use crate::serve_file::toml_lines::{
+    key_of, key_of_field, line_at, message_on_line, overflow_reworded,
+};
 use crate::serve_file::{Naming, ServeFileError, ServeLayer};
 
 /// Why a serve-set file could not be read, parsed or written.
@@ -113,10 +115,14 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
     };
     let document: toml::Table = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_at(text, s.start));
-        invalid(
-            line,
-            message_on_line(e.message(), text.lines().nth(line - 1)),
-        )
+        let message = message_on_line(e.message(), text.lines().nth(line - 1));
+        let reworded = overflow_reworded(&message, text, line, |fixed| {
+            parse(fixed, path).err().map(|e| match e {
+                SetFileError::Invalid { message, .. } => message,
+                other => other.to_string(),
+            })
+        });
+        invalid(line, reworded.unwrap_or(message))
     })?;
 
     let lines: Vec<&str> = text.lines().collect();
