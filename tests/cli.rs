@@ -319,6 +319,38 @@ fn cpr_reports_each_surface_in_its_category() {
 }
 
 #[test]
+fn the_seed_bounce_says_it_takes_no_surface() {
+    // Its constants are the seed program's own: clay's values take no part, and the output
+    // must not say they do (the same serve's bounce is the same on every surface).
+    let text = |args: &[&str]| String::from_utf8(spinlab(args).stdout).unwrap();
+    let header = |args: &[&str]| text(args).lines().next().unwrap_or_default().to_string();
+    let clay = header(&["simulate", "--bounce", "seed", "--surface", "clay"]);
+    assert!(
+        clay.contains("seed bounce (its own constants, whatever the surface)"),
+        "{clay}"
+    );
+    assert!(!clay.contains("on clay"), "{clay}");
+    assert!(header(&["simulate", "--surface", "clay"]).contains("cross bounce on clay"));
+    let bounce = |surface: &str| {
+        json(&[
+            "simulate",
+            "--bounce",
+            "seed",
+            "--surface",
+            surface,
+            "--json",
+        ])["bounces"][0]["velocity_out_mps"]
+            .clone()
+    };
+    assert_eq!(bounce("clay"), bounce("grass"));
+    let cpr = text(&["cpr", "--bounce", "seed", "--surface", "clay"]);
+    assert!(
+        cpr.starts_with("the seed bounce: its own constants (the surface, clay, takes no part)"),
+        "{cpr}"
+    );
+}
+
+#[test]
 fn validate_prints_every_case_and_exits_0() {
     let out = spinlab(&["validate"]);
     assert!(out.status.success());

@@ -3,6 +3,7 @@
 use clap::Args;
 
 use super::ModelArgs;
+use spinlab::physics::bounce::BounceModel;
 use spinlab::physics::cpr::court_pace_rating;
 
 /// Flags of `spinlab cpr`.
@@ -33,13 +34,20 @@ pub fn run(args: &CprArgs) -> anyhow::Result<()> {
         )?;
     } else {
         let s = &model.surface;
-        say!(
-            "surface {} (its bounce model: μ {}, e_y {}, e_x {})",
-            s.name,
-            s.mu,
-            s.e_y,
-            s.e_x
-        )?;
+        if model.bounce == BounceModel::Seed {
+            say!(
+                "the seed bounce: its own constants (the surface, {}, takes no part)",
+                s.name
+            )?;
+        } else {
+            say!(
+                "surface {} (its bounce model: μ {}, e_y {}, e_x {})",
+                s.name,
+                s.mu,
+                s.e_y,
+                s.e_x
+            )?;
+        }
         say!("ITF test: 30 m/s at 16° below the horizontal, no spin")?;
         say!("e   = {:.3} (measured from the bounce)", pace.e)?;
         say!("μ   = {:.3} (measured from the bounce)", pace.mu)?;

@@ -54,7 +54,8 @@ pub enum Command {
     Simulate(simulate::SimulateArgs),
     /// Print one serve's trajectory as CSV: t,x,y,z,vx,vy,vz,wx,wy,wz,phase (SI; phase 1
     /// before the first bounce, 2 after it; it ends where the serve does: the second
-    /// bounce's contact, the net, or the 10 s cap).
+    /// bounce's contact, the net, or the 10 s cap; the seed model's own cap is 5,000 states
+    /// a phase).
     Trajectory(trajectory::TrajectoryArgs),
     /// Run the published validation cases and compare (exit 1 on a failure).
     Validate(validate::ValidateArgs),

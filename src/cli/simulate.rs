@@ -5,6 +5,7 @@ use glam::DVec3;
 use serde::Serialize;
 
 use super::{tidy, ServeArgs};
+use spinlab::physics::bounce::BounceModel;
 use spinlab::physics::units::{rad_s_to_rpm, KMH_PER_MPS};
 use spinlab::physics::{simulate, Bounce, Call, End, Launch, NetCrossing, NetOutcome, Trajectory};
 use spinlab::serve_file::NamedServe;
@@ -122,6 +123,11 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     } else {
         m.surface.name.clone()
     };
+    // The seed's bounce has its own constants: no surface's values take part.
+    let bounce = match m.bounce {
+        BounceModel::Seed => "seed bounce (its own constants, whatever the surface)".to_string(),
+        BounceModel::Cross => format!("cross bounce on {surface}"),
+    };
     let drag = m
         .drag_coefficient
         .map_or(String::new(), |cd| format!(", C_D {cd}"));
@@ -133,10 +139,9 @@ pub fn readable(serve: &NamedServe, t: &Trajectory) -> String {
     };
     let _ = writeln!(
         s,
-        "Serve   {} ({} flight, {} bounce on {surface}, {} stepping, dt {} ms; air {} kg/m³{drag}{wind})",
+        "Serve   {} ({} flight, {bounce}, {} stepping, dt {} ms; air {} kg/m³{drag}{wind})",
         serve.name,
         m.aero.name(),
-        m.bounce.name(),
         m.stepping.name(),
         m.dt_s * 1e3,
         spinlab::physics::error::readable(m.air.density_kg_m3),

@@ -642,6 +642,8 @@ impl ModelLayer {
             model.surface = Surface::from_name(s)
                 .ok_or_else(|| InputError::unknown("surface", s, SURFACE_PRESETS.join(", ")))?;
         }
+        // (Kept under the seed bounce too, which uses none of them, so that a set saved from
+        // the window with both still loads; `simulate` and `cpr` say they take no part.)
         if self.mu.is_some() || self.e_y.is_some() || self.e_x.is_some() {
             let base = &model.surface;
             model.surface = Surface::custom(
