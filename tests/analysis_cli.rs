@@ -71,6 +71,24 @@ fn an_unreachable_target_is_said_plainly_with_exit_1() {
     assert_eq!(d["reason"], "every path to the target hits the net");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("the closest lands"), "{stderr}");
+    // The seed kick misses (−1, 17) by 3 cm, under one 1 ms step of travel (4.5 cm at
+    // 161.6 km/h), over the net: its step grid is the reason, though trial aims on the way
+    // hit the net.
+    let out = spinlab(&[
+        "solve",
+        "--preset",
+        "seed-kick",
+        "--target",
+        "-1,17",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let reason = d["reason"].as_str().unwrap_or_default();
+    assert!(
+        reason.starts_with("the seed model finds contact on its 1 ms step grid"),
+        "{reason}"
+    );
 }
 
 #[test]

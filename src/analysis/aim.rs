@@ -298,10 +298,14 @@ pub fn solve_aim(
     best.iterations = iterations;
     // How far the seed model's landing can jump between two aims: a step of travel.
     let step_jump_m = model.dt_s * angles.speed_mps;
-    let unreachable = (best.miss_m > tolerance_m).then_some(if blocked_by_net {
-        Unreachable::NetInTheWay
-    } else if model.stepping == crate::physics::Stepping::Seed && best.miss_m < step_jump_m {
+    // Within a step's jump, the seed's grid is the reason even where some trial aims on the
+    // way hit the net (the best one, that close, cleared it).
+    let on_step_grid =
+        model.stepping == crate::physics::Stepping::Seed && best.miss_m < step_jump_m;
+    let unreachable = (best.miss_m > tolerance_m).then_some(if on_step_grid {
         Unreachable::StepGrid
+    } else if blocked_by_net {
+        Unreachable::NetInTheWay
     } else {
         Unreachable::BeyondReach
     });
