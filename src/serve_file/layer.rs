@@ -375,10 +375,12 @@ impl ServeLayer {
             && !self.has_speed_or_angles()
             && upper.velocity_mps.is_none()
             && upper.has_speed_or_angles();
+        // A raw spin is restated too when the launch is, so that it turns with the launch
+        // direction (`--azimuth-deg 60` alone keeps the seed serve's topspin a topspin).
         let restate_spin = self.spin_rad_s.is_some()
             && !self.has_frame_spin()
             && upper.spin_rad_s.is_none()
-            && upper.has_frame_spin();
+            && (upper.has_frame_spin() || restate_velocity);
         if restate_velocity || restate_spin {
             let velocity = self
                 .velocity_mps
@@ -752,6 +754,35 @@ mod tests {
         assert!((v.z.atan2(v.truncate().length()).to_degrees() + 7.0).abs() < 1e-9);
         assert!((v.x.atan2(v.y) - v0.x.atan2(v0.y)).abs() < 1e-12);
         assert!((w - DVec3::new(-314.0, 0.0, 0.0)).length() < 1e-9, "{w}");
+    }
+
+    /// A new azimuth alone turns a raw launch's spin with it: the same topspin, sidespin and
+    /// gyro about the new direction (the spin vector left as it was would be part gyro).
+    #[test]
+    fn an_azimuth_above_a_raw_launch_turns_its_spin_with_it() {
+        let base = ServeLayer {
+            position_m: Some([0.5, 1.0, 2.7]),
+            velocity_mps: Some([-4.0, 44.5, -3.9]),
+            spin_rad_s: Some([-314.0, 0.0, 0.0]),
+            ..Default::default()
+        };
+        let frame_spins = |layer: &ServeLayer| match layer.resolve().unwrap().spec.launch {
+            Launch::Angles(a) => [a.topspin_rad_s, a.sidespin_rad_s, a.gyro_rad_s],
+            Launch::Vectors { .. } => panic!("restated as angles"),
+        };
+        let azimuth = |deg: f64| ServeLayer {
+            azimuth_deg: Some(deg),
+            ..Default::default()
+        };
+        // The seed serve's own azimuth, restated: its spins in its own frame.
+        let own = base.overridden_by(&azimuth((-4.0f64).atan2(44.5).to_degrees()));
+        let turned = base.overridden_by(&azimuth(60.0));
+        let (before, after) = (frame_spins(&own), frame_spins(&turned));
+        for (b, a) in before.iter().zip(after) {
+            assert!((b - a).abs() < 1e-9, "{before:?} {after:?}");
+        }
+        // 314 rad/s about −x is mostly topspin (3,000 rpm) for a serve down +y.
+        assert!((before[0] - 313.0).abs() < 1.5, "{before:?}");
     }
 
     /// Launch-frame spins given with a raw velocity are about that velocity's direction:
