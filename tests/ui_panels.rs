@@ -208,19 +208,32 @@ fn keys_play_restart_scrub_pick_views_and_show_the_help() {
     assert!(!harness.state().show_help, "Esc closes the help");
 }
 
+/// Types `text` into the number box of the slider `label`, then presses `key` (Enter applies,
+/// Escape cancels).
+fn type_into_slider(
+    harness: &mut Harness<'static, SpinLabUi>,
+    label: &str,
+    text: &str,
+    key: egui::Key,
+) {
+    // The number beside the slider is a drag value; clicking it starts typing.
+    harness
+        .get_by_role_and_label(Role::SpinButton, label)
+        .click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::SpinButton, label)
+        .type_text(text);
+    harness.run_steps(1);
+    harness.key_press(key);
+    harness.run_steps(2);
+}
+
 #[test]
 fn typing_into_the_number_field_applies_on_enter_and_clamps_with_a_note() {
     let mut harness = harness();
     harness.run_steps(2);
-    // The number beside the slider is a drag value; clicking it starts typing.
-    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-    field.click();
-    harness.run_steps(2);
-    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-    field.type_text("9000");
-    harness.run_steps(1);
-    harness.key_press(egui::Key::Enter);
-    harness.run_steps(2);
+    type_into_slider(&mut harness, "Topspin", "9000", egui::Key::Enter);
     // The topspin slider's top is 5000 rpm.
     assert_eq!(harness.state().state.serves[0].topspin_rpm, 5000.0);
     harness.run_steps(2);
@@ -232,14 +245,7 @@ fn typing_text_that_is_not_a_number_keeps_the_value_with_a_note() {
     let mut harness = harness();
     harness.run_steps(2);
     let before = harness.state().state.serves[0].topspin_rpm;
-    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-    field.click();
-    harness.run_steps(2);
-    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-    field.type_text("abc");
-    harness.run_steps(1);
-    harness.key_press(egui::Key::Enter);
-    harness.run_steps(2);
+    type_into_slider(&mut harness, "Topspin", "abc", egui::Key::Enter);
     // egui alone keeps the value and says nothing; the note names the slider and its range
     // (−2000 to 5000 rpm, `ranges::TOPSPIN_RPM` in src/ui/editor.rs).
     assert_eq!(harness.state().state.serves[0].topspin_rpm, before);
@@ -247,19 +253,17 @@ fn typing_text_that_is_not_a_number_keeps_the_value_with_a_note() {
         "'abc' is not a number: Topspin takes -2000 to 5000 rpm; kept {before:.0} rpm"
     ));
     // A number with the slider's unit after it reads as the number.
-    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-    field.click();
-    harness.run_steps(2);
-    let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-    field.type_text("1500 rpm");
-    harness.run_steps(1);
-    harness.key_press(egui::Key::Enter);
-    harness.run_steps(2);
+    type_into_slider(&mut harness, "Topspin", "1500 rpm", egui::Key::Enter);
     assert_eq!(harness.state().state.serves[0].topspin_rpm, 1500.0);
 }
 
-/// Types `text` into the export window's size box showing `shown` px, and presses Enter.
-fn type_into_size_box(harness: &mut Harness<'static, SpinLabUi>, shown: f64, text: &str) {
+/// Types `text` into the export window's size box showing `shown` px, then presses `key`.
+fn type_into_size_box(
+    harness: &mut Harness<'static, SpinLabUi>,
+    shown: f64,
+    text: &str,
+    key: egui::Key,
+) {
     let boxes: Vec<_> = harness
         .get_all_by_role(Role::SpinButton)
         .filter(|b| b.accesskit_node().numeric_value() == Some(shown))
@@ -274,7 +278,7 @@ fn type_into_size_box(harness: &mut Harness<'static, SpinLabUi>, shown: f64, tex
         .expect("the clicked box takes the typing");
     field.type_text(text);
     harness.run_steps(1);
-    harness.key_press(egui::Key::Enter);
+    harness.key_press(key);
     harness.run_steps(2);
 }
 
@@ -284,13 +288,13 @@ fn the_screenshot_size_boxes_say_what_they_did_with_bad_typing() {
     harness.state_mut().state.export.size_px = [1920, 1080];
     harness.state_mut().show_export = true;
     harness.run_steps(2);
-    type_into_size_box(&mut harness, 1920.0, "abc");
+    type_into_size_box(&mut harness, 1920.0, "abc", egui::Key::Enter);
     assert_eq!(harness.state().state.export.size_px, [1920, 1080]);
     // MIN_SCREENSHOT_PX and MAX_SCREENSHOT_PX in src/ui/export_panel.rs.
     harness.get_by_label_contains(
         "'abc' is not a number: the width takes 16 to 3840 px; kept 1920 px",
     );
-    type_into_size_box(&mut harness, 1080.0, "9000");
+    type_into_size_box(&mut harness, 1080.0, "9000", egui::Key::Enter);
     assert_eq!(harness.state().state.export.size_px, [1920, 2160]);
     harness.get_by_label_contains(
         "9000 px is out of range: the height is set to the maximum, 2160 px",
@@ -305,19 +309,10 @@ fn escape_cancels_typing_without_a_note() {
     // Text that is not a number, then a number in range: Escape drops both (egui alone
     // applies the text a frame after Escape takes the focus).
     for typed in ["abc", "3000"] {
-        let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-        field.click();
-        harness.run_steps(2);
-        let field = harness.get_by_role_and_label(Role::SpinButton, "Topspin");
-        field.type_text(typed);
+        type_into_slider(&mut harness, "Topspin", typed, egui::Key::Escape);
         harness.run_steps(1);
-        harness.key_press(egui::Key::Escape);
-        harness.run_steps(3);
-        assert_eq!(
-            harness.state().state.serves[0].topspin_rpm,
-            before,
-            "{typed}"
-        );
+        let after = harness.state().state.serves[0].topspin_rpm;
+        assert_eq!(after, before, "{typed}");
         assert!(
             harness.query_by_label_contains("is not a number").is_none(),
             "{typed}: no note"
@@ -327,20 +322,8 @@ fn escape_cancels_typing_without_a_note() {
     harness.state_mut().state.export.size_px = [1920, 1080];
     harness.state_mut().show_export = true;
     harness.run_steps(2);
-    let boxes: Vec<_> = harness
-        .get_all_by_role(Role::SpinButton)
-        .filter(|b| b.accesskit_node().numeric_value() == Some(1920.0))
-        .collect();
-    boxes[0].click();
-    harness.run_steps(2);
-    let field = harness
-        .get_all_by_role(Role::SpinButton)
-        .find(|f| f.is_focused())
-        .expect("the clicked box takes the typing");
-    field.type_text("640");
+    type_into_size_box(&mut harness, 1920.0, "640", egui::Key::Escape);
     harness.run_steps(1);
-    harness.key_press(egui::Key::Escape);
-    harness.run_steps(3);
     assert_eq!(harness.state().state.export.size_px, [1920, 1080]);
 }
 
