@@ -146,6 +146,12 @@ fn typing_a_speed_out_of_range_clamps_it_with_a_note() {
     // The slider's top is 75 m/s = 270 km/h.
     assert!((harness.state().state.serves[0].speed_mps - 75.0).abs() < 1e-9);
     harness.get_by_label_contains("400 km/h is out of range: set to the maximum, 270 km/h");
+    // The note repeats the value as typed, not at the slider's decimals ("0 mph").
+    harness.get_by_label("mph").click();
+    harness.run_steps(2);
+    type_into_slider(&mut harness, "Speed", "0.5", egui::Key::Enter);
+    harness.run_steps(1);
+    harness.get_by_label_contains("0.5 mph is out of range: set to the minimum, 34 mph");
 }
 
 #[test]
@@ -178,6 +184,21 @@ fn keys_play_restart_scrub_pick_views_and_show_the_help() {
     // One frame step is 1/60 s of serve time.
     let stepped = harness.state().state.playback.time_s - paused_at;
     assert!((stepped - 1.0 / 60.0).abs() < 1e-9, "{stepped}");
+    // Three presses within one frame (a held key's repeats on a slow frame) are three steps.
+    // (The harness runs a frame per queued event, so they go straight into one frame's input.)
+    let before = harness.state().state.playback.time_s;
+    for _ in 0..3 {
+        harness.input_mut().events.push(egui::Event::Key {
+            key: egui::Key::ArrowRight,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    harness.run_steps(1);
+    let stepped = harness.state().state.playback.time_s - before;
+    assert!((stepped - 3.0 / 60.0).abs() < 1e-9, "{stepped}");
     // Shift+→ and Shift+← go 0.1 s (six frames) on and back, as the help says.
     for (key, sign) in [(egui::Key::ArrowRight, 1.0), (egui::Key::ArrowLeft, -1.0)] {
         let before = harness.state().state.playback.time_s;

@@ -27,7 +27,21 @@ pub fn table(app: &SpinLabUi) -> CompareTable {
 }
 
 fn signed(value: Option<f64>, decimals: usize, unit: &str) -> String {
-    value.map_or_else(|| "–".into(), |v| format!("{v:+.decimals$}{unit}"))
+    value.map_or_else(
+        || "–".into(),
+        |v| format!("{}{unit}", signed_text(v, decimals)),
+    )
+}
+
+/// `v` with its sign at `decimals` decimals, a value that rounds to zero shown as "±0" (not
+/// "-0.00" for a difference of −0.001).
+fn signed_text(v: f64, decimals: usize) -> String {
+    let text = format!("{v:+.decimals$}");
+    if text[1..].chars().all(|c| c == '0' || c == '.') {
+        format!("±{}", &text[1..])
+    } else {
+        text
+    }
 }
 
 fn plain(value: Option<f64>, decimals: usize, unit: &str) -> String {
@@ -102,11 +116,13 @@ pub fn compare_ui(ui: &mut Ui, app: &SpinLabUi) {
                             signed(d.net_clearance_m.map(|m| m * 100.0), 0, ""),
                         ));
                         let landing = match (r.landing_x_m, r.landing_y_m) {
-                            (Some(x), Some(y)) => format!("{x:+.2}, {y:.2} m"),
+                            (Some(x), Some(y)) => format!("{}, {y:.2} m", signed_text(x, 2)),
                             _ => "–".into(),
                         };
                         let landing_delta = match (d.landing_x_m, d.landing_y_m) {
-                            (Some(x), Some(y)) => format!("{x:+.2}, {y:+.2}"),
+                            (Some(x), Some(y)) => {
+                                format!("{}, {}", signed_text(x, 2), signed_text(y, 2))
+                            }
                             _ => "–".into(),
                         };
                         ui.label(cell(landing, landing_delta));
@@ -127,4 +143,18 @@ pub fn compare_ui(ui: &mut Ui, app: &SpinLabUi) {
                     }
                 });
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::signed_text;
+
+    #[test]
+    fn a_difference_that_rounds_to_zero_has_no_sign() {
+        assert_eq!(signed_text(-0.001, 2), "±0.00");
+        assert_eq!(signed_text(-0.4, 0), "±0");
+        assert_eq!(signed_text(0.0, 1), "±0.0");
+        assert_eq!(signed_text(-0.006, 2), "-0.01");
+        assert_eq!(signed_text(13.124, 2), "+13.12");
+    }
 }

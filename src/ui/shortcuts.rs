@@ -40,7 +40,6 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
         app.notice = Some("nothing to undo".into());
     }
     let pressed = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
-    let shifted = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::SHIFT, key));
     if pressed(Key::Space) {
         app.state.playback.toggle(end_s);
     }
@@ -54,18 +53,18 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
         app.state.playback.restart();
     }
     // Shifted first: egui's plain match ignores a held Shift, so it would take Shift+→ as
-    // one frame.
-    if shifted(Key::ArrowLeft) {
-        app.state.playback.step(-6.0, end_s);
-    }
-    if shifted(Key::ArrowRight) {
-        app.state.playback.step(6.0, end_s);
-    }
-    if pressed(Key::ArrowLeft) {
-        app.state.playback.step(-1.0, end_s);
-    }
-    if pressed(Key::ArrowRight) {
-        app.state.playback.step(1.0, end_s);
+    // one frame. Every press in the frame counts: presses, or a held key's repeats, come
+    // faster than a CPU-drawn window's frames.
+    let presses = |modifiers: Modifiers, key: Key| {
+        ctx.input_mut(|i| i.count_and_consume_key(modifiers, key)) as f64
+    };
+    let shifted_steps =
+        presses(Modifiers::SHIFT, Key::ArrowRight) - presses(Modifiers::SHIFT, Key::ArrowLeft);
+    let frame_steps =
+        presses(Modifiers::NONE, Key::ArrowRight) - presses(Modifiers::NONE, Key::ArrowLeft);
+    let frames = 6.0 * shifted_steps + frame_steps;
+    if frames != 0.0 {
+        app.state.playback.step(frames, end_s);
     }
     let question = ctx.input(|i| {
         i.events

@@ -37,9 +37,11 @@ pub fn value_slider(
     // Never clamp inside the widget, so a typed value out of range reaches us and the user
     // is told what happened to it; the rail itself always stays inside the range.
     let before = *value;
-    // egui keeps the value when the typed text does not parse, and says nothing: the parser
-    // keeps the text it could not read, for the note below.
+    // egui keeps the value when the typed text does not parse, and says nothing, and rounds
+    // a number it reads to the slider's decimals: the parser keeps what was typed, for the
+    // notes below.
     let unread = RefCell::new(None::<String>);
+    let read = RefCell::new(None::<f64>);
     let mut response = ui.add(
         Slider::new(value, range)
             .text(label)
@@ -49,8 +51,9 @@ pub fn value_slider(
             .update_while_editing(false)
             .custom_parser(|text| {
                 let number = parse_typed(text, unit);
-                if number.is_none() {
-                    *unread.borrow_mut() = Some(text.trim().to_owned());
+                match number {
+                    Some(n) => *read.borrow_mut() = Some(n),
+                    None => *unread.borrow_mut() = Some(text.trim().to_owned()),
                 }
                 number
             }),
@@ -87,7 +90,9 @@ pub fn value_slider(
         };
         let bound = if *value == hi { "maximum" } else { "minimum" };
         let text = format!(
-            "{typed:.decimals$} {unit} is out of range: set to the {bound}, {:.decimals$} {unit}",
+            "{} {unit} is out of range: set to the {bound}, {:.decimals$} {unit}",
+            // As typed (0.5 mph, not "0 mph" at the slider's decimals).
+            crate::physics::error::readable(read.into_inner().unwrap_or(typed)),
             *value
         );
         set_note(ui, note_id, text);
