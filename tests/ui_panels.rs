@@ -383,6 +383,17 @@ fn the_named_view_is_lit_from_the_first_start_and_remembered() {
 }
 
 #[test]
+fn the_editor_says_the_seed_bounce_takes_no_surface() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    let note = "The seed bounce has its own constants: the surface is drawn, but does not change";
+    assert!(harness.query_by_label_contains(note).is_none());
+    harness.state_mut().state.serves[0].bounce = physics::bounce::BounceModel::Seed;
+    harness.run_steps(2);
+    harness.get_by_label_contains(note);
+}
+
+#[test]
 fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();
     harness.run_steps(2);

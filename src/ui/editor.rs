@@ -319,6 +319,16 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
             .small(),
         );
     }
+    if serve.bounce == crate::physics::bounce::BounceModel::Seed {
+        // The seed program's bounce has constants of its own (as `spinlab simulate` says).
+        ui.label(
+            RichText::new(
+                "The seed bounce has its own constants: the surface is drawn, but does not \
+                 change the bounce (pick the cross bounce to compare surfaces)",
+            )
+            .small(),
+        );
+    }
     let weather_before = (conditions.temperature_c, conditions.altitude_m);
     slider(
         ui,
