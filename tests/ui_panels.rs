@@ -110,6 +110,17 @@ fn choosing_a_preset_sets_its_values() {
     // The sliders show the preset's values.
     let gyro = harness.get_by_role_and_label(Role::Slider, "Gyro spin");
     assert_eq!(gyro.accesskit_node().numeric_value(), Some(2200.0));
+    let picker = |harness: &Harness<'static, SpinLabUi>| {
+        harness
+            .get_by_role_and_label(Role::ComboBox, "Preset")
+            .value()
+            .unwrap_or_default()
+    };
+    assert_eq!(picker(&harness), "kick");
+    // A copy is named "kick (copy)": no preset of that name, and nothing edited.
+    harness.get_by_label("Duplicate").click();
+    harness.run_steps(2);
+    assert_eq!(picker(&harness), "none (pick one to start from it)");
 }
 
 #[test]

@@ -76,20 +76,24 @@ pub fn editor_ui(ui: &mut Ui, app: &mut SpinLabUi) {
 fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
     ui.horizontal(|ui| {
         // Edited when the launch or model differs from the preset's (colour, visibility and
-        // court belong to the list).
-        let edited = ServeEdit::from_preset(&serve.name).map_or(true, |p| {
-            ServeEdit {
-                colour_srgb: serve.colour_srgb,
-                visible: serve.visible,
-                conditions: serve.conditions.clone(),
-                origin: serve.origin.clone(),
-                ..p
-            } != *serve
-        });
-        let shown = if edited {
-            format!("{} (edited)", serve.name)
-        } else {
-            serve.name.clone()
+        // court belong to the list). A serve named otherwise (a copy, a set's serve, one added
+        // from the editor) comes from no preset the picker can name.
+        let shown = match ServeEdit::from_preset(&serve.name) {
+            Ok(p) => {
+                let edited = ServeEdit {
+                    colour_srgb: serve.colour_srgb,
+                    visible: serve.visible,
+                    conditions: serve.conditions.clone(),
+                    origin: serve.origin.clone(),
+                    ..p
+                } != *serve;
+                if edited {
+                    format!("{} (edited)", serve.name)
+                } else {
+                    serve.name.clone()
+                }
+            }
+            Err(_) => "none (pick one to start from it)".to_string(),
         };
         ComboBox::from_label("Preset")
             .selected_text(shown)

@@ -9,7 +9,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::Vec3;
 
-use crate::render::{pane_rects_px, Camera, ViewName};
+use crate::render::{pane_rects_px, Camera, SurfaceLook, ViewName};
 
 use super::readouts::{verdict_colour, verdict_text};
 use super::{PaneRequest, SpinLabUi, ViewImage, ViewRequest};
@@ -165,8 +165,14 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
             serve.name, serve.conditions.surface
         );
         lines.push((
-            i,
+            Some(i),
             painter.layout_no_wrap(text, font.clone(), Color32::WHITE),
+        ));
+    }
+    if let Some(text) = court_note(&app.state, group) {
+        lines.push((
+            None,
+            painter.layout_no_wrap(text, font.clone(), Color32::LIGHT_GRAY),
         ));
     }
     let width = lines.iter().map(|(_, g)| g.size().x).fold(0.0, f32::max) + 30.0;
@@ -177,15 +183,41 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
     let mut y = origin.y + 4.0;
     for (i, galley) in lines {
         let h = galley.size().y;
-        let swatch = Rect::from_min_size(
-            Pos2::new(origin.x + 6.0, y + h / 2.0 - 3.0),
-            egui::vec2(14.0, 6.0),
-        );
-        painter.rect_filled(swatch, 2.0, app.colour_of(i));
+        if let Some(i) = i {
+            let swatch = Rect::from_min_size(
+                Pos2::new(origin.x + 6.0, y + h / 2.0 - 3.0),
+                egui::vec2(14.0, 6.0),
+            );
+            painter.rect_filled(swatch, 2.0, app.colour_of(i));
+        }
         painter.galley(Pos2::new(origin.x + 24.0, y), galley, Color32::WHITE);
         y += h + 2.0;
     }
     Some(frame)
+}
+
+/// A pane draws one court (the selected serve's, else its first serve's, as
+/// `snapshot::window_scene` picks it): where the pane's serves are on different surfaces, the
+/// legend's line saying whose court it is.
+fn court_note(state: &super::UiState, group: &[usize]) -> Option<String> {
+    let court = if group.contains(&state.selected) {
+        state.selected
+    } else {
+        *group.first()?
+    };
+    let look = |i: usize| {
+        state
+            .serves
+            .get(i)
+            .map(|s| SurfaceLook::of_surface_name(&s.conditions.surface))
+    };
+    let owner = state.serves.get(court)?;
+    group.iter().any(|&i| look(i) != look(court)).then(|| {
+        format!(
+            "court drawn: {}, {}'s (each serve bounces on its own)",
+            owner.conditions.surface, owner.name
+        )
+    })
 }
 
 /// Where a label of `rect` goes: inside `clip`, and above (else below) any of `taken` it
@@ -381,5 +413,33 @@ mod placement_tests {
         // Past the pane's right edge: pulled in whole.
         let edge = Rect::from_min_max(pos2(380.0, 50.0), pos2(450.0, 64.0));
         assert_eq!(placed(edge, &[], clip).max.x, 400.0);
+    }
+}
+
+#[cfg(test)]
+mod court_note_tests {
+    use super::court_note;
+    use crate::ui::UiState;
+
+    #[test]
+    fn the_legend_says_whose_court_is_drawn_only_where_surfaces_differ() {
+        let mut state = UiState::default();
+        let mut kick = state.serves[0].clone();
+        kick.name = "kick".into();
+        state.serves.push(kick);
+        assert_eq!(court_note(&state, &[0, 1]), None, "both on hard");
+        state.serves[1].conditions.surface = "clay".into();
+        state.selected = 1;
+        assert_eq!(
+            court_note(&state, &[0, 1]).as_deref(),
+            Some("court drawn: clay, kick's (each serve bounces on its own)")
+        );
+        // A pane without the selected serve draws its first serve's court.
+        assert_eq!(court_note(&state, &[0]), None);
+        state.selected = 0;
+        assert_eq!(
+            court_note(&state, &[0, 1]).as_deref(),
+            Some("court drawn: hard, flat's (each serve bounces on its own)")
+        );
     }
 }
