@@ -63,7 +63,9 @@ pub fn compare_ui(ui: &mut Ui, app: &SpinLabUi) {
                 .weak(),
         );
     });
-    // The bar always shows: a column cut at the panel's edge must look scrollable.
+    // The bar always shows, solid (egui's default floating bar is invisible until hovered):
+    // a column cut at the panel's edge must look scrollable.
+    ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
     egui::ScrollArea::horizontal()
         .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
         .show(ui, |ui| {
