@@ -405,6 +405,24 @@ fn the_editor_says_the_seed_bounce_takes_no_surface() {
 }
 
 #[test]
+fn a_notice_floats_over_the_window_without_moving_the_panels() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    let speed_at = |harness: &Harness<'static, SpinLabUi>| {
+        harness.get_by_role_and_label(Role::Slider, "Speed").rect()
+    };
+    let before = speed_at(&harness);
+    harness.state_mut().notice = Some("saved /tmp/spinlab-1.png".into());
+    harness.run_steps(2);
+    harness.get_by_label("saved /tmp/spinlab-1.png");
+    // As a row of the top bar it pushed every panel down 23 points.
+    assert_eq!(speed_at(&harness), before);
+    harness.get_by_label("dismiss").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().notice, None);
+}
+
+#[test]
 fn the_air_is_standard_until_the_weather_is_moved() {
     let mut harness = harness();
     harness.run_steps(2);

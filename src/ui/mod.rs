@@ -674,9 +674,8 @@ impl SpinLabUi {
                 .show(ui, |ui| plots::plots_ui(ui, self));
             self.state.layout.plots_height = plots.response.rect.height();
         }
-        let request = egui::CentralPanel::no_frame()
-            .show(ui, |ui| view::view_ui(ui, self, image))
-            .inner;
+        let central = egui::CentralPanel::no_frame().show(ui, |ui| view::view_ui(ui, self, image));
+        let (request, view_rect) = (central.inner, central.response.rect);
         if self.show_help {
             shortcuts::help_window(&ctx, &mut self.show_help);
         }
@@ -684,6 +683,7 @@ impl SpinLabUi {
             export_panel::export_window(&ctx, self);
         }
         self.window_panel(&ctx);
+        self.notice_overlay(&ctx, view_rect);
         // Where the camera is heading, if it moves: a named view saved mid-move would come
         // back lit on a camera short of it.
         self.state.camera = self.rig.goal.unwrap_or(self.rig.pose);
@@ -761,14 +761,30 @@ impl SpinLabUi {
                     self.show_help = !self.show_help;
                 }
             });
-            if let Some(notice) = self.notice.clone() {
-                ui.horizontal(|ui| {
-                    ui.colored_label(egui::Color32::from_rgb(0xE6, 0x9F, 0x00), notice);
-                    if ui.small_button("dismiss").clicked() {
-                        self.notice = None;
-                    }
-                });
-            }
         });
+    }
+
+    /// The notice line (a load, a save, an aim, an error), floating at the foot of the 3D
+    /// view (`view_rect`) above everything else: as a row of the top bar it pushed every
+    /// panel down as it came and went, so the next click could land on the wrong control, and
+    /// a window could cover it; at the view's top it would cover the legend.
+    fn notice_overlay(&mut self, ctx: &egui::Context, view_rect: egui::Rect) {
+        let Some(notice) = self.notice.clone() else {
+            return;
+        };
+        egui::Area::new(egui::Id::unique("notice"))
+            .order(egui::Order::Foreground)
+            .pivot(egui::Align2::CENTER_BOTTOM)
+            .fixed_pos(view_rect.center_bottom() - egui::vec2(0.0, 8.0))
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        ui.colored_label(egui::Color32::from_rgb(0xE6, 0x9F, 0x00), notice);
+                        if ui.small_button("dismiss").clicked() {
+                            self.notice = None;
+                        }
+                    });
+                });
+            });
     }
 }
