@@ -659,7 +659,7 @@ fn the_screenshot_with_the_panels_draws_the_windows_own_ui_around_the_view() {
         beneath.iter().map(|c| (c - 27.0).abs()).fold(0.0, f64::max) > 20.0,
         "the 3D-only picture there {beneath:?}"
     );
-    // The top bar's text ("SpinLab", "Speed in", ...): bright glyph pixels on the panel grey.
+    // The top bar's text ("SpinLab", "km/h", ...): bright glyph pixels on the panel grey.
     let bright = (0..400)
         .flat_map(|x| (0..vy).map(move |y| (x, y)))
         .filter(|&(x, y)| panels.rgb_at(x, y).unwrap().iter().all(|&c| c > 150))
@@ -733,14 +733,35 @@ fn screenshots_are_written_off_the_ui_thread_each_to_its_own_file() {
 
 #[test]
 fn in_split_the_top_bar_keeps_every_control_in_a_1280_px_window() {
-    // Split adds the "Linked cameras" box to the bar; it wraps rather than push Export and
-    // the help button past the window's right edge.
+    // Split adds the "Linked" box to the bar (and, past four visible serves, how many the
+    // panes show): every control stays in the window, on the bar's one row (a wrapped row
+    // moves every panel below it down).
     let mut harness = harness();
     harness.state_mut().state.compare.layout = spinlab::render::Layout::Split;
     harness.run_steps(3);
-    for label in ["Export…", "?", "Linked cameras"] {
+    let row = harness.get_by_label("SpinLab").rect().center().y;
+    for label in ["Export…", "?", "Linked"] {
         let rect = harness.get_by_label(label).rect();
         assert!(rect.max.x <= 1280.0, "{label}: {rect:?}");
+        assert!(
+            (rect.center().y - row).abs() < 2.0,
+            "{label} on the first row: {rect:?}"
+        );
+    }
+    {
+        let state = &mut harness.state_mut().state;
+        let first = state.serves[0].clone();
+        while state.serves.len() < 5 {
+            state.serves.push(first.clone());
+        }
+    }
+    harness.run_steps(3);
+    for label in ["4 of 5 shown", "Export…", "?"] {
+        let rect = harness.get_by_label(label).rect();
+        assert!(
+            (rect.center().y - row).abs() < 2.0,
+            "{label} on the first row: {rect:?}"
+        );
     }
 }
 
@@ -762,7 +783,7 @@ fn split_keeps_the_selected_serve_on_screen_and_says_how_many_are_shown() {
         harness.state().state.pane_groups(),
         vec![vec![0], vec![1], vec![2], vec![4]]
     );
-    harness.get_by_label("4 of 5 visible in panes");
+    harness.get_by_label("4 of 5 shown");
     harness.state_mut().state.selected = 1;
     harness.run_steps(1);
     assert_eq!(

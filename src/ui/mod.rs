@@ -703,13 +703,15 @@ impl SpinLabUi {
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("top bar").show(ui, |ui| {
-            // Wrapped: in Split the extra checkbox would push Export and ? off a 1280 px window.
+            // Wrapped, as a last resort: in Split the extra boxes must not push Export and ? off
+            // a narrow window (at 1280 px everything fits on one row).
             ui.horizontal_wrapped(|ui| {
                 ui.strong("SpinLab");
                 ui.separator();
-                ui.label("Speed in");
+                // The units alone (no "Speed in" label): Split's boxes must fit on the row.
                 for unit in SpeedUnit::ALL {
-                    ui.selectable_value(&mut self.state.units, unit, unit.symbol());
+                    ui.selectable_value(&mut self.state.units, unit, unit.symbol())
+                        .on_hover_text(format!("Speeds shown and typed in {}", unit.symbol()));
                 }
                 ui.separator();
                 ui.checkbox(&mut self.state.layout.show_plots, "Plots");
@@ -722,21 +724,22 @@ impl SpinLabUi {
                 if self.state.compare.layout == Layout::Split {
                     let visible = self.state.visible().len();
                     if visible > MAX_SPLIT_PANES {
-                        ui.label(format!("{MAX_SPLIT_PANES} of {visible} visible in panes"))
+                        ui.label(format!("{MAX_SPLIT_PANES} of {visible} shown"))
                             .on_hover_text(
-                                "Split has four panes: the first visible serves, and the \
-                                 selected one; hide serves to choose",
-                            );
+                            "Split has four panes, in which 4 of the visible serves are shown: \
+                                 the first ones, and the selected one; hide serves to choose",
+                        );
                     }
                     let linked = ui
-                        .checkbox(&mut self.state.compare.linked_cameras, "Linked cameras")
-                        .on_hover_text("Moving one pane's camera moves all");
+                        .checkbox(&mut self.state.compare.linked_cameras, "Linked")
+                        .on_hover_text("Linked cameras: moving one pane's camera moves all");
                     if linked.changed() {
                         // Free panes start where the linked camera was.
                         self.pane_rigs.clear();
                     }
                 }
-                ui.checkbox(&mut self.state.layout.dark_theme, "Dark theme");
+                ui.checkbox(&mut self.state.layout.dark_theme, "Dark")
+                    .on_hover_text("Dark theme");
                 ui.separator();
                 ui.label("View:");
                 for (i, view) in crate::render::ViewName::ALL.into_iter().enumerate() {
