@@ -220,28 +220,34 @@ fn court_note(state: &super::UiState, group: &[usize]) -> Option<String> {
     })
 }
 
-/// Where a label of `rect` goes: inside `clip`, and above (else below) any of `taken` it
-/// would cover.
-fn placed(mut rect: Rect, taken: &[Rect], clip: Rect) -> Rect {
+/// Where a label of `rect` goes: inside `clip`, clear of every one of `taken` (the legend, the
+/// other labels): where it is if that is clear, else the nearest clear place just above one of
+/// them, else the nearest just below one (moving off one rect could land it on another, as
+/// the spin label between a pane's legend and the call label below it did).
+fn placed(rect: Rect, taken: &[Rect], clip: Rect) -> Rect {
     let inside = |r: Rect| {
         let dx = (clip.min.x - r.min.x).max(0.0) + (clip.max.x - r.max.x).min(0.0);
         let dy = (clip.min.y - r.min.y).max(0.0) + (clip.max.y - r.max.y).min(0.0);
         r.translate(egui::vec2(dx, dy))
     };
-    rect = inside(rect);
-    for _ in 0..taken.len() * 2 {
-        let Some(other) = taken.iter().find(|t| t.intersects(rect)) else {
-            break;
-        };
-        let above = rect.translate(egui::vec2(0.0, other.min.y - 2.0 - rect.max.y));
-        rect = if above.min.y >= clip.min.y {
-            above
-        } else {
-            rect.translate(egui::vec2(0.0, other.max.y + 2.0 - rect.min.y))
-        };
-        rect = inside(rect);
+    let clear = |r: &Rect| !taken.iter().any(|t| t.intersects(*r));
+    let start = inside(rect);
+    if clear(&start) {
+        return start;
     }
-    rect
+    let shifted = |dy: f32| inside(start.translate(egui::vec2(0.0, dy)));
+    let nearest = |candidates: Vec<Rect>| {
+        candidates.into_iter().filter(clear).min_by(|a, b| {
+            (a.min.y - start.min.y)
+                .abs()
+                .total_cmp(&(b.min.y - start.min.y).abs())
+        })
+    };
+    let above = taken.iter().map(|t| shifted(t.min.y - 2.0 - start.max.y));
+    let below = taken.iter().map(|t| shifted(t.max.y + 2.0 - start.min.y));
+    let above: Vec<Rect> = above.filter(|r| r.min.y <= start.min.y).collect();
+    let below: Vec<Rect> = below.filter(|r| r.min.y >= start.min.y).collect();
+    nearest(above).or_else(|| nearest(below)).unwrap_or(start)
 }
 
 fn camera_input(
@@ -413,6 +419,17 @@ mod placement_tests {
         // Past the pane's right edge: pulled in whole.
         let edge = Rect::from_min_max(pos2(380.0, 50.0), pos2(450.0, 64.0));
         assert_eq!(placed(edge, &[], clip).max.x, 400.0);
+        // Between a legend at the pane's top and a call label just below it: above the call
+        // label is the legend, so below the call label (it used to end on the legend).
+        let legend = Rect::from_min_max(pos2(0.0, 0.0), pos2(150.0, 25.0));
+        let call = Rect::from_min_max(pos2(100.0, 27.0), pos2(200.0, 47.0));
+        let spin = Rect::from_min_max(pos2(120.0, 30.0), pos2(220.0, 44.0));
+        let moved = placed(spin, &[legend, call], clip);
+        assert!(
+            !moved.intersects(legend) && !moved.intersects(call),
+            "{moved:?}"
+        );
+        assert_eq!(moved.min.y, 49.0);
     }
 }
 
