@@ -170,8 +170,6 @@ pub(super) struct LaneRuns {
     pub lane: [Option<usize>; LANES],
     next_run: usize,
     steps: usize,
-    /// Lanes stepping a run (what [`Self::busy`] asks, kept so that no step scans the lanes).
-    active: usize,
     /// A lane has come free since the last [`Self::fill`] that found every lane open (only
     /// then can a later fill give one a run).
     freed: bool,
@@ -183,7 +181,6 @@ impl LaneRuns {
         lane: [None; LANES],
         next_run: 0,
         steps: 0,
-        active: 0,
         freed: false,
     };
 
@@ -202,9 +199,9 @@ impl LaneRuns {
     ) -> bool {
         let open = first_wave_lanes(self.steps);
         self.steps = self.steps.saturating_add(1);
-        // With every lane open and none freed since the last fill, every lane either steps a
-        // run or found no run left to take: nothing to give.
-        if open == LANES && !std::mem::take(&mut self.freed) && self.steps > LANES {
+        // Past the step that opened the last lane, with none freed since the last fill, every
+        // lane either steps a run or found no run left to take: nothing to give.
+        if self.steps > LANES && !std::mem::take(&mut self.freed) {
             return false;
         }
         let mut started = false;
@@ -215,7 +212,6 @@ impl LaneRuns {
                     states.set(k, &state);
                     hs[k] = h;
                     loans.lend_from(k, &mut runs[i]);
-                    self.active += 1;
                     started = true;
                 }
             }
@@ -226,7 +222,7 @@ impl LaneRuns {
     /// Whether any lane steps a run (`false`: the batch is done).
     #[inline(always)]
     pub fn busy(&self) -> bool {
-        self.active > 0
+        self.lane.iter().any(Option::is_some)
     }
 
     /// Lane `k`'s step that was not ordinary (a bounce, the net, the end, …): the loan goes
@@ -248,7 +244,6 @@ impl LaneRuns {
             loans.lend_from(k, &mut runs[i]);
         } else {
             self.lane[k] = None;
-            self.active -= 1;
             self.freed = true;
         }
     }

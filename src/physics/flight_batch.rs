@@ -18,6 +18,7 @@ use super::flight::{FlightLent, FlightRun};
 use super::integrate::{rk4_soa_in_place, LaneStates};
 use super::lane_records::{LaneRecords, OrdinarySteps};
 use super::model::Model;
+use super::sample_rows;
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
 use super::SimOptions;
@@ -42,6 +43,7 @@ pub(super) fn drive(
     let mut states = LaneStates::<LANES>::ZERO;
     let mut hs = [0.0; LANES];
     let mut step = OrdinarySteps::NONE;
+    let wide = sample_rows::available();
     loop {
         lanes.fill(&mut runs, &mut failures, &mut ledger, &mut states, &mut hs);
         if !lanes.busy() {
@@ -56,7 +58,7 @@ pub(super) fn drive(
             &limits,
             &mut step,
         );
-        ledger.records.push_ordinary(&step, &states);
+        ledger.records.push_ordinary(&step, &states, wide);
         for k in 0..LANES {
             if !step.ordinary[k] {
                 lanes.through_run(

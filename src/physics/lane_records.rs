@@ -84,12 +84,11 @@ impl LaneRecords {
     }
 
     /// Records the states of the lanes whose step was ordinary, as [`Self::push_step`] does:
-    /// a group of [`GROUP`] lanes at once where the processor can ([`sample_rows`]) and every
-    /// lane of the group took an ordinary step with room for its sample, lane by lane
-    /// otherwise.
+    /// a group of [`GROUP`] lanes at once where the processor can (`wide`, from
+    /// [`sample_rows::available`], asked once per batch) and every lane of the group took an
+    /// ordinary step with room for its sample, lane by lane otherwise.
     #[inline(always)]
-    pub fn push_ordinary(&mut self, steps: &OrdinarySteps, states: &LaneStates<LANES>) {
-        let wide = sample_rows::available();
+    pub fn push_ordinary(&mut self, steps: &OrdinarySteps, states: &LaneStates<LANES>, wide: bool) {
         for first in (0..LANES).step_by(GROUP) {
             if wide && self.push_group(first, steps, states) {
                 continue;

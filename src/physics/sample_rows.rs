@@ -106,8 +106,7 @@ fn transpose_8x8(rows: [std::arch::x86_64::__m512d; 8]) -> [std::arch::x86_64::_
     // Quads of fields 0..4 (q[0..4]) and 4..8 (q[4..8]): q[h + 4i] with pair index p holds
     // lanes p (low half) and p + 4 (high half) for p = 0, 2 from the even pairs and 1, 3 from
     // the odd ones.
-    let low = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
-    let high = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+    let [low, high] = pair_picks();
     let mut q = [_mm512_setzero_pd(); 8];
     for half in 0..2 {
         let (a, b) = (4 * half, 4 * half + 2);
@@ -126,6 +125,20 @@ fn transpose_8x8(rows: [std::arch::x86_64::__m512d; 8]) -> [std::arch::x86_64::_
     out
 }
 
+/// The `_mm512_permutex2var_pd` picks (elements of a, then 8 + of b; `_mm512_set_epi64`
+/// lists the highest element first) that join two unpacked pairs of rows: `low` takes the
+/// first pair of each 256-bit half ([a0, a1, b0, b1, a4, a5, b4, b5]: lanes p and p + 4),
+/// `high` the second ([a2, a3, b2, b3, a6, a7, b6, b7]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn pair_picks() -> [std::arch::x86_64::__m512i; 2] {
+    use std::arch::x86_64::_mm512_set_epi64;
+    [
+        _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0),
+        _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2),
+    ]
+}
+
 /// Four rows of eight lanes to columns: `out[k]` is lane k's four fields.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
@@ -135,8 +148,7 @@ fn transpose_4x8(rows: [std::arch::x86_64::__m512d; 4]) -> [std::arch::x86_64::_
     let odd01 = _mm512_unpackhi_pd(rows[0], rows[1]);
     let even23 = _mm512_unpacklo_pd(rows[2], rows[3]);
     let odd23 = _mm512_unpackhi_pd(rows[2], rows[3]);
-    let low = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
-    let high = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+    let [low, high] = pair_picks();
     // Each holds lane i in its low half and lane i + 4 in its high half.
     let q = [
         _mm512_permutex2var_pd(even01, low, even23),

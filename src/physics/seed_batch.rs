@@ -22,6 +22,7 @@ use super::integrate::{
 };
 use super::lane_records::{LaneRecords, OrdinarySteps};
 use super::model::Model;
+use super::sample_rows;
 use super::seed::{ordinary_step, Lent, SeedRun};
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
@@ -50,6 +51,7 @@ pub(super) fn drive(
     let mut spin = SeedSpin::of(params, &states.w);
     let mut spins_changed = true;
     let mut step = OrdinarySteps::NONE;
+    let wide = sample_rows::available();
     loop {
         spins_changed |= lanes.fill(&mut runs, &mut failures, &mut ledger, &mut states, &mut hs);
         if !lanes.busy() {
@@ -74,7 +76,7 @@ pub(super) fn drive(
             [dt_s, time_cap_s],
             &mut step,
         );
-        ledger.records.push_ordinary(&step, &states);
+        ledger.records.push_ordinary(&step, &states, wide);
         for k in 0..LANES {
             if !step.ordinary[k] && lanes.lane[k].is_some() {
                 spins_changed = true;

@@ -23,12 +23,9 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
                 .map_or(0.0335, |s| s.ball_radius_m as f32),
         })
         .collect();
-    let court = if shown.contains(&ui.state.selected) {
-        Some(ui.state.selected)
-    } else {
-        shown.first().copied()
-    };
-    let surface = court
+    let surface = ui
+        .state
+        .court_serve(shown)
         .and_then(|i| ui.state.serves.get(i))
         .map_or(SurfaceLook::Hard, |s| {
             SurfaceLook::of_surface_name(&s.conditions.surface)

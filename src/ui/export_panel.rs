@@ -181,11 +181,6 @@ fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             app.notice = Some(saved(&path, save_text(&path, &text)));
         }
     });
-    // What the last export did, here too: the window covers the top bar's notice.
-    if let Some(notice) = &app.notice {
-        ui.separator();
-        ui.add(egui::Label::new(RichText::new(notice).small()).wrap());
-    }
 }
 
 fn saved(path: &Path, result: Result<(), crate::atomic_file::WriteError>) -> String {

@@ -171,6 +171,17 @@ impl UiState {
             .collect()
     }
 
+    /// The serve whose court a pane showing serves `shown` draws: the selected serve when
+    /// it is shown, else the first shown (one court per pane; the scene and the legend's note
+    /// on whose court it is both ask here).
+    pub fn court_serve(&self, shown: &[usize]) -> Option<usize> {
+        if shown.contains(&self.selected) {
+            Some(self.selected)
+        } else {
+            shown.first().copied()
+        }
+    }
+
     /// The serves each pane of the view shows: one pane with every visible serve, or in
     /// split one pane per visible serve: the first four, the last of them given to the
     /// selected serve when it is visible and later in the list (the one being edited is

@@ -40,8 +40,7 @@ pub fn value_slider(
     // egui keeps the value when the typed text does not parse, and says nothing, and rounds
     // a number it reads to the slider's decimals: the parser keeps what was typed, for the
     // notes below.
-    let unread = RefCell::new(None::<String>);
-    let read = RefCell::new(None::<f64>);
+    let typed = Typed::default();
     let mut response = ui.add(
         Slider::new(value, range)
             .text(label)
@@ -49,27 +48,18 @@ pub fn value_slider(
             .fixed_decimals(decimals)
             .clamping(SliderClamping::Never)
             .update_while_editing(false)
-            .custom_parser(|text| {
-                let number = parse_typed(text, unit);
-                match number {
-                    Some(n) => *read.borrow_mut() = Some(n),
-                    None => *unread.borrow_mut() = Some(text.trim().to_owned()),
-                }
-                number
-            }),
+            .custom_parser(|text| typed.parse(text, unit)),
     );
+    let typed = typed.0.into_inner();
     // Not the response's id: that is the number field's while it has focus (the frame a
     // typed value is applied) and the slider's after, and the note must outlive the switch.
     let note_id = ui.scope_id().with(("clamp note", label));
     if escaped(ui, note_id) {
         // Escape cancels the typing: egui still applies the text a frame later.
         *value = before;
-    } else if let Some(text) = unread.into_inner() {
-        let text = format!(
-            "'{text}' is not a number: {label} takes {lo:.decimals$} to {hi:.decimals$} {unit}; kept {:.decimals$} {unit}",
-            *value
-        );
-        set_note(ui, note_id, text);
+    } else if let Some(Err(text)) = &typed {
+        let [lo, hi, kept] = [lo, hi, *value].map(|v| format!("{v:.decimals$}"));
+        set_note(ui, note_id, not_a_number(text, label, [lo, hi, kept], unit));
     }
     let edited = value.to_bits() != before.to_bits();
     if !edited && value.is_finite() && !(lo..=hi).contains(value) {
@@ -82,17 +72,16 @@ pub fn value_slider(
             .color(Color32::from_rgb(0x56, 0xB4, 0xE9)),
         );
     } else if !(lo..=hi).contains(value) {
-        let typed = *value;
-        *value = if typed.is_nan() {
-            lo
-        } else {
-            typed.clamp(lo, hi)
-        };
+        let out = *value;
+        *value = if out.is_nan() { lo } else { out.clamp(lo, hi) };
         let bound = if *value == hi { "maximum" } else { "minimum" };
         let text = format!(
             "{} {unit} is out of range: set to the {bound}, {:.decimals$} {unit}",
             // As typed (0.5 mph, not "0 mph" at the slider's decimals).
-            crate::physics::error::readable(read.into_inner().unwrap_or(typed)),
+            crate::physics::error::readable(match typed {
+                Some(Ok(number)) => number,
+                _ => out,
+            }),
             *value
         );
         set_note(ui, note_id, text);
@@ -116,27 +105,26 @@ pub fn count_box(
 ) -> Response {
     let (lo, hi) = (*range.start(), *range.end());
     // What was typed, read or not: egui clamps a typed number to the range without a word.
-    let typed = RefCell::new(None::<Result<f64, String>>);
+    let typed = Typed::default();
     let before = *value;
     let response = ui.add(
         egui::DragValue::new(value)
             .range(range)
             .suffix(format!(" {unit}"))
             .update_while_editing(false)
-            .custom_parser(|text| {
-                let number = parse_typed(text, unit);
-                *typed.borrow_mut() = Some(number.ok_or_else(|| text.trim().to_owned()));
-                number
-            }),
+            .custom_parser(|text| typed.parse(text, unit)),
     );
     if escaped(ui, note_id.with(label)) {
         // Escape cancels the typing: egui still applies the text a frame later.
         *value = before;
         return response;
     }
-    let note = match typed.into_inner() {
-        Some(Err(text)) => Some(format!(
-            "'{text}' is not a number: {label} takes {lo} to {hi} {unit}; kept {value} {unit}"
+    let note = match typed.0.into_inner() {
+        Some(Err(text)) => Some(not_a_number(
+            &text,
+            label,
+            [lo, hi, *value].map(|v| v.to_string()),
+            unit,
         )),
         Some(Ok(number)) if !(f64::from(lo)..=f64::from(hi)).contains(&number) => {
             let bound = if *value == hi { "maximum" } else { "minimum" };
@@ -150,6 +138,26 @@ pub fn count_box(
         set_note(ui, note_id, text);
     }
     response
+}
+
+/// What was typed into a number box this frame, as its parser saw it: the number read, or
+/// the text that is not one (the parser is called only when typing is applied).
+#[derive(Default)]
+struct Typed(RefCell<Option<Result<f64, String>>>);
+
+impl Typed {
+    /// The box's parser: [`parse_typed`], keeping what it read.
+    fn parse(&self, text: &str, unit: &str) -> Option<f64> {
+        let number = parse_typed(text, unit);
+        *self.0.borrow_mut() = Some(number.ok_or_else(|| text.trim().to_owned()));
+        number
+    }
+}
+
+/// The note for `text` typed where a number was wanted: the box, its range and the value
+/// kept (`[lo, hi, kept]`, formatted as the box shows them).
+fn not_a_number(text: &str, label: &str, [lo, hi, kept]: [String; 3], unit: &str) -> String {
+    format!("'{text}' is not a number: {label} takes {lo} to {hi} {unit}; kept {kept} {unit}")
 }
 
 /// Whether Escape was pressed in this frame or the one before (remembered under `id`): egui

@@ -196,15 +196,10 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
     Some(frame)
 }
 
-/// A pane draws one court (the selected serve's, else its first serve's, as
-/// `snapshot::window_scene` picks it): where the pane's serves are on different surfaces, the
-/// legend's line saying whose court it is.
+/// A pane draws one court ([`super::UiState::court_serve`]): where the pane's serves are on
+/// different surfaces, the legend's line saying whose court it is.
 fn court_note(state: &super::UiState, group: &[usize]) -> Option<String> {
-    let court = if group.contains(&state.selected) {
-        state.selected
-    } else {
-        *group.first()?
-    };
+    let court = state.court_serve(group)?;
     let look = |i: usize| {
         state
             .serves
