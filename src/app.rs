@@ -200,10 +200,12 @@ struct Running {
     surface: wgpu::Surface<'static>,
     surface_config: wgpu::SurfaceConfiguration,
     gpu: Gpu,
-    /// Draws while anything moves (playback, a drag, a camera move).
+    /// Draws while the camera or a drag moves.
     renderer: Renderer,
-    /// Draws the still picture with 4× MSAA, where the moving one does without (CPU
-    /// adapters, where 4× MSAA costs about as much as the rest of the frame).
+    /// Draws with 4× MSAA whenever nothing moves, and during playback with a still camera
+    /// where it reuses the still court (`render::court_cache`; not on OpenGL), where the
+    /// moving one does without (CPU adapters, where a 4× MSAA court costs about as much as
+    /// the rest of the frame).
     still_renderer: Option<Renderer>,
     /// The last frame was drawn by `renderer` while `still_renderer` exists: draw once more,
     /// still, when things stop.
@@ -453,7 +455,13 @@ impl Running {
                 .iter()
                 .map(|pane| window_scene(&self.ui, &pane.serves, request.time_s))
                 .collect();
-            let moving = self.ui.state.playback.playing
+            // Playback alone keeps the camera still: where the MSAA renderer reuses a still
+            // court, it draws the replay over the court it drew before.
+            let still_caches = self
+                .still_renderer
+                .as_ref()
+                .is_some_and(Renderer::caches_court);
+            let moving = (self.ui.state.playback.playing && !still_caches)
                 || self.ui.rig.goal.is_some()
                 || self.egui_state.is_any_pointer_button_down()
                 || context.egui_is_using_pointer();

@@ -90,6 +90,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         });
         if let Some(r) = &render {
             object["render_frame_ms_median"] = r.render_frame_ms_median.into();
+            object["render_frame_moving_ms_median"] = r.render_frame_moving_ms_median.into();
+            object["render_court_reused"] = r.court_reused.into();
             object["snapshot_ms"] = r.snapshot_ms.into();
             object["adapter"] = r.adapter.clone().into();
             object["render_msaa_samples"] = r.msaa_samples.into();
@@ -115,9 +117,14 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             map.threads
         )?;
         if let Some(r) = &render {
+            let court = if r.court_reused {
+                "court drawn once"
+            } else {
+                "court drawn every frame"
+            };
             say!(
-                "render: {:.1} ms median frame (1280x720, 5 trails, {}x MSAA), snapshot {:.0} ms, on {}",
-                r.render_frame_ms_median, r.msaa_samples, r.snapshot_ms, r.adapter
+                "render: {:.1} ms median replay frame, camera still ({court}); {:.1} ms with the camera turning (1280x720, 5 trails, {}x MSAA), snapshot {:.0} ms, on {}",
+                r.render_frame_ms_median, r.render_frame_moving_ms_median, r.msaa_samples, r.snapshot_ms, r.adapter
             )?;
         }
     }

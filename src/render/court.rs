@@ -108,16 +108,24 @@ pub const STAND_HALF_WIDTH_M: f32 = 30.0;
 /// Gap kept between the farthest (or nearest) point of a path and the backdrop (m).
 const STAND_CLEARANCE_M: f32 = 1.5;
 
-/// A backdrop wall and a raked stand behind each end's run-off, as TV shows them behind the
-/// far baseline; pushed back past the serves' paths (`path_y_range_m`), so a ball that
-/// bounces a second time beyond the run-off stays in sight. None along the sides: the side
-/// camera looks across them, and the renderer leaves these out for a camera that is outside
-/// their width (it would look into their open ends).
-pub fn stands_mesh(look: SurfaceLook, path_y_range_m: Option<(f32, f32)>) -> Mesh<LitVertex> {
+/// Where the two ends' backdrops stand (y of the near and the far one, m): at the back of
+/// the run-off, or pushed back past the serves' paths (`path_y_range_m`, their least and
+/// greatest y), so a ball that bounces a second time beyond the run-off stays in sight.
+pub fn stands_y_m(path_y_range_m: Option<(f32, f32)>) -> [f32; 2] {
     let far = itf::FAR_BASELINE_Y_M as f32;
     let (path_min, path_max) = path_y_range_m.unwrap_or((0.0, far));
-    let near_y = (-BACK_RUNOFF_M).min(path_min - STAND_CLEARANCE_M);
-    let far_y = (far + BACK_RUNOFF_M).max(path_max + STAND_CLEARANCE_M);
+    [
+        (-BACK_RUNOFF_M).min(path_min - STAND_CLEARANCE_M),
+        (far + BACK_RUNOFF_M).max(path_max + STAND_CLEARANCE_M),
+    ]
+}
+
+/// A backdrop wall and a raked stand behind each end's run-off, as TV shows them behind the
+/// far baseline, at the y of [`stands_y_m`]. None along the sides: the side camera looks
+/// across them, and the renderer leaves these out for a camera that is outside their width
+/// (it would look into their open ends).
+pub fn stands_mesh(look: SurfaceLook, stands_y_m: [f32; 2]) -> Mesh<LitVertex> {
+    let [near_y, far_y] = stands_y_m;
     let mut mesh = Mesh::default();
     let backdrop = linear_rgba(
         match look {

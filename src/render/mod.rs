@@ -13,6 +13,7 @@
 pub mod ball;
 pub mod camera;
 pub mod court;
+pub mod court_cache;
 pub mod device;
 pub mod error;
 pub mod gpu_types;

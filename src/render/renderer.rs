@@ -3,7 +3,8 @@
 //! that draws into any `wgpu::TextureView` of [`super::TARGET_FORMAT`].
 //!
 //! With MSAA the pass draws into a multisampled colour texture resolved into the target,
-//! and a multisampled depth texture that is never resolved (OpenGL cannot).
+//! and a multisampled depth texture that is never resolved (OpenGL cannot). A pass whose court
+//! is the same as the pass before reuses it from the court layer ([`super::court_cache`]).
 
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -11,8 +12,10 @@ use wgpu::util::DeviceExt;
 use super::ball::{ball_instances, sphere_mesh};
 use super::camera::Camera;
 use super::court::{
-    ground_mesh, lines_mesh, stands_mesh, APRON_CENTRE_M, APRON_HALF_EXTENT_M, STAND_HALF_WIDTH_M,
+    ground_mesh, lines_mesh, stands_mesh, stands_y_m, APRON_CENTRE_M, APRON_HALF_EXTENT_M,
+    STAND_HALF_WIDTH_M,
 };
+use super::court_cache::{CourtCache, CourtKey, CourtLook, CourtPlan};
 use super::device::{create_texture_2d, Gpu, Texture2d};
 use super::gpu_types::{BallInstance, FrameUniform, SkyUniform};
 use super::marks::marks_mesh;
@@ -47,6 +50,7 @@ pub fn sun_direction() -> Vec3 {
 /// What a scene adds to the static court: its trails, balls and marks, in GPU buffers.
 pub struct PreparedScene {
     surface: SurfaceLook,
+    court: CourtLook,
     stands: Option<GpuMesh>,
     trails: Option<GpuMesh>,
     marks: Option<GpuMesh>,
@@ -55,8 +59,8 @@ pub struct PreparedScene {
 
 struct Targets {
     size_px: [u32; 2],
-    msaa_colour: Option<wgpu::TextureView>,
-    depth: wgpu::TextureView,
+    msaa_colour: Option<(wgpu::Texture, wgpu::TextureView)>,
+    depth: (wgpu::Texture, wgpu::TextureView),
 }
 
 /// One picture inside the target: a rectangle, its camera and its scene (split views draw
@@ -87,11 +91,15 @@ pub struct Renderer {
     net_panel: Option<GpuMesh>,
     sphere: Option<GpuMesh>,
     targets: Option<Targets>,
+    /// With MSAA, except on OpenGL (whose multisampled textures wgpu cannot copy there).
+    court_cache: Option<CourtCache>,
+    last_plan: CourtPlan,
 }
 
 impl Renderer {
     /// Builds the pipelines and static meshes; `sample_count` 4 for MSAA or 1 (see
-    /// [`Gpu::msaa_samples`]).
+    /// [`Gpu::msaa_samples`]). With MSAA, and a backend other than OpenGL, passes reuse a
+    /// still court ([`super::court_cache`]).
     pub fn new(gpu: &Gpu, sample_count: u32) -> Self {
         let device = &gpu.device;
         let pipelines = Pipelines::new(device, sample_count);
@@ -118,7 +126,21 @@ impl Renderer {
             net_panel: GpuMesh::upload(device, "net", &mesh_panel()),
             sphere: GpuMesh::upload(device, "sphere", &sphere_mesh(32, 20)),
             targets: None,
+            court_cache: (sample_count > 1 && gpu.adapter_info.backend != wgpu::Backend::Gl)
+                .then(CourtCache::default),
+            last_plan: CourtPlan::Direct,
         }
+    }
+
+    /// Whether passes may reuse a still court (see [`super::court_cache`]).
+    pub fn caches_court(&self) -> bool {
+        self.court_cache.is_some()
+    }
+
+    /// Whether the last pass encoded reused the court of the passes before it (copied it from
+    /// the court layer) instead of drawing it.
+    pub fn reused_court(&self) -> bool {
+        self.last_plan == CourtPlan::Reuse
     }
 
     /// The MSAA sample count this renderer draws with.
@@ -143,15 +165,14 @@ impl Renderer {
             });
             (buffer, instances.len() as u32)
         });
-        let path_y = scene
-            .path_points_m()
-            .iter()
-            .fold(None, |range: Option<(f32, f32)>, p| {
-                Some(range.map_or((p.y, p.y), |(lo, hi)| (lo.min(p.y), hi.max(p.y))))
-            });
+        let stands_y = stands_y_m(scene.whole_paths_y_range_m());
         PreparedScene {
             surface: scene.surface,
-            stands: GpuMesh::upload(device, "stands", &stands_mesh(scene.surface, path_y)),
+            court: CourtLook {
+                surface: scene.surface,
+                stands_y_bits: stands_y.map(f32::to_bits),
+            },
+            stands: GpuMesh::upload(device, "stands", &stands_mesh(scene.surface, stands_y)),
             trails: GpuMesh::upload(device, "trails", &trails_mesh(scene)),
             marks: GpuMesh::upload(device, "marks", &marks_mesh(scene)),
             balls,
@@ -163,8 +184,13 @@ impl Renderer {
             return;
         }
         let sample_count = self.sample_count;
+        // The court layer is copied into them.
+        let usage = if self.court_cache.is_some() {
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_DST
+        } else {
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+        };
         let texture = |label: &str, format: wgpu::TextureFormat| {
-            let usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
             let t = Texture2d {
                 label,
                 format,
@@ -172,7 +198,9 @@ impl Renderer {
                 sample_count,
                 view_formats: &[],
             };
-            create_texture_2d(device, size_px, t).create_view(&Default::default())
+            let texture = create_texture_2d(device, size_px, t);
+            let view = texture.create_view(&Default::default());
+            (texture, view)
         };
         self.targets = Some(Targets {
             size_px,
@@ -251,6 +279,10 @@ impl Renderer {
     /// Encodes one 3D pass over `target` (cleared first) drawing every pane in its own
     /// rectangle with its own camera and scene. Encode one such pass per submit (the cameras
     /// go to the GPU through `queue.write_buffer`).
+    ///
+    /// With a court cache, a pass whose court (size, panes, cameras, surfaces, stands) is the
+    /// same as the pass before draws it into the court layer first, and later such passes
+    /// copy it from there and draw only the serves; the picture is the same either way.
     pub fn encode_panes(
         &mut self,
         gpu: &Gpu,
@@ -260,6 +292,7 @@ impl Renderer {
         panes: &[Pane<'_>],
     ) {
         self.ensure_targets(&gpu.device, size_px);
+        let mut courts = Vec::with_capacity(panes.len());
         for (index, pane) in panes.iter().enumerate() {
             let [_, _, w, h] = pane.viewport_px;
             let view_size_px = [w.max(1), h.max(1)];
@@ -279,98 +312,199 @@ impl Renderer {
             self.frame_slot(&gpu.device, index);
             gpu.queue
                 .write_buffer(&self.frame_slots[index].0, 0, bytemuck::bytes_of(&frame));
+            courts.push((pane.viewport_px, frame, pane.prepared.court));
         }
+        let plan = match self.court_cache.as_mut() {
+            Some(cache) => cache.plan(CourtKey::new(size_px, &courts)),
+            None => CourtPlan::Direct,
+        };
+        self.last_plan = plan;
 
         // ensure_targets has just set them.
         let Some(targets) = self.targets.as_ref() else {
             return;
         };
         let (view, resolve_target) = match &targets.msaa_colour {
-            Some(msaa) => (msaa, Some(target)),
+            Some((_, msaa)) => (msaa, Some(target)),
             None => (target, None),
         };
-        // With MSAA only the resolved picture is kept.
-        let colour_store = if resolve_target.is_some() {
-            wgpu::StoreOp::Discard
-        } else {
-            wgpu::StoreOp::Store
+        let depth = &targets.depth.1;
+        if let (CourtPlan::Build, Some(cache)) = (plan, self.court_cache.as_mut()) {
+            cache.make_layer(&gpu.device, size_px, self.sample_count);
+        }
+        let layer = match (plan, &self.court_cache) {
+            (CourtPlan::Direct, _) | (_, None) => None,
+            (_, Some(cache)) => cache.layer(),
         };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("scene"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view,
-                depth_slice: None,
-                resolve_target,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: colour_store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &targets.depth,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        for (index, pane) in panes.iter().enumerate() {
-            let [x, y, w, h] = pane.viewport_px;
-            pass.set_viewport(
-                x as f32,
-                y as f32,
-                w.max(1) as f32,
-                h.max(1) as f32,
-                0.0,
-                1.0,
+        if let (CourtPlan::Build, Some(layer)) = (plan, layer) {
+            let mut pass = begin_pass(
+                encoder,
+                "court layer",
+                (&layer.colour_view, None),
+                &layer.depth_view,
+                Keep::Nothing,
+                true,
             );
-            pass.set_bind_group(0, &self.frame_slots[index].1, &[]);
-            let prepared = pane.prepared;
-
-            // Occluders first, so that the ground hidden behind the stands and posts fails its
-            // depth test instead of being shaded and then covered.
-            pass.set_pipeline(&self.pipelines.lit);
-            draw(&mut pass, &self.posts);
-            if pane.camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
-                draw(&mut pass, &prepared.stands);
+            for (index, pane) in panes.iter().enumerate() {
+                pane_setup(&mut pass, &self.frame_slots[index].1, pane);
+                self.draw_court(&mut pass, pane);
             }
-            if let Some((_, ground)) = self.ground.iter().find(|(l, _)| *l == prepared.surface) {
-                ground.draw(&mut pass);
+        }
+        if let (Some(layer), Some((msaa, _))) = (layer, &targets.msaa_colour) {
+            let whole = wgpu::Extent3d {
+                width: size_px[0],
+                height: size_px[1],
+                depth_or_array_layers: 1,
+            };
+            encoder.copy_texture_to_texture(
+                layer.colour.as_image_copy(),
+                msaa.as_image_copy(),
+                whole,
+            );
+            encoder.copy_texture_to_texture(
+                layer.depth.as_image_copy(),
+                targets.depth.0.as_image_copy(),
+                whole,
+            );
+        }
+        let keep = if layer.is_some() {
+            Keep::Layer
+        } else {
+            Keep::Nothing
+        };
+        let mut pass = begin_pass(encoder, "scene", (view, resolve_target), depth, keep, false);
+        for (index, pane) in panes.iter().enumerate() {
+            pane_setup(&mut pass, &self.frame_slots[index].1, pane);
+            if layer.is_none() {
+                self.draw_court(&mut pass, pane);
             }
-
-            pass.set_pipeline(&self.pipelines.strip);
-            draw(&mut pass, &self.lines);
-            draw(&mut pass, &self.tape);
-
-            // The sky after the opaque court, at the far plane (or within 1e-4 of it): only
-            // pixels nothing covered
-            // run its fragment shader (a full-screen pass costs ~15 ms at 1280×720 on
-            // llvmpipe), and only the part of the screen where a ray can miss the ground is
-            // rasterized at all (see shaders/sky.wgsl; ~4 ms less a frame with 4× MSAA).
-            pass.set_pipeline(&self.pipelines.sky);
-            pass.draw(0..3, 0..1);
-
-            pass.set_pipeline(&self.pipelines.trail);
-            draw(&mut pass, &prepared.trails);
-
-            if let (Some(sphere), Some((instances, count))) = (&self.sphere, &prepared.balls) {
-                pass.set_pipeline(&self.pipelines.ball);
-                pass.set_vertex_buffer(0, sphere.vertex_buffer.slice(..));
-                pass.set_vertex_buffer(1, instances.slice(..));
-                pass.set_index_buffer(sphere.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..sphere.index_count, 0, 0..*count);
-            }
-
-            // Transparent last: marks on the court, then the net in front of or behind them.
-            pass.set_pipeline(&self.pipelines.blend);
-            draw(&mut pass, &prepared.marks);
-            draw(&mut pass, &self.net_panel);
+            self.draw_serves(&mut pass, pane);
         }
     }
+
+    /// What does not move while the camera stands still: posts, stands, ground, lines, tape
+    /// and the sky.
+    fn draw_court(&self, pass: &mut wgpu::RenderPass<'_>, pane: &Pane<'_>) {
+        let prepared = pane.prepared;
+        // Occluders first, so that the ground hidden behind the stands and posts fails its
+        // depth test instead of being shaded and then covered.
+        pass.set_pipeline(&self.pipelines.lit);
+        draw(pass, &self.posts);
+        if pane.camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
+            draw(pass, &prepared.stands);
+        }
+        if let Some((_, ground)) = self.ground.iter().find(|(l, _)| *l == prepared.surface) {
+            ground.draw(pass);
+        }
+
+        pass.set_pipeline(&self.pipelines.strip);
+        draw(pass, &self.lines);
+        draw(pass, &self.tape);
+
+        // The sky after the opaque court, at the far plane (or within 1e-4 of it): only
+        // pixels nothing covered run its fragment shader (a full-screen pass costs ~15 ms at
+        // 1280×720 on llvmpipe), and only the part of the screen where a ray can miss the
+        // ground is rasterized at all (see shaders/sky.wgsl; ~4 ms less a frame with 4× MSAA).
+        pass.set_pipeline(&self.pipelines.sky);
+        pass.draw(0..3, 0..1);
+    }
+
+    /// The serves over the court: trails, balls, then the transparent marks and net (the
+    /// net is drawn here, not with the court, so that it veils the trails behind it).
+    fn draw_serves(&self, pass: &mut wgpu::RenderPass<'_>, pane: &Pane<'_>) {
+        let prepared = pane.prepared;
+        pass.set_pipeline(&self.pipelines.trail);
+        draw(pass, &prepared.trails);
+
+        if let (Some(sphere), Some((instances, count))) = (&self.sphere, &prepared.balls) {
+            pass.set_pipeline(&self.pipelines.ball);
+            pass.set_vertex_buffer(0, sphere.vertex_buffer.slice(..));
+            pass.set_vertex_buffer(1, instances.slice(..));
+            pass.set_index_buffer(sphere.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..sphere.index_count, 0, 0..*count);
+        }
+
+        // Transparent last: marks on the court, then the net in front of or behind them.
+        pass.set_pipeline(&self.pipelines.blend);
+        draw(pass, &prepared.marks);
+        draw(pass, &self.net_panel);
+    }
+}
+
+/// What a pass starts from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Keep {
+    /// Cleared colour and depth.
+    Nothing,
+    /// What is already in the targets (the court layer's copy).
+    Layer,
+}
+
+/// Begins a pass into `colour` (a view and where to resolve it) and `depth`; `store` keeps
+/// the multisampled colour and the depth for later passes (the court layer's), else only the
+/// resolved picture (or the single-sampled target) is kept.
+fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    label: &str,
+    colour: (&wgpu::TextureView, Option<&wgpu::TextureView>),
+    depth: &wgpu::TextureView,
+    start: Keep,
+    store: bool,
+) -> wgpu::RenderPass<'e> {
+    let (view, resolve_target) = colour;
+    let colour_store = if store || resolve_target.is_none() {
+        wgpu::StoreOp::Store
+    } else {
+        wgpu::StoreOp::Discard
+    };
+    let (colour_load, depth_load) = match start {
+        Keep::Nothing => (
+            wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            wgpu::LoadOp::Clear(1.0),
+        ),
+        Keep::Layer => (wgpu::LoadOp::Load, wgpu::LoadOp::Load),
+    };
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target,
+            ops: wgpu::Operations {
+                load: colour_load,
+                store: colour_store,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: depth,
+            depth_ops: Some(wgpu::Operations {
+                load: depth_load,
+                store: if store {
+                    wgpu::StoreOp::Store
+                } else {
+                    wgpu::StoreOp::Discard
+                },
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// Points the pass at a pane's rectangle and frame uniform.
+fn pane_setup(pass: &mut wgpu::RenderPass<'_>, frame: &wgpu::BindGroup, pane: &Pane<'_>) {
+    let [x, y, w, h] = pane.viewport_px;
+    pass.set_viewport(
+        x as f32,
+        y as f32,
+        w.max(1) as f32,
+        h.max(1) as f32,
+        0.0,
+        1.0,
+    );
+    pass.set_bind_group(0, frame, &[]);
 }
 
 fn draw(pass: &mut wgpu::RenderPass<'_>, mesh: &Option<GpuMesh>) {

@@ -85,6 +85,18 @@ impl<'a> Scene<'a> {
         }
     }
 
+    /// The least and greatest y of the whole paths (m), whatever the playback time: where
+    /// the stands go, so they stay put while a replay runs. `None` without samples.
+    pub fn whole_paths_y_range_m(&self) -> Option<(f32, f32)> {
+        self.serves
+            .iter()
+            .flat_map(|serve| &serve.trajectory.samples)
+            .map(|s| s.position_m.y as f32)
+            .fold(None, |range, y| {
+                Some(range.map_or((y, y), |(lo, hi): (f32, f32)| (lo.min(y), hi.max(y))))
+            })
+    }
+
     /// Points of every path shown (every tenth sample), for cameras that frame the serves.
     pub fn path_points_m(&self) -> Vec<Vec3> {
         let mut points = Vec::new();

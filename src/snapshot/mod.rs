@@ -321,6 +321,17 @@ impl Snapshotter {
         self.renderer.sample_count()
     }
 
+    /// Whether the renderer may reuse a still court ([`Renderer::caches_court`]).
+    pub fn caches_court(&self) -> bool {
+        self.renderer.caches_court()
+    }
+
+    /// Whether the last picture reused the court of the pictures before it
+    /// ([`Renderer::reused_court`]).
+    pub fn reused_court(&self) -> bool {
+        self.renderer.reused_court()
+    }
+
     /// Draws `serves` as `options` asks and reads the picture back.
     pub fn render(
         &mut self,
