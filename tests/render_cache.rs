@@ -4,9 +4,9 @@
 //! so every byte must match (tolerance 0); a wrong copy, a missed clear, a stale layer, or a
 //! piece of the scene left out of either half shows as differing bytes.
 //!
-//! Runs on whatever adapter wgpu finds. On OpenGL the renderer does not cache the court
-//! (wgpu cannot copy multisampled textures there), and these checks say so and compare
-//! direct passes only.
+//! Runs on whatever adapter wgpu finds. On OpenGL (where copyable multisampled textures left
+//! the picture blank) and on a GPU the renderer does not cache the court, and these checks say so and
+//! compare direct passes only.
 
 mod common;
 
@@ -50,11 +50,12 @@ fn differing_bytes(a: &Picture, b: &Picture) -> usize {
 }
 
 fn caches(s: &Snapshotter) -> bool {
-    let gl = s.gpu().adapter_info.backend == wgpu::Backend::Gl;
+    let info = &s.gpu().adapter_info;
+    let cpu_not_gl = info.device_type == wgpu::DeviceType::Cpu && info.backend != wgpu::Backend::Gl;
     assert_eq!(
         s.caches_court(),
-        s.sample_count() > 1 && !gl,
-        "the court is cached with MSAA off OpenGL"
+        s.sample_count() > 1 && cpu_not_gl,
+        "the court is cached with MSAA on a CPU adapter off OpenGL"
     );
     s.caches_court()
 }

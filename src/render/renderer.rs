@@ -91,15 +91,15 @@ pub struct Renderer {
     net_panel: Option<GpuMesh>,
     sphere: Option<GpuMesh>,
     targets: Option<Targets>,
-    /// With MSAA, except on OpenGL (whose multisampled textures wgpu cannot copy there).
+    /// See [`caches_court`].
     court_cache: Option<CourtCache>,
     last_plan: CourtPlan,
 }
 
 impl Renderer {
     /// Builds the pipelines and static meshes; `sample_count` 4 for MSAA or 1 (see
-    /// [`Gpu::msaa_samples`]). With MSAA, and a backend other than OpenGL, passes reuse a
-    /// still court ([`super::court_cache`]).
+    /// [`Gpu::msaa_samples`]). Where [`caches_court`] says so, passes reuse a still court
+    /// ([`super::court_cache`]).
     pub fn new(gpu: &Gpu, sample_count: u32) -> Self {
         let device = &gpu.device;
         let pipelines = Pipelines::new(device, sample_count);
@@ -126,8 +126,7 @@ impl Renderer {
             net_panel: GpuMesh::upload(device, "net", &mesh_panel()),
             sphere: GpuMesh::upload(device, "sphere", &sphere_mesh(32, 20)),
             targets: None,
-            court_cache: (sample_count > 1 && gpu.adapter_info.backend != wgpu::Backend::Gl)
-                .then(CourtCache::default),
+            court_cache: caches_court(gpu, sample_count).then(CourtCache::default),
             last_plan: CourtPlan::Direct,
         }
     }
@@ -429,6 +428,16 @@ impl Renderer {
         draw(pass, &prepared.marks);
         draw(pass, &self.net_panel);
     }
+}
+
+/// Whether a renderer on `gpu` with `sample_count` samples keeps a court layer: with MSAA on
+/// a CPU adapter (where the court's samples are most of a frame; on a GPU they cost little,
+/// and the layer would cost memory and a copy a frame), except through OpenGL: there a
+/// multisampled texture made copyable (wgpu 30, llvmpipe) left the whole picture blank.
+pub fn caches_court(gpu: &Gpu, sample_count: u32) -> bool {
+    sample_count > 1
+        && gpu.adapter_info.device_type == wgpu::DeviceType::Cpu
+        && gpu.adapter_info.backend != wgpu::Backend::Gl
 }
 
 /// What a pass starts from.
