@@ -281,6 +281,23 @@ pub fn check_size_nonzero(size_px: [u32; 2]) -> Result<(), SnapshotError> {
     Ok(())
 }
 
+/// A pane draws the court of its first serve: where its serves are on courts that look
+/// different, the legend's line saying whose court it is (as the window's legend does).
+fn court_note(serves: &[SimulatedServe], group: &[usize]) -> Option<String> {
+    let first = serves.get(*group.first()?)?;
+    let look = |s: &SimulatedServe| SurfaceLook::of_surface_name(&s.court);
+    group
+        .iter()
+        .filter_map(|&i| serves.get(i))
+        .any(|s| look(s) != look(first))
+        .then(|| {
+            format!(
+                "court drawn: {}, {}'s (each serve bounces on its own)",
+                first.court, first.name
+            )
+        })
+}
+
 /// A device and renderer kept for several snapshots (tests and benchmarks reuse one).
 pub struct Snapshotter {
     gpu: Gpu,
@@ -453,6 +470,7 @@ impl Snapshotter {
                     .map(|(group, rect)| overlay::Legend {
                         rect_px: *rect,
                         rows: group.iter().filter_map(|&i| rows.get(i).cloned()).collect(),
+                        note: court_note(serves, group),
                     })
                     .collect()
             } else {
@@ -630,4 +648,40 @@ pub fn render_view(
         speed_unit: ui.state.units,
     };
     snapshotter.render_with_cameras(&serves, &options, &cameras)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn on(court: &str, name: &str) -> SimulatedServe {
+        let mut serve = crate::serve_file::presets::serve("kick").expect("shipped preset");
+        serve.court = court.into();
+        serve.name = name.into();
+        simulate_serves(&[serve])
+            .expect("serve simulates")
+            .remove(0)
+    }
+
+    #[test]
+    fn a_legend_says_whose_court_is_drawn_only_where_the_courts_look_different() {
+        let serves = [
+            on("clay", "kick"),
+            on("grass", "flat"),
+            on("itf-lab", "lab"),
+        ];
+        assert_eq!(
+            court_note(&serves, &[0, 1]).as_deref(),
+            Some("court drawn: clay, kick's (each serve bounces on its own)")
+        );
+        // The pane's first serve owns the court.
+        assert_eq!(
+            court_note(&serves, &[1, 0]).as_deref(),
+            Some("court drawn: grass, flat's (each serve bounces on its own)")
+        );
+        // One serve, or courts that look alike (itf-lab is drawn as hard): no line.
+        assert_eq!(court_note(&serves, &[0]), None);
+        let hard_and_lab = [on("hard", "flat"), on("itf-lab", "lab")];
+        assert_eq!(court_note(&hard_and_lab, &[0, 1]), None);
+    }
 }

@@ -60,6 +60,8 @@ pub struct Legend {
     pub rect_px: [u32; 4],
     /// Its serves.
     pub rows: Vec<ServeRow>,
+    /// A last line under the rows, if any ("court drawn: clay, kick's …").
+    pub note: Option<String>,
 }
 
 /// What the egui pass draws.
@@ -308,6 +310,14 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                         ui.label(
                             RichText::new(&row.detail)
                                 .size(detail_pt)
+                                .color(Color32::from_gray(205)),
+                        );
+                    }
+                    if let Some(note) = &legend.note {
+                        ui.label(
+                            RichText::new(note)
+                                .size(detail_pt)
+                                .italics()
                                 .color(Color32::from_gray(205)),
                         );
                     }
