@@ -20,7 +20,7 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
 use winit::window::{Window, WindowId};
 
-use crate::render::{Gpu, Pane, Renderer, Scene};
+use crate::render::{Camera, Gpu, Pane, Renderer, Scene};
 use crate::settings;
 use crate::sim::analysis::AnalysisThread;
 use crate::sim::SimThread;
@@ -210,6 +210,8 @@ struct Running {
     /// The last frame was drawn by `renderer` while `still_renderer` exists: draw once more,
     /// still, when things stop.
     settle_pending: bool,
+    /// The panes' cameras in the last frame drawn (a change means the camera moves).
+    last_cameras: Vec<Camera>,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
     view: view_target::ViewTarget,
@@ -317,6 +319,7 @@ impl Running {
             renderer,
             still_renderer,
             settle_pending: false,
+            last_cameras: Vec::new(),
             egui_state,
             egui_renderer,
             view,
@@ -455,13 +458,18 @@ impl Running {
                 .iter()
                 .map(|pane| window_scene(&self.ui, &pane.serves, request.time_s))
                 .collect();
-            // Playback alone keeps the camera still: where the MSAA renderer reuses a still
-            // court, it draws the replay over the court it drew before.
+            // A replay with a still camera: where the MSAA renderer reuses a still court, it
+            // draws the replay over the court it drew before. Any camera that differs from
+            // the last frame's (a wheel zoom, a view change) counts as moving.
             let still_caches = self
                 .still_renderer
                 .as_ref()
                 .is_some_and(Renderer::caches_court);
+            let cameras: Vec<Camera> = request.panes.iter().map(|p| p.camera).collect();
+            let camera_moved = !self.last_cameras.is_empty() && cameras != self.last_cameras;
+            self.last_cameras = cameras;
             let moving = (self.ui.state.playback.playing && !still_caches)
+                || camera_moved
                 || self.ui.rig.goal.is_some()
                 || self.egui_state.is_any_pointer_button_down()
                 || context.egui_is_using_pointer();

@@ -57,6 +57,12 @@ fn caches(s: &Snapshotter) -> bool {
         s.sample_count() > 1 && cpu_not_gl,
         "the court is cached with MSAA on a CPU adapter off OpenGL"
     );
+    if !s.caches_court() {
+        eprintln!(
+            "this adapter ({}) draws every court: only direct pictures are compared",
+            s.gpu().adapter_description()
+        );
+    }
     s.caches_court()
 }
 
@@ -100,6 +106,13 @@ fn a_moved_camera_draws_its_own_court_and_a_new_size_its_own_layer() {
         differing_bytes(&moved, &direct(&mut reference, &serves, &receiver)),
         0
     );
+    // Back to the broadcast view: the layer still holds its court.
+    let back = render(&mut s, &serves, &broadcast);
+    assert_eq!(s.reused_court(), cached);
+    assert_eq!(
+        differing_bytes(&back, &direct(&mut reference, &serves, &broadcast)),
+        0
+    );
     // The layer at a new size: drawn again at that size, then reused.
     let small = SnapshotOptions {
         size_px: [320, 180],
@@ -113,6 +126,33 @@ fn a_moved_camera_draws_its_own_court_and_a_new_size_its_own_layer() {
     let last = last.expect("three pictures");
     assert_eq!(
         differing_bytes(&last, &direct(&mut reference, &serves, &small)),
+        0
+    );
+}
+
+#[test]
+fn a_new_surface_under_the_same_camera_draws_its_own_court() {
+    let on = |court: &str| {
+        let mut kick = serve_with("kick", Default::default());
+        kick.court = court.into();
+        simulate_serves(&[kick]).expect("serve simulates")
+    };
+    let (hard, clay) = (on("hard"), on("clay"));
+    let mut s = snapshotter();
+    let cached = caches(&s);
+    let o = options(None, ViewName::Broadcast);
+    for _ in 0..3 {
+        render(&mut s, &hard, &o);
+    }
+    assert_eq!(s.reused_court(), cached);
+    let drawn = render(&mut s, &clay, &o);
+    assert!(
+        !s.reused_court(),
+        "a clay court is not the hard court of the layer"
+    );
+    let mut reference = snapshotter();
+    assert_eq!(
+        differing_bytes(&drawn, &direct(&mut reference, &clay, &o)),
         0
     );
 }
@@ -169,9 +209,15 @@ fn the_stands_stay_put_while_a_replay_runs() {
     let mut s = snapshotter();
     let cached = caches(&s);
     // Frames from contact to the end of the path: the ball passes the run-off in the last.
+    let mut reference = snapshotter();
     for frame in 0..6 {
-        let time_s = end_s * frame as f64 / 5.0;
-        render(&mut s, &serves, &options(Some(time_s), ViewName::Broadcast));
+        let o = options(Some(end_s * frame as f64 / 5.0), ViewName::Broadcast);
+        let drawn = render(&mut s, &serves, &o);
         assert_eq!(s.reused_court(), cached && frame >= 2, "frame {frame}");
+        assert_eq!(
+            differing_bytes(&drawn, &direct(&mut reference, &serves, &o)),
+            0,
+            "frame {frame}"
+        );
     }
 }

@@ -76,6 +76,67 @@ fn unreachable_targets_are_reported_with_the_reason() {
     );
 }
 
+/// Where a launch of `angles` at (elevation, azimuth) first lands, if it does.
+fn landing_of(
+    position: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    el: f64,
+    az: f64,
+) -> Option<DVec2> {
+    let spec = ServeSpec {
+        position_m: position,
+        launch: Launch::Angles(LaunchAngles {
+            elevation_rad: el.to_radians(),
+            azimuth_rad: az.to_radians(),
+            ..angles
+        }),
+    };
+    simulate(&spec, model)
+        .ok()?
+        .first_bounce()
+        .map(|b| b.position_m.truncate())
+}
+
+#[test]
+fn beyond_reach_the_closest_launch_is_the_closest_around_it_even_with_sidespin() {
+    // 35 km/h with 3000 rpm of sidespin carries about 10 m and curves the ball: the longest
+    // launch along the line to the target lands beside that line. The launch reported must be
+    // the nearest of its neighbourhood: no launch 0.05–0.5° away in elevation or azimuth
+    // lands more than 0.1 mm nearer (the searches stop at 1e-6°). Measured: 7.559 m, where the
+    // longest launch along the line lands 7.645 m away.
+    let flat = presets::serve("flat").unwrap();
+    let position = flat.spec.position_m;
+    let angles = LaunchAngles {
+        speed_mps: kmh_to_mps(35.0),
+        sidespin_rad_s: rpm_to_rad_s(3000.0),
+        ..flat.spec.launch.angles()
+    };
+    let target = DVec2::new(-3.0, 18.0);
+    let s = solve_aim(position, angles, &flat.model, target, 1e-4).unwrap();
+    assert_eq!(s.unreachable, Some(Unreachable::BeyondReach));
+    let (el, az) = (s.aim.elevation_deg, s.aim.azimuth_deg);
+    for step in [0.05, 0.2, 0.5] {
+        for (d_el, d_az) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
+            if let Some(l) = landing_of(position, angles, &flat.model, el + d_el, az + d_az) {
+                let miss = (l - target).length();
+                assert!(
+                    miss > s.aim.miss_m - 1e-4,
+                    "({d_el:+}°, {d_az:+}°) lands {miss:.4} m away, the reported {:.4} m",
+                    s.aim.miss_m
+                );
+            }
+        }
+    }
+    // And nearer than the longest launch along the straight line.
+    let to_target = target - position.truncate();
+    let straight_deg = to_target.x.atan2(to_target.y).to_degrees();
+    assert!(
+        (az - straight_deg).abs() > 1.0,
+        "azimuth {az}° vs {straight_deg}°"
+    );
+}
+
 fn window_area(speed_kmh: f64, topspin_rpm: f64) -> f64 {
     let spec = ServeSpec {
         position_m: DVec3::new(0.5, 0.3, 2.84),

@@ -191,9 +191,9 @@ pub fn solve_aim(
         elevation += SCAN_STEP_DEG;
     }
     let Some((mut hi, mut hi_shot)) = above else {
-        // Even the best elevation falls short.
-        // Even the best elevation falls short: the closest launch is the longest one, found
-        // by golden-section search around the best scanned elevation.
+        // Even the best elevation falls short: the closest launch starts from the longest one
+        // along the line to the target, found by golden-section search around the best
+        // scanned elevation.
         let (scanned, _) = closest.unwrap_or((0.0, f64::INFINITY));
         let range_at = |elevation: f64| -> Result<f64, SimError> {
             let shot = shooter.shoot(elevation, azimuth0)?;
@@ -203,9 +203,10 @@ pub fn solve_aim(
             })
         };
         let elevation = golden_max(range_at, scanned - SCAN_STEP_DEG, scanned + SCAN_STEP_DEG)?;
-        let shot = shooter.shoot(elevation, azimuth0)?;
+        let (elevation, azimuth) = closest_short(&shooter, target_m, elevation, azimuth0)?;
+        let shot = shooter.shoot(elevation, azimuth)?;
         return Ok(AimSolution {
-            aim: aim_of(shot, elevation, azimuth0, target_m, 0),
+            aim: aim_of(shot, elevation, azimuth, target_m, 0),
             unreachable: Some(Unreachable::BeyondReach),
         });
     };
@@ -312,6 +313,51 @@ pub fn solve_aim(
     Ok(AimSolution {
         aim: best,
         unreachable,
+    })
+}
+
+/// How far either side of the straight line to the target [`closest_short`] looks for the
+/// azimuth whose landing comes closest (deg): sidespin curves a serve a few degrees.
+const CLOSEST_AZIMUTH_WINDOW_DEG: f64 = 15.0;
+
+/// For a target beyond reach: from the longest launch along the straight line to the
+/// target (`elevation_deg`, `azimuth_deg`), the launch whose landing is nearest the target.
+/// Sidespin curves the path, so the longest launch along that line lands beside it;
+/// alternately the azimuth, then the elevation, is set to the one that lands nearest
+/// (golden-section searches), until neither moves by more than 1e-6°. Never farther than
+/// the launch it starts from.
+fn closest_short(
+    shooter: &Shooter<'_>,
+    target_m: DVec2,
+    elevation_deg: f64,
+    azimuth_deg: f64,
+) -> Result<(f64, f64), SimError> {
+    let nearness = |elevation: f64, azimuth: f64| -> Result<f64, SimError> {
+        let shot = shooter.shoot(elevation, azimuth)?;
+        Ok(shot
+            .landing_m
+            .map_or(f64::NEG_INFINITY, |l| -(l - target_m).length()))
+    };
+    let start = nearness(elevation_deg, azimuth_deg)?;
+    let (mut el, mut az) = (elevation_deg, azimuth_deg);
+    for _ in 0..8 {
+        let w = CLOSEST_AZIMUTH_WINDOW_DEG;
+        let az_new = golden_max(|a| nearness(el, a), (az - w).max(-89.0), (az + w).min(89.0))?;
+        let el_new = golden_max(
+            |e| nearness(e, az_new),
+            (el - SCAN_STEP_DEG).max(SCAN_FROM_DEG),
+            (el + SCAN_STEP_DEG).min(SCAN_TO_DEG),
+        )?;
+        let moved = (az_new - az).abs().max((el_new - el).abs());
+        (el, az) = (el_new, az_new);
+        if moved < 1e-6 {
+            break;
+        }
+    }
+    Ok(if nearness(el, az)? >= start {
+        (el, az)
+    } else {
+        (elevation_deg, azimuth_deg)
     })
 }
 

@@ -7,7 +7,9 @@
 //! from then on each pass copies the layer into its own targets (a plain texture copy) and
 //! draws only the serves (trails, balls, marks, the see-through net) on top. The result is
 //! the same picture, bit for bit, as drawing everything in one pass: the same pipelines draw
-//! the same triangles in the same order, split over two passes (`tests/render_cache.rs`).
+//! the same triangles, each pane's court before its serves as in one pass (all panes' courts
+//! come first, which changes nothing, as panes do not overlap), split over two passes
+//! (`tests/render_cache.rs`).
 //!
 //! The layer is keyed by what the court's pixels depend on ([`CourtKey`]): the target's
 //! size and, for each pane, its rectangle, its frame uniform (camera, sun, viewport) and its
@@ -138,6 +140,13 @@ impl CourtCache {
         });
     }
 
+    /// Forgets what the layer holds and the key before (the commands that would draw it did
+    /// not run): the next passes start afresh.
+    pub fn forget(&mut self) {
+        self.in_layer = None;
+        self.previous = None;
+    }
+
     /// The layer, once made.
     pub fn layer(&self) -> Option<&CourtLayer> {
         self.layer.as_ref()
@@ -184,6 +193,28 @@ mod tests {
         assert_eq!(cache.plan(key(1.0)), CourtPlan::Direct);
         assert_eq!(cache.plan(key(1.0)), CourtPlan::Build);
         assert_eq!(cache.plan(key(1.0)), CourtPlan::Reuse);
+    }
+
+    #[test]
+    fn a_new_target_size_is_a_new_court_even_with_the_same_panes() {
+        let mut cache = CourtCache::default();
+        cache.plan(key(0.0));
+        cache.plan(key(0.0));
+        let mut larger = key(0.0);
+        larger.size_px = [1920, 1080];
+        assert_eq!(cache.plan(larger), CourtPlan::Direct);
+    }
+
+    #[test]
+    fn a_forgotten_layer_is_drawn_again() {
+        let mut cache = CourtCache::default();
+        cache.plan(key(0.0));
+        assert_eq!(cache.plan(key(0.0)), CourtPlan::Build);
+        // The commands that drew it failed.
+        cache.forget();
+        assert_eq!(cache.plan(key(0.0)), CourtPlan::Direct);
+        assert_eq!(cache.plan(key(0.0)), CourtPlan::Build);
+        assert_eq!(cache.plan(key(0.0)), CourtPlan::Reuse);
     }
 
     #[test]

@@ -1,10 +1,12 @@
 //! The renderer: long-lived pipelines and static meshes (court, lines, net, sphere), plus
-//! per-scene draw data ([`PreparedScene`]: trails, balls, marks), encoded into one 3D pass
+//! per-scene draw data ([`PreparedScene`]: trails, balls, marks), encoded into a 3D pass
 //! that draws into any `wgpu::TextureView` of [`super::TARGET_FORMAT`].
 //!
 //! With MSAA the pass draws into a multisampled colour texture resolved into the target,
-//! and a multisampled depth texture that is never resolved (OpenGL cannot). A pass whose court
-//! is the same as the pass before reuses it from the court layer ([`super::court_cache`]).
+//! and a multisampled depth texture that is never resolved (OpenGL cannot). A picture whose
+//! court is the same as the picture before takes it from the court layer
+//! ([`super::court_cache`]): a pass drawing the court into the layer (once), copies of the
+//! layer into the multisampled textures, and the pass drawing the serves over them.
 
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -136,10 +138,18 @@ impl Renderer {
         self.court_cache.is_some()
     }
 
-    /// Whether the last pass encoded reused the court of the passes before it (copied it from
-    /// the court layer) instead of drawing it.
+    /// Whether the last picture encoded reused the court of the pictures before it (copied
+    /// it from the court layer) instead of drawing it.
     pub fn reused_court(&self) -> bool {
         self.last_plan == CourtPlan::Reuse
+    }
+
+    /// Forgets the court layer's contents, so that the next pictures draw their court again:
+    /// for commands that were encoded but never ran (a failed submit, a validation error).
+    pub fn forget_court(&mut self) {
+        if let Some(cache) = self.court_cache.as_mut() {
+            cache.forget();
+        }
     }
 
     /// The MSAA sample count this renderer draws with.
@@ -208,8 +218,8 @@ impl Renderer {
         });
     }
 
-    /// Encodes the 3D pass of `prepared`, seen by `camera`, into `target` (a view of a
-    /// [`TARGET_FORMAT`] texture of `size_px`, cleared first).
+    /// Encodes the 3D picture of `prepared`, seen by `camera`, into `target` (a view of a
+    /// [`TARGET_FORMAT`] texture of `size_px`, drawn over whole).
     ///
     /// The camera goes to the GPU through `queue.write_buffer`, which takes effect at the next
     /// submit: encode one picture per submit (as a window frame or a snapshot does).
@@ -275,13 +285,15 @@ impl Renderer {
         &self.frame_slots[index].1
     }
 
-    /// Encodes one 3D pass over `target` (cleared first) drawing every pane in its own
-    /// rectangle with its own camera and scene. Encode one such pass per submit (the cameras
-    /// go to the GPU through `queue.write_buffer`).
+    /// Encodes one 3D picture over `target` (black where no pane is) drawing every pane in
+    /// its own rectangle with its own camera and scene. Encode one such picture per submit
+    /// (the cameras go to the GPU through `queue.write_buffer`), and submit it.
     ///
-    /// With a court cache, a pass whose court (size, panes, cameras, surfaces, stands) is the
-    /// same as the pass before draws it into the court layer first, and later such passes
-    /// copy it from there and draw only the serves; the picture is the same either way.
+    /// With a court cache, a picture whose court (size, panes, cameras, surfaces, stands) is
+    /// the same as the picture before draws it into the court layer first, and later such
+    /// pictures copy it from there and draw only the serves; the picture is the same either
+    /// way. The layer counts as drawn from this call on: if the commands are not submitted,
+    /// or the submit fails, call [`Self::forget_court`].
     pub fn encode_panes(
         &mut self,
         gpu: &Gpu,
@@ -349,7 +361,12 @@ impl Renderer {
                 self.draw_court(&mut pass, pane);
             }
         }
-        if let (Some(layer), Some((msaa, _))) = (layer, &targets.msaa_colour) {
+        // The layer reaches the scene pass only through these copies.
+        let copied = match (layer, &targets.msaa_colour) {
+            (Some(layer), Some((msaa, _))) => Some((layer, msaa)),
+            _ => None,
+        };
+        if let Some((layer, msaa)) = copied {
             let whole = wgpu::Extent3d {
                 width: size_px[0],
                 height: size_px[1],
@@ -366,7 +383,7 @@ impl Renderer {
                 whole,
             );
         }
-        let keep = if layer.is_some() {
+        let keep = if copied.is_some() {
             Keep::Layer
         } else {
             Keep::Nothing
@@ -374,7 +391,7 @@ impl Renderer {
         let mut pass = begin_pass(encoder, "scene", (view, resolve_target), depth, keep, false);
         for (index, pane) in panes.iter().enumerate() {
             pane_setup(&mut pass, &self.frame_slots[index].1, pane);
-            if layer.is_none() {
+            if copied.is_none() {
                 self.draw_court(&mut pass, pane);
             }
             self.draw_serves(&mut pass, pane);

@@ -490,10 +490,14 @@ impl Snapshotter {
         self.gpu.queue.submit(extra);
         for scope in [out_of_memory, validation] {
             if let Some(error) = pollster::block_on(scope.pop()) {
+                // The commands did not all run: a court layer they drew cannot be trusted.
+                self.renderer.forget_court();
                 return Err(RenderError::Gpu(error.to_string()).into());
             }
         }
-        let rgba = read_rgba(&self.gpu, &buffer, padded, size_px)?;
+        let rgba = read_rgba(&self.gpu, &buffer, padded, size_px).inspect_err(|_| {
+            self.renderer.forget_court();
+        })?;
         Ok(Picture {
             size_px,
             rgba,
