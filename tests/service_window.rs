@@ -155,6 +155,47 @@ fn window_area(speed_kmh: f64, topspin_rpm: f64) -> f64 {
         .area_deg2()
 }
 
+#[test]
+fn a_slow_serve_that_cannot_reach_the_deep_corners_still_has_its_window() {
+    // 50 km/h from 2.84 m cannot carry to the box's far corners (about 18.2 m), but it
+    // reaches the front of the box: `solve` lands it on (-1.5, 14.5) m, and the map must show
+    // in-launches there, topped by the longest launch (no lobs above it). It used to fall back
+    // to a grid around the serve's own -6.5° aim, where every launch hits the net.
+    let flat = presets::serve("flat").unwrap();
+    let mut spec = flat.spec;
+    let angles = spec.launch.angles();
+    spec.launch = Launch::Angles(LaunchAngles {
+        speed_mps: kmh_to_mps(50.0),
+        ..angles
+    });
+    let window = service_window(&spec, &flat.model, 51, 2).unwrap();
+    let front = solve_aim(
+        spec.position_m,
+        spec.launch.angles(),
+        &flat.model,
+        DVec2::new(-1.5, 14.5),
+        1e-4,
+    )
+    .unwrap();
+    assert_eq!(front.unreachable, None);
+    let grid = window.map.grid;
+    assert!(
+        (grid.elevation.min_deg..=grid.elevation.max_deg).contains(&front.aim.elevation_deg),
+        "the front of the box ({:.2}°) lies in the grid {:?}",
+        front.aim.elevation_deg,
+        grid.elevation
+    );
+    // Brody: slower, larger. 60 km/h reaches the deep corners; 50 km/h's window is larger.
+    let at_60 = window_area(60.0, 0.0);
+    assert!(
+        window.map.area_deg2() > at_60,
+        "{} deg² at 50 km/h, {at_60} at 60",
+        window.map.area_deg2()
+    );
+    // No lobs: the grid stops near the longest launch (its range peaks near 40° here).
+    assert!(grid.elevation.max_deg < 50.0, "{:?}", grid.elevation);
+}
+
 /// Brody (2003) and Cross & Lindsey: the faster the serve, the smaller the window; topspin
 /// opens it. Each step here changes the area by more than 10 % (measured: 150 → 230 km/h
 /// flat shrinks it from about 30 to 16 deg²; 0 → 3000 rpm at 160 km/h grows it from 24 to 41).

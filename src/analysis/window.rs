@@ -412,13 +412,16 @@ pub fn compute_map(
 
 /// Angles that cover the box for this serve: from just under the net-skimming elevation to
 /// just over the deepest corner, and across both far corners and the near corners the
-/// net-skimming path reaches. `None` when the box's far corners are out of reach.
+/// net-skimming path reaches. A slow serve that cannot reach a far corner is covered up to
+/// its longest launch toward it (the part of the box it can reach), and the grid's top is
+/// then a cap (returned with the grid): above it lie the lobs. `None` when a far corner is
+/// only kept out by the net.
 fn covering_grid(
     position_m: DVec3,
     angles: LaunchAngles,
     model: &Model,
     n: usize,
-) -> Result<Option<WindowGrid>, SimError> {
+) -> Result<Option<(WindowGrid, Option<f64>)>, SimError> {
     let rect = BoxSide::for_server_x(position_m.x).rect();
     let inset = 0.05;
     let far = [
@@ -427,12 +430,19 @@ fn covering_grid(
     ];
     let mut elevations = Vec::new();
     let mut azimuths = Vec::new();
+    let mut beyond_reach = false;
     for target in far {
         let solution = solve_aim(position_m, angles, model, target, 1e-3)?;
         // Near enough bounds the grid: the seed model's landings jump by a few centimetres.
-        if !matches!(solution.unreachable, None | Some(Unreachable::StepGrid)) {
+        // Beyond reach, the closest launch is the longest toward the corner: the grid runs up
+        // to it, and what the serve reaches of the box lies below it.
+        if !matches!(
+            solution.unreachable,
+            None | Some(Unreachable::StepGrid) | Some(Unreachable::BeyondReach)
+        ) {
             return Ok(None);
         }
+        beyond_reach |= solution.unreachable == Some(Unreachable::BeyondReach);
         let a = solution.aim;
         elevations.push(a.elevation_deg);
         azimuths.push(a.azimuth_deg);
@@ -464,11 +474,13 @@ fn covering_grid(
         min_deg: v.iter().copied().fold(f64::INFINITY, f64::min),
         max_deg: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
     };
-    Ok(Some(WindowGrid {
+    let grid = WindowGrid {
         elevation: range(&elevations).padded(0.12, 0.05),
         azimuth: range(&azimuths).padded(0.12, 0.1),
         n,
-    }))
+    };
+    let cap = beyond_reach.then_some(grid.elevation.max_deg);
+    Ok(Some((grid, cap)))
 }
 
 /// The grid around the serve's own aim, for a serve whose box is out of reach.
@@ -504,13 +516,15 @@ pub fn service_window(
         angles.elevation_rad.to_degrees(),
         angles.azimuth_rad.to_degrees(),
     );
-    let mut grid = covering_grid(spec.position_m, angles, &fast, n)?
-        .unwrap_or_else(|| grid_around_aim(aim_deg, n));
+    let (mut grid, elevation_cap_deg) = covering_grid(spec.position_m, angles, &fast, n)?
+        .unwrap_or_else(|| (grid_around_aim(aim_deg, n), None));
     let mut map = compute_map(spec.position_m, angles, &fast, grid, threads)?;
     // The corners bound the window for every serve tried; should spin bend it past the
     // grid anyway, widen that side and fly again.
     for _ in 0..3 {
-        let [low, high, left, right] = map.touches_edge();
+        let [low, mut high, left, right] = map.touches_edge();
+        // A slow serve's longest launch tops the grid: higher ones are lobs.
+        high &= elevation_cap_deg.is_none();
         if !(low || high || left || right) {
             break;
         }
