@@ -68,9 +68,63 @@ fn an_unreachable_target_is_said_plainly_with_exit_1() {
     assert_eq!(out.status.code(), Some(1));
     let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(d["reachable"], false);
-    assert_eq!(d["reason"], "every path to the target hits the net");
+    assert_eq!(
+        d["reason"],
+        "every low (serve-like) path to the target hits the net"
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("the closest lands"), "{stderr}");
+    // A lob carries there: the solver says so, and a launch at that elevation along the
+    // straight line carries the target's distance along it, to 1 cm (the elevation is
+    // bisected to 1e-6°; its azimuth is not corrected for the spin's curve).
+    let lob = d["lob_elevation_deg"].as_f64().unwrap();
+    assert!((60.0..89.0).contains(&lob), "{lob}");
+    let straight_deg = (-1.5f64).atan2(12.0).to_degrees();
+    let s = json(&[
+        "simulate",
+        "--preset",
+        "flat",
+        "--elevation-deg",
+        &format!("{lob}"),
+        "--azimuth-deg",
+        &format!("{straight_deg}"),
+        "--json",
+    ]);
+    let p = s["bounces"][0]["position_m"].as_array().unwrap();
+    // Range along the line from the contact point (0.5, 0.3) to the target.
+    let (dx, dy) = (p[0].as_f64().unwrap() - 0.5, p[1].as_f64().unwrap() - 0.3);
+    let range_m = (dx * -1.5 + dy * 12.0) / 1.5f64.hypot(12.0);
+    assert!(
+        (range_m - 1.5f64.hypot(12.0)).abs() < 0.01,
+        "the lob carries {range_m} m along the line"
+    );
+    // The closest launch skims the cord; as printed (1e-4°) and typed back in, it clears.
+    // At (−2, 15) the launch 1e-10° over the cord, rounded, went into the net.
+    for target in ["-1,12.3", "-2,15"] {
+        let out = spinlab(&["solve", "--preset", "flat", "--target", target, "--json"]);
+        assert_eq!(out.status.code(), Some(1));
+        let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let (el, az) = (
+            d["elevation_deg"].as_f64().unwrap(),
+            d["azimuth_deg"].as_f64().unwrap(),
+        );
+        let (el, az) = (format!("{el:.4}"), format!("{az:.4}"));
+        let s = json(&[
+            "simulate",
+            "--preset",
+            "flat",
+            "--elevation-deg",
+            &el,
+            "--azimuth-deg",
+            &az,
+            "--json",
+        ]);
+        assert!(
+            s["net"]["clearance_m"].as_f64().unwrap() > 0.0,
+            "{target}: {el}°, {az}°: {}",
+            s["net"]
+        );
+    }
     // The seed kick misses (−1, 17) by 3 cm, under one 1 ms step of travel (4.5 cm at
     // 161.6 km/h), over the net: its step grid is the reason, though trial aims on the way
     // hit the net.

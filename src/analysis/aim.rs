@@ -58,7 +58,7 @@ impl Unreachable {
     pub fn describe(self) -> &'static str {
         match self {
             Unreachable::BeyondReach => "the target is beyond reach at this speed and spin",
-            Unreachable::NetInTheWay => "every path to the target hits the net",
+            Unreachable::NetInTheWay => "every low (serve-like) path to the target hits the net",
             Unreachable::StepGrid => {
                 "the seed model finds contact on its 1 ms step grid, so its landings jump by a few cm and none lands exactly there"
             }
@@ -73,6 +73,11 @@ pub struct AimSolution {
     pub aim: Aim,
     /// `None` when `aim` lands within the tolerance.
     pub unreachable: Option<Unreachable>,
+    /// Where the net is in the way of every low path: the elevation of a lob (the high
+    /// branch, along the straight line to the target) whose range is the target's, if one
+    /// carries that far. The solver aims serves only; this says the target is not out of
+    /// reach of every launch.
+    pub lob_elevation_deg: Option<f64>,
 }
 
 /// One simulated launch.
@@ -148,6 +153,60 @@ pub fn solve_aim(
     target_m: DVec2,
     tolerance_m: f64,
 ) -> Result<AimSolution, SimError> {
+    let mut solution = solve_low(position_m, angles, model, target_m, tolerance_m)?;
+    if solution.unreachable == Some(Unreachable::NetInTheWay) {
+        let shooter = Shooter {
+            position_m,
+            angles,
+            model,
+        };
+        solution.lob_elevation_deg = lob_elevation(&shooter, target_m)?;
+    }
+    Ok(solution)
+}
+
+/// The high branch's elevation (deg) along the straight line to `target_m` whose range is
+/// the target's: scanned down from 88.5° in 1.5° steps to the first launch that carries that
+/// far (and lands), then bisected to 1e-6°. `None` if no launch down to 30° carries that far.
+fn lob_elevation(shooter: &Shooter<'_>, target_m: DVec2) -> Result<Option<f64>, SimError> {
+    let to_target = target_m - shooter.position_m.truncate();
+    let azimuth = to_target.x.atan2(to_target.y).to_degrees();
+    let d = to_target.normalize();
+    let reaches = |elevation: f64| -> Result<bool, SimError> {
+        let shot = shooter.shoot(elevation, azimuth)?;
+        Ok(shot.landing_m.is_some() && shooter.range_along(&shot, d) >= to_target.length())
+    };
+    let mut above = 88.5;
+    if reaches(above)? {
+        return Ok(Some(above));
+    }
+    let mut below = above - SCAN_STEP_DEG;
+    while below >= 30.0 {
+        if reaches(below)? {
+            while above - below > 1e-6 {
+                let mid = 0.5 * (above + below);
+                if reaches(mid)? {
+                    below = mid;
+                } else {
+                    above = mid;
+                }
+            }
+            return Ok(Some(below));
+        }
+        above = below;
+        below -= SCAN_STEP_DEG;
+    }
+    Ok(None)
+}
+
+/// [`solve_aim`] on the low branch only.
+fn solve_low(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    target_m: DVec2,
+    tolerance_m: f64,
+) -> Result<AimSolution, SimError> {
     let shooter = Shooter {
         position_m,
         angles,
@@ -208,6 +267,7 @@ pub fn solve_aim(
         return Ok(AimSolution {
             aim: aim_of(shot, elevation, azimuth, target_m, 0),
             unreachable: Some(Unreachable::BeyondReach),
+            lob_elevation_deg: None,
         });
     };
     let Some((mut lo, mut lo_shot)) = below else {
@@ -215,6 +275,7 @@ pub fn solve_aim(
         return Ok(AimSolution {
             aim: aim_of(hi_shot, hi, azimuth0, target_m, 0),
             unreachable: Some(Unreachable::BeyondReach),
+            lob_elevation_deg: None,
         });
     };
     while hi - lo > 1e-10 {
@@ -230,10 +291,15 @@ pub fn solve_aim(
     }
     if lo_shot.net && shooter.range_along(&hi_shot, d) - range_target > tolerance_m {
         // The range jumps across the target where the ball starts clearing the net: the
-        // shortest path over the net lands past it.
+        // shortest path over the net lands past it. That path skims the cord (by 1e-10°), so
+        // the launch given is the first one over the net on the grid of the angles as printed
+        // (1e-4°): typed back in, it clears.
+        let (elevation, azimuth, shot) =
+            clearing_on_print_grid(&shooter, hi, azimuth0)?.unwrap_or((hi, azimuth0, hi_shot));
         return Ok(AimSolution {
-            aim: aim_of(hi_shot, hi, azimuth0, target_m, 0),
+            aim: aim_of(shot, elevation, azimuth, target_m, 0),
             unreachable: Some(Unreachable::NetInTheWay),
+            lob_elevation_deg: None,
         });
     }
 
@@ -313,7 +379,32 @@ pub fn solve_aim(
     Ok(AimSolution {
         aim: best,
         unreachable,
+        lob_elevation_deg: None,
     })
+}
+
+/// The step of the angles as `spinlab solve` prints them (deg).
+pub const PRINTED_ANGLE_STEP_DEG: f64 = 1e-4;
+
+/// From a launch that skims the net (`elevation_deg` just over it), the first launch on the
+/// grid of printed angles ([`PRINTED_ANGLE_STEP_DEG`]) that lands: the azimuth rounded, the
+/// elevation rounded up, then raised a step at a time (ten at most). `None` if none lands.
+fn clearing_on_print_grid(
+    shooter: &Shooter<'_>,
+    elevation_deg: f64,
+    azimuth_deg: f64,
+) -> Result<Option<(f64, f64, Shot)>, SimError> {
+    let step = PRINTED_ANGLE_STEP_DEG;
+    let azimuth = (azimuth_deg / step).round() * step;
+    let first = (elevation_deg / step).ceil();
+    for k in 0..10 {
+        let elevation = (first + k as f64) * step;
+        let shot = shooter.shoot(elevation, azimuth)?;
+        if shot.landing_m.is_some() {
+            return Ok(Some((elevation, azimuth, shot)));
+        }
+    }
+    Ok(None)
 }
 
 /// How far either side of the straight line to the target [`closest_short`] looks for the

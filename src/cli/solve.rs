@@ -11,7 +11,8 @@ use spinlab::physics::{Call, Launch};
 /// How close to the target a solution must land (m).
 pub const TOLERANCE_M: f64 = 1e-4;
 
-/// Accepted target coordinates (m): the court and its surround.
+/// Accepted target coordinates (m): the court and its surround (y: in front of the contact
+/// point, up to the far end).
 const TARGET_X_RANGE_M: (f64, f64) = (-10.0, 10.0);
 const TARGET_Y_RANGE_M: (f64, f64) = (0.0, 40.0);
 
@@ -48,6 +49,8 @@ struct Report<'a> {
     net_clearance_m: Option<f64>,
     call: &'a Call,
     iterations: u32,
+    /// Where the net stops every low path: a lob's elevation that carries to the target.
+    lob_elevation_deg: Option<f64>,
 }
 
 /// How far the closest launch lands from the target, when it lands at all.
@@ -70,15 +73,12 @@ pub struct Unsolved {
 }
 
 pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
-    for (name, value, (lo, hi)) in [
-        ("--target x", args.target[0], TARGET_X_RANGE_M),
-        ("--target y", args.target[1], TARGET_Y_RANGE_M),
-    ] {
-        if !(lo..=hi).contains(&value) {
-            return Err(usage(format!(
-                "{name}: {value} is out of range; accepted {lo} to {hi} m"
-            )));
-        }
+    let (lo, hi) = TARGET_X_RANGE_M;
+    if !(lo..=hi).contains(&args.target[0]) {
+        return Err(usage(format!(
+            "--target x: {} is out of range; accepted {lo} to {hi} m",
+            args.target[0]
+        )));
     }
     for (flag, given) in [
         ("--elevation-deg", args.serve.elevation_deg.is_some()),
@@ -93,9 +93,10 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
     let serve = args.serve.single()?;
     serve.spec.check()?;
     serve.model.check()?;
-    // A serve goes toward the net: the target must lie in front of the contact point.
+    // A serve goes toward the net: the target must lie in front of the contact point (and on
+    // the court or its surround).
     let contact_y_m = serve.spec.position_m.y;
-    if args.target[1] <= contact_y_m {
+    if !(args.target[1] > contact_y_m && args.target[1] <= TARGET_Y_RANGE_M.1) {
         return Err(usage(format!(
             "--target y: {} is out of range; accepted above {} m (in front of the server, \
              up to {} m)",
@@ -113,7 +114,11 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
         target,
         TOLERANCE_M,
     )?;
-    let AimSolution { aim, unreachable } = &solution;
+    let AimSolution {
+        aim,
+        unreachable,
+        lob_elevation_deg,
+    } = &solution;
     let net_clearance_m = aim.trajectory.net.and_then(|n| n.clearance_m);
     if args.json {
         let report = Report {
@@ -128,6 +133,7 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
             net_clearance_m,
             call: &aim.trajectory.call,
             iterations: aim.iterations,
+            lob_elevation_deg: *lob_elevation_deg,
         };
         say!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
@@ -184,6 +190,12 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
                 .unwrap_or_default()
         )?;
         say!("  iterations {}", aim.iterations)?;
+        if let Some(lob) = lob_elevation_deg {
+            say!(
+                "  a lob      at about {:+.1}° (straight at the target) carries there; solve aims serves, the low branch",
+                lob
+            )?;
+        }
     }
     if let Some(u) = unreachable {
         return Err(Unsolved {
