@@ -150,7 +150,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         } else {
             Layout::Overlay
         },
-        legend: !args.no_legend && (serves.len() > 1 || args.split),
+        legend: legend_wanted(serves.len(), args.split, args.ui, args.no_legend),
         // (`snapshot_frames` frames every frame for the whole paths itself.)
         frame_whole_paths: false,
         speed_unit: spinlab::ui::units::SpeedUnit::Kmh,
@@ -243,4 +243,27 @@ fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>
         )));
     }
     Ok(serves)
+}
+
+/// Whether a snapshot draws legends over its view: over each split pane, and over the overlay
+/// of several serves unless `--ui`'s panel already lists them; never with `--no-legend`.
+fn legend_wanted(serves: usize, split: bool, ui: bool, no_legend: bool) -> bool {
+    !no_legend && (split || (serves > 1 && !ui))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::legend_wanted;
+
+    #[test]
+    fn the_overlay_legend_is_left_to_the_panel_with_ui() {
+        // Several serves in one view: a legend, unless the panel lists them.
+        assert!(legend_wanted(3, false, false, false));
+        assert!(!legend_wanted(3, false, true, false));
+        // Split panes keep theirs (the panel does not say which pane is which).
+        assert!(legend_wanted(3, true, true, false));
+        // One serve in one view needs none; --no-legend wins.
+        assert!(!legend_wanted(1, false, false, false));
+        assert!(!legend_wanted(3, true, false, true));
+    }
 }
