@@ -150,7 +150,8 @@ pub enum ViewName {
     Side,
     /// Straight down, the court across the picture.
     Top,
-    /// From behind the receiver, looking back at the server.
+    /// From behind the receiver, looking back at the server: a fixed eye 7 m behind the far
+    /// baseline, which does not frame the paths (those that come past it leave the picture).
     Receiver,
     /// From just behind the server's contact point, down the court.
     Server,
@@ -183,7 +184,7 @@ impl ViewName {
     }
 
     /// The camera of this view for an image of `size_px`, framing the court and every point
-    /// of `path_points_m` (the serves' paths).
+    /// of `path_points_m` (the serves' paths); the receiver's view is the receiver's fixed eye.
     pub fn camera(self, path_points_m: &[Vec3], size_px: [u32; 2]) -> Camera {
         let net_y = court::NET_Y_M as f32;
         let far_y = court::FAR_BASELINE_Y_M as f32;
