@@ -180,8 +180,14 @@ pub fn draw(window: &ServiceWindow, title: &str) -> Canvas {
         y += 30;
     }
     y += 10;
+    // The serve's own aim, where it lies on the map; the legend says when it does not.
+    let (el, az) = window.aim_deg;
+    let (aim_x, aim_y) = area.angle_px(&grid.elevation, &grid.azimuth, el, az);
+    let inside = |v: f64, lo: i64| v >= lo as f64 && v < (lo + side) as f64;
+    let aim_on_map = inside(aim_x, left) && inside(aim_y, top);
     draw_cross(&mut canvas, legend_x + 9, y + 9);
-    canvas.text("aim", legend_x + 26, y + 2, FONT_SCALE, INK);
+    let aim_label = if aim_on_map { "aim" } else { "aim: off map" };
+    canvas.text(aim_label, legend_x + 26, y + 2, FONT_SCALE, INK);
     y += 40;
     canvas.text(
         &format!("{:.2} deg²", map.area_deg2()),
@@ -199,12 +205,8 @@ pub fn draw(window: &ServiceWindow, title: &str) -> Canvas {
         INK,
     );
 
-    // The serve's own aim (only if it lies on the map).
-    let (el, az) = window.aim_deg;
-    let (x, y) = area.angle_px(&grid.elevation, &grid.azimuth, el, az);
-    let inside = |v: f64, lo: i64| v >= lo as f64 && v < (lo + side) as f64;
-    if inside(x, left) && inside(y, top) {
-        draw_cross(&mut canvas, x.round() as i64, y.round() as i64);
+    if aim_on_map {
+        draw_cross(&mut canvas, aim_x.round() as i64, aim_y.round() as i64);
     }
     canvas
 }
@@ -220,6 +222,32 @@ fn draw_cross(canvas: &mut Canvas, x: i64, y: i64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_aim_off_the_map_is_said_in_the_legend_and_not_drawn() {
+        let flat = crate::serve_file::presets::serve("flat").expect("shipped preset");
+        let window = crate::analysis::window::service_window(&flat.spec, &flat.model, 21, 1)
+            .expect("window computes");
+        let on_map = draw(&window, "flat");
+        let mut off = window.clone();
+        off.aim_deg = (30.0, off.aim_deg.1);
+        let off_map = draw(&off, "flat");
+        // The legend's aim row (right of the map, below the four outcomes) reads differently,
+        // and the map itself lost its cross.
+        let area = PlotArea::of(21);
+        let (left, top, side) = (area.left_px, area.top_px, area.side_px());
+        let differs = |x0: i64, y0: i64, w: i64, h: i64| {
+            (y0..y0 + h).any(|y| {
+                (x0..x0 + w)
+                    .any(|x| on_map.pixel(x as u32, y as u32) != off_map.pixel(x as u32, y as u32))
+            })
+        };
+        assert!(
+            differs(left + side + 46 + 48, top + 130, 120, 20),
+            "legend row"
+        );
+        assert!(differs(left, top, side, side), "the cross on the map");
+    }
 
     #[test]
     fn tick_steps_are_round() {
