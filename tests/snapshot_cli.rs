@@ -94,6 +94,11 @@ fn an_unwritable_path_fails_with_one_line() {
         stderr.contains("/proc/spinlab-x.png") && !stderr.contains("panicked"),
         "{stderr}"
     );
+    // It names the flag and what it accepts.
+    assert!(
+        stderr.contains("spinlab: --out: cannot write") && stderr.contains("accepted a path"),
+        "{stderr}"
+    );
 }
 
 #[test]

@@ -177,6 +177,15 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
              accepted sizes its memory holds, e.g. up to 3840x2160",
             args.size
         )),
+        // Name the flag, and what it accepts.
+        Err(error @ SnapshotError::Write { .. }) => Err(anyhow::anyhow!(
+            "{}: {error}; accepted a path where this user may write",
+            if args.frames.is_some() {
+                "--frames"
+            } else {
+                "--out"
+            }
+        )),
         // The library's messages name the file or the adapter already.
         Err(error) => Err(error.into()),
     }
