@@ -281,6 +281,37 @@ pub fn check_size_nonzero(size_px: [u32; 2]) -> Result<(), SnapshotError> {
     Ok(())
 }
 
+/// Where the balls of a pane's serves are drawn (at `time_s`, or at their ends) and where
+/// they bounced by then, in the picture's pixels: what its legend must not cover.
+fn keep_clear_px(
+    serves: &[SimulatedServe],
+    group: &[usize],
+    rect_px: [u32; 4],
+    camera: &Camera,
+    time_s: Option<f64>,
+) -> Vec<[f32; 2]> {
+    let [x, y, w, h] = rect_px;
+    let mut points = Vec::new();
+    for serve in group.iter().filter_map(|&i| serves.get(i)) {
+        let trajectory = &serve.trajectory;
+        let ball = match time_s {
+            Some(t) => trajectory.state_at(t).map(|s| s.position_m),
+            None => trajectory.samples.last().map(|s| s.position_m),
+        };
+        let bounces = trajectory
+            .bounces
+            .iter()
+            .filter(|b| time_s.is_none_or(|t| b.t_s <= t))
+            .map(|b| b.position_m);
+        for p in ball.into_iter().chain(bounces) {
+            if let Some(px) = camera.pixel_of(p.as_vec3(), [w, h]) {
+                points.push([px.x + x as f32, px.y + y as f32]);
+            }
+        }
+    }
+    points
+}
+
 /// A pane draws the court of its first serve: where its serves are on courts that look
 /// different, the legend's line saying whose court it is (as the window's legend does).
 fn court_note(serves: &[SimulatedServe], group: &[usize]) -> Option<String> {
@@ -467,10 +498,12 @@ impl Snapshotter {
                 groups
                     .iter()
                     .zip(&rects)
-                    .map(|(group, rect)| overlay::Legend {
+                    .zip(&pane_cameras)
+                    .map(|((group, rect), camera)| overlay::Legend {
                         rect_px: *rect,
                         rows: group.iter().filter_map(|&i| rows.get(i).cloned()).collect(),
                         note: court_note(serves, group),
+                        keep_clear_px: keep_clear_px(serves, group, *rect, camera, options.time_s),
                     })
                     .collect()
             } else {

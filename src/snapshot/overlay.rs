@@ -62,6 +62,8 @@ pub struct Legend {
     pub rows: Vec<ServeRow>,
     /// A last line under the rows, if any ("court drawn: clay, kick's …").
     pub note: Option<String>,
+    /// Points of the picture the legend should not cover (px): the balls and the bounces.
+    pub keep_clear_px: Vec<[f32; 2]>,
 }
 
 /// What the egui pass draws.
@@ -121,8 +123,9 @@ impl Overlay {
         );
         let mut textures = egui::TexturesDelta::default();
         let mut output = None;
-        // Two passes: the first lays out and loads fonts, the second paints settled sizes.
-        for _ in 0..2 {
+        // Three passes: the first lays out and loads fonts, the second settles the sizes, and
+        // the third paints, with each legend in a corner chosen by its settled size.
+        for _ in 0..3 {
             let input = still_input(screen, gpu.max_texture_side_px(), pixels_per_point, 0.0);
             let mut full = self.context.run_ui(input, |ui| {
                 if let Some(rows) = content.panel {
@@ -259,12 +262,54 @@ fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
         });
 }
 
-/// A legend in the top left corner of its pane: a swatch of each serve's colour, its name,
-/// surface and model, and its call with the margin.
+/// Where a legend of `size` (points) goes in `pane` (points): the first corner of top left,
+/// top right, bottom left, bottom right whose box (8 points in from the pane's edges) covers
+/// none of `keep_clear` (points) or comes within 6 points of one; top left when every
+/// corner does, or before the size is known.
+fn legend_corner(
+    pane: egui::Rect,
+    size: Option<egui::Vec2>,
+    keep_clear: &[egui::Pos2],
+) -> egui::Pos2 {
+    let inset = egui::vec2(8.0, 8.0);
+    let top_left = pane.min + inset;
+    let Some(size) = size else {
+        return top_left;
+    };
+    let corners = [
+        top_left,
+        egui::pos2(pane.max.x - inset.x - size.x, pane.min.y + inset.y),
+        egui::pos2(pane.min.x + inset.x, pane.max.y - inset.y - size.y),
+        pane.max - inset - size,
+    ];
+    corners
+        .into_iter()
+        .find(|&at| {
+            // A ball is drawn a few points across: keep a margin round each point.
+            let covered = egui::Rect::from_min_size(at, size).expand(6.0);
+            !keep_clear.iter().any(|p| covered.contains(*p))
+        })
+        .unwrap_or(top_left)
+}
+
+/// A legend in a corner of its pane (top left unless that covers a ball or a bounce): a
+/// swatch of each serve's colour, its name, surface and model, and its call with the margin.
 fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point: f32) {
-    let [x, y, _, _] = legend.rect_px;
-    let at = egui::pos2(x as f32, y as f32) / pixels_per_point + egui::vec2(8.0, 8.0);
-    egui::Area::new(egui::Id::unique(("legend", index)))
+    let [x, y, w, h] = legend.rect_px;
+    let pane = egui::Rect::from_min_size(
+        egui::pos2(x as f32, y as f32) / pixels_per_point,
+        egui::vec2(w as f32, h as f32) / pixels_per_point,
+    );
+    let id = egui::Id::unique(("legend", index));
+    // Its size from the first of the two layout passes.
+    let size = ui.ctx().memory(|m| m.area_rect(id)).map(|r| r.size());
+    let keep_clear: Vec<egui::Pos2> = legend
+        .keep_clear_px
+        .iter()
+        .map(|[px, py]| egui::pos2(*px, *py) / pixels_per_point)
+        .collect();
+    let at = legend_corner(pane, size, &keep_clear);
+    egui::Area::new(id)
         .fixed_pos(at)
         .interactable(false)
         // A snapshot is one still frame: no fade-in animation.
@@ -351,6 +396,31 @@ pub(super) fn still_input(
 mod tests {
     use super::*;
     use crate::ui::units::SpeedUnit;
+
+    #[test]
+    fn a_legend_moves_to_the_first_corner_that_covers_no_ball_or_bounce() {
+        let pane = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(400.0, 300.0));
+        let size = Some(egui::vec2(150.0, 60.0));
+        // Nothing to keep clear, or the size not known yet: top left.
+        assert_eq!(legend_corner(pane, size, &[]), egui::pos2(8.0, 8.0));
+        assert_eq!(
+            legend_corner(pane, None, &[egui::pos2(50.0, 30.0)]),
+            egui::pos2(8.0, 8.0)
+        );
+        // A ball under the top-left box: top right.
+        assert_eq!(
+            legend_corner(pane, size, &[egui::pos2(50.0, 30.0)]),
+            egui::pos2(242.0, 8.0)
+        );
+        // Balls under both top boxes: bottom left.
+        let both = [egui::pos2(50.0, 30.0), egui::pos2(300.0, 40.0)];
+        assert_eq!(legend_corner(pane, size, &both), egui::pos2(8.0, 232.0));
+        // Just outside the box's 6-point margin does not count.
+        assert_eq!(
+            legend_corner(pane, size, &[egui::pos2(165.0, 30.0)]),
+            egui::pos2(8.0, 8.0)
+        );
+    }
 
     #[test]
     fn legend_rows_give_speeds_in_the_unit_asked_for() {
