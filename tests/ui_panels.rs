@@ -154,15 +154,36 @@ fn typing_a_speed_out_of_range_clamps_it_with_a_note() {
         .get_by_role_and_label(Role::Slider, "Speed")
         .set_value_accesskit(400.0);
     harness.run_steps(2);
-    // The slider's top is 75 m/s = 270 km/h.
-    assert!((harness.state().state.serves[0].speed_mps - 75.0).abs() < 1e-9);
-    harness.get_by_label_contains("400 km/h is out of range: set to the maximum, 270 km/h");
-    // The note repeats the value as typed, not at the slider's decimals ("0 mph").
+    // Typed values go as far as serve files: 300 km/h (the rail ends at 270).
+    assert!((harness.state().state.serves[0].speed_mps - 300.0 / 3.6).abs() < 1e-9);
+    harness.get_by_label_contains(
+        "400 km/h is out of range: Speed takes 1 to 300 km/h; set to the maximum, 300 km/h",
+    );
+    // The note repeats the value as typed, not at the slider's decimals ("0 mph"), and the
+    // range's ends as they are (1 km/h is 0.6214 mph, not "1 mph").
     harness.get_by_label("mph").click();
     harness.run_steps(2);
     type_into_slider(&mut harness, "Speed", "0.5", egui::Key::Enter);
     harness.run_steps(1);
-    harness.get_by_label_contains("0.5 mph is out of range: set to the minimum, 34 mph");
+    harness.get_by_label_contains(
+        "0.5 mph is out of range: Speed takes 0.6214 to 186.4114 mph; set to the minimum, \
+         0.6214 mph",
+    );
+    assert!((harness.state().state.serves[0].speed_mps - 1.0 / 3.6).abs() < 1e-9);
+}
+
+#[test]
+fn a_typed_speed_beyond_the_rail_that_files_accept_is_kept_with_a_note() {
+    // Files and flags take 1–300 km/h; the rail spans 54–270 for dragging. 280 typed is 280.
+    let mut harness = harness();
+    harness.run_steps(2);
+    type_into_slider(&mut harness, "Speed", "280", egui::Key::Enter);
+    harness.run_steps(2);
+    assert!((harness.state().state.serves[0].speed_mps - 280.0 / 3.6).abs() < 1e-9);
+    harness.get_by_label_contains("280 km/h: beyond this slider's 54–270; kept");
+    // It stays on later frames: showing the serve does not pull it onto the rail.
+    harness.run_steps(5);
+    assert!((harness.state().state.serves[0].speed_mps - 280.0 / 3.6).abs() < 1e-9);
 }
 
 #[test]
@@ -265,11 +286,14 @@ fn type_into_slider(
 fn typing_into_the_number_field_applies_on_enter_and_clamps_with_a_note() {
     let mut harness = harness();
     harness.run_steps(2);
-    type_into_slider(&mut harness, "Topspin", "9000", egui::Key::Enter);
-    // The topspin slider's top is 5000 rpm.
-    assert_eq!(harness.state().state.serves[0].topspin_rpm, 5000.0);
+    type_into_slider(&mut harness, "Topspin", "12000", egui::Key::Enter);
+    // Serve files take spins up to 10000 rpm (the rail ends at 5000).
+    assert_eq!(harness.state().state.serves[0].topspin_rpm, 10000.0);
     harness.run_steps(2);
-    harness.get_by_label_contains("9000 rpm is out of range: set to the maximum, 5000 rpm");
+    harness.get_by_label_contains(
+        "12000 rpm is out of range: Topspin takes -10000 to 10000 rpm; set to the maximum, \
+         10000 rpm",
+    );
 }
 
 #[test]
@@ -278,11 +302,11 @@ fn typing_text_that_is_not_a_number_keeps_the_value_with_a_note() {
     harness.run_steps(2);
     let before = harness.state().state.serves[0].topspin_rpm;
     type_into_slider(&mut harness, "Topspin", "abc", egui::Key::Enter);
-    // egui alone keeps the value and says nothing; the note names the slider and its range
-    // (−2000 to 5000 rpm, `ranges::TOPSPIN_RPM` in src/ui/editor.rs).
+    // egui alone keeps the value and says nothing; the note names the slider and the range
+    // it takes typed (−10000 to 10000 rpm, `accepted::SPIN_RPM` in src/serve_file/layer.rs).
     assert_eq!(harness.state().state.serves[0].topspin_rpm, before);
     harness.get_by_label_contains(&format!(
-        "'abc' is not a number: Topspin takes -2000 to 5000 rpm; kept {before:.0} rpm"
+        "'abc' is not a number: Topspin takes -10000 to 10000 rpm; kept {before:.0} rpm"
     ));
     // A number with the slider's unit after it reads as the number.
     type_into_slider(&mut harness, "Topspin", "1500 rpm", egui::Key::Enter);

@@ -192,6 +192,25 @@ fn one_of(
     }
 }
 
+/// What serve files, sets and flags accept, in their own units; the window's sliders take
+/// typed values over the same ranges (their rails are narrower, for dragging).
+pub mod accepted {
+    /// Launch speed (km/h).
+    pub const SPEED_KMH: (f64, f64) = (1.0, super::MAX_KMH);
+    /// Elevation and azimuth (degrees).
+    pub const ANGLE_DEG: (f64, f64) = (-90.0, 90.0);
+    /// Topspin, sidespin and gyro spin (rpm).
+    pub const SPIN_RPM: (f64, f64) = (-10_000.0, 10_000.0);
+    /// Contact point x, y, z (m).
+    pub const POSITION_M: [(f64, f64); 3] = [(-10.0, 10.0), (-10.0, 11.0), (0.05, 5.0)];
+    /// Air temperature (°C).
+    pub const TEMPERATURE_C: (f64, f64) = (-30.0, 50.0);
+    /// Altitude (m).
+    pub const ALTITUDE_M: (f64, f64) = (-500.0, 5000.0);
+    /// Each wind component (m/s).
+    pub const WIND_MPS: (f64, f64) = (-30.0, 30.0);
+}
+
 const MAX_KMH: f64 = 300.0;
 
 impl ServeLayer {
@@ -242,7 +261,7 @@ impl ServeLayer {
             naming,
             "position_m",
             self.position_m,
-            [(-10.0, 10.0), (-10.0, 11.0), (0.05, 5.0)],
+            accepted::POSITION_M,
             "m",
         )?;
         // Values that say the same thing two ways: the later one would silently win.
@@ -276,7 +295,15 @@ impl ServeLayer {
                 ],
             )?;
         }
-        range(naming, "speed_kmh", self.speed_kmh, 1.0, MAX_KMH, "km/h")?;
+        let (kmh_min, kmh_max) = accepted::SPEED_KMH;
+        range(
+            naming,
+            "speed_kmh",
+            self.speed_kmh,
+            kmh_min,
+            kmh_max,
+            "km/h",
+        )?;
         range(
             naming,
             "speed_mps",
@@ -295,22 +322,21 @@ impl ServeLayer {
             mph(MAX_KMH),
             "mph",
         )?;
-        range(
-            naming,
-            "elevation_deg",
-            self.elevation_deg,
-            -90.0,
-            90.0,
-            "°",
-        )?;
-        range(naming, "azimuth_deg", self.azimuth_deg, -90.0, 90.0, "°")?;
+        let (angle_min, angle_max) = accepted::ANGLE_DEG;
+        for (key, value) in [
+            ("elevation_deg", self.elevation_deg),
+            ("azimuth_deg", self.azimuth_deg),
+        ] {
+            range(naming, key, value, angle_min, angle_max, "°")?;
+        }
         for key in ["topspin_rpm", "sidespin_rpm", "gyro_rpm"] {
             let value = match key {
                 "topspin_rpm" => self.topspin_rpm,
                 "sidespin_rpm" => self.sidespin_rpm,
                 _ => self.gyro_rpm,
             };
-            range(naming, key, value, -10_000.0, 10_000.0, "rpm")?;
+            let (spin_min, spin_max) = accepted::SPIN_RPM;
+            range(naming, key, value, spin_min, spin_max, "rpm")?;
         }
         let v_max = kmh_to_mps(MAX_KMH);
         range3(
@@ -320,7 +346,7 @@ impl ServeLayer {
             [(-v_max, v_max); 3],
             "m/s",
         )?;
-        let w_max = rpm_to_rad_s(10_000.0);
+        let w_max = rpm_to_rad_s(accepted::SPIN_RPM.1);
         range3(
             naming,
             "spin_rad_s",
@@ -567,15 +593,24 @@ impl ModelLayer {
             1.5,
             "kg/m³",
         )?;
+        let (temperature_min, temperature_max) = accepted::TEMPERATURE_C;
         range(
             naming,
             "temperature_c",
             self.temperature_c,
-            -30.0,
-            50.0,
+            temperature_min,
+            temperature_max,
             "°C",
         )?;
-        range(naming, "altitude_m", self.altitude_m, -500.0, 5000.0, "m")?;
+        let (altitude_min, altitude_max) = accepted::ALTITUDE_M;
+        range(
+            naming,
+            "altitude_m",
+            self.altitude_m,
+            altitude_min,
+            altitude_max,
+            "m",
+        )?;
         range(
             naming,
             "humidity_percent",
@@ -584,7 +619,13 @@ impl ModelLayer {
             100.0,
             "%",
         )?;
-        range3(naming, "wind_mps", self.wind_mps, [(-30.0, 30.0); 3], "m/s")
+        range3(
+            naming,
+            "wind_mps",
+            self.wind_mps,
+            [accepted::WIND_MPS; 3],
+            "m/s",
+        )
     }
 
     /// This layer with every field `upper` sets replaced by `upper`'s.

@@ -33,7 +33,7 @@ mod layer;
 pub mod presets;
 pub mod toml_lines;
 
-pub use layer::{ModelLayer, Naming, ServeLayer};
+pub use layer::{accepted, ModelLayer, Naming, ServeLayer};
 
 use thiserror::Error;
 

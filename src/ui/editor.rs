@@ -6,7 +6,8 @@ use egui::{ComboBox, RichText, Ui};
 use crate::physics::aero::AeroModel;
 use crate::physics::bounce::BounceModel;
 use crate::physics::surface::SURFACE_PRESETS;
-use crate::serve_file::presets;
+use crate::physics::units::kmh_to_mps;
+use crate::serve_file::{accepted, presets};
 
 use super::serve_edit::{ServeEdit, BALL_WEAR};
 use super::value_slider::value_slider;
@@ -123,12 +124,14 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
     ui.label(RichText::new("Launch").strong());
     let mut speed = units.from_mps(serve.speed_mps);
     let (lo, hi) = ranges::SPEED_MPS;
+    let (min_kmh, max_kmh) = accepted::SPEED_KMH;
     let decimals = usize::from(units == super::SpeedUnit::Mps);
     if value_slider(
         ui,
         "Speed",
         &mut speed,
         units.from_mps(lo)..=units.from_mps(hi),
+        units.from_mps(kmh_to_mps(min_kmh))..=units.from_mps(kmh_to_mps(max_kmh)),
         units.symbol(),
         decimals,
     )
@@ -140,7 +143,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Elevation",
         &mut serve.elevation_deg,
-        ranges::ELEVATION_DEG,
+        (ranges::ELEVATION_DEG, accepted::ANGLE_DEG),
         "°",
         1,
     );
@@ -148,7 +151,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Azimuth",
         &mut serve.azimuth_deg,
-        ranges::AZIMUTH_DEG,
+        (ranges::AZIMUTH_DEG, accepted::ANGLE_DEG),
         "°",
         1,
     );
@@ -157,7 +160,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Contact height",
         &mut serve.contact_height_m,
-        ranges::CONTACT_HEIGHT_M,
+        (ranges::CONTACT_HEIGHT_M, accepted::POSITION_M[2]),
         "m",
         2,
     );
@@ -165,7 +168,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Lateral position",
         &mut serve.lateral_m,
-        ranges::LATERAL_M,
+        (ranges::LATERAL_M, accepted::POSITION_M[0]),
         "m",
         2,
     );
@@ -174,7 +177,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Topspin",
         &mut serve.topspin_rpm,
-        ranges::TOPSPIN_RPM,
+        (ranges::TOPSPIN_RPM, accepted::SPIN_RPM),
         "rpm",
         0,
     );
@@ -182,7 +185,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Sidespin",
         &mut serve.sidespin_rpm,
-        ranges::SIDESPIN_RPM,
+        (ranges::SIDESPIN_RPM, accepted::SPIN_RPM),
         "rpm",
         0,
     );
@@ -190,7 +193,7 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
         ui,
         "Gyro spin",
         &mut serve.gyro_rpm,
-        ranges::GYRO_RPM,
+        (ranges::GYRO_RPM, accepted::SPIN_RPM),
         "rpm",
         0,
     );
@@ -206,15 +209,16 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
     ));
 }
 
+/// A slider with its rail over `(lo, hi)` that takes typed values over `(min, max)`.
 fn slider(
     ui: &mut Ui,
     label: &str,
     value: &mut f64,
-    (lo, hi): (f64, f64),
+    ((lo, hi), (min, max)): ((f64, f64), (f64, f64)),
     unit: &str,
     decimals: usize,
 ) {
-    value_slider(ui, label, value, lo..=hi, unit, decimals);
+    value_slider(ui, label, value, lo..=hi, min..=max, unit, decimals);
 }
 
 fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
@@ -338,7 +342,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         ui,
         "Temperature",
         &mut conditions.temperature_c,
-        ranges::TEMPERATURE_C,
+        (ranges::TEMPERATURE_C, accepted::TEMPERATURE_C),
         "°C",
         0,
     );
@@ -346,7 +350,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         ui,
         "Altitude",
         &mut conditions.altitude_m,
-        ranges::ALTITUDE_M,
+        (ranges::ALTITUDE_M, accepted::ALTITUDE_M),
         "m",
         0,
     );
@@ -376,7 +380,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         ui,
         "Wind speed",
         &mut conditions.wind_speed_mps,
-        ranges::WIND_MPS,
+        (ranges::WIND_MPS, (0.0, accepted::WIND_MPS.1)),
         "m/s",
         1,
     );
@@ -384,7 +388,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         ui,
         "Wind toward",
         &mut conditions.wind_toward_deg,
-        (-180.0, 180.0),
+        ((-180.0, 180.0), (-180.0, 180.0)),
         "°",
         0,
     );

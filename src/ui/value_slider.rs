@@ -1,8 +1,9 @@
-//! A slider that shows its value and unit, can be typed into (click the number), and clamps
-//! an out-of-range typed value to its range with a visible note under it; typed text that is
-//! not a number keeps the value, with a note naming the slider and its range. A value that was
-//! beyond the range before the user touched it (a serve file's 290 km/h on a 270 km/h
-//! slider) is kept as it is, with a note saying so: showing a serve never changes it.
+//! A slider that shows its value and unit and can be typed into (click the number). Its rail
+//! spans the values one drags through; typed values may go as far as the model accepts (as
+//! serve files do: 1–300 km/h on a 54–270 km/h rail), and a value beyond the rail is kept with
+//! a note under the slider saying so. A typed value beyond what the model accepts is set to
+//! the nearer end, with a note; typed text that is not a number keeps the value, with a note
+//! naming the slider and the range it takes. Showing a serve never changes it.
 
 use std::cell::RefCell;
 use std::ops::RangeInclusive;
@@ -18,17 +19,20 @@ struct ClampNote {
     until_s: f64,
 }
 
-/// Draws a labelled slider for `value` in `unit` over `range`, `decimals` shown. Returns the
-/// slider's response (`changed()` when the value changed, clamping included).
+/// Draws a labelled slider for `value` in `unit` with its rail over `range`, typed values
+/// taken over `accepted` (which holds `range`), `decimals` shown. Returns the slider's
+/// response (`changed()` when the value changed, clamping included).
 pub fn value_slider(
     ui: &mut Ui,
     label: &str,
     value: &mut f64,
     range: RangeInclusive<f64>,
+    accepted: RangeInclusive<f64>,
     unit: &str,
     decimals: usize,
 ) -> Response {
     let (lo, hi) = (*range.start(), *range.end());
+    let (min, max) = (*accepted.start(), *accepted.end());
     let suffix = if unit.is_empty() {
         String::new()
     } else {
@@ -58,31 +62,41 @@ pub fn value_slider(
         // Escape cancels the typing: egui still applies the text a frame later.
         *value = before;
     } else if let Some(Err(text)) = &typed {
-        let [lo, hi, kept] = [lo, hi, *value].map(|v| format!("{v:.decimals$}"));
-        set_note(ui, note_id, not_a_number(text, label, [lo, hi, kept], unit));
+        let [min, max, kept] = [min, max, *value].map(|v| tidy(v, decimals));
+        set_note(
+            ui,
+            note_id,
+            not_a_number(text, label, [min, max, kept], unit),
+        );
     }
     let edited = value.to_bits() != before.to_bits();
-    if !edited && value.is_finite() && !(lo..=hi).contains(value) {
-        // Loaded from a file (which accepts more than the rail shows): kept, and said.
+    if value.is_finite() && !(lo..=hi).contains(value) && (!edited || accepted.contains(value)) {
+        // Beyond the rail but taken (typed, or loaded from a file): kept, and said.
         ui.label(
             RichText::new(format!(
-                "{:.decimals$} {unit}, as loaded: beyond this slider's {lo:.decimals$}–{hi:.decimals$}; kept",
+                "{:.decimals$} {unit}: beyond this slider's {lo:.decimals$}–{hi:.decimals$}; kept",
                 *value
             ))
             .color(Color32::from_rgb(0x56, 0xB4, 0xE9)),
         );
     } else if !(lo..=hi).contains(value) {
         let out = *value;
-        *value = if out.is_nan() { lo } else { out.clamp(lo, hi) };
-        let bound = if *value == hi { "maximum" } else { "minimum" };
+        *value = if out.is_nan() {
+            lo
+        } else {
+            out.clamp(min, max)
+        };
+        let bound = if *value == max { "maximum" } else { "minimum" };
         let text = format!(
-            "{} {unit} is out of range: set to the {bound}, {:.decimals$} {unit}",
+            "{} {unit} is out of range: {label} takes {} to {} {unit}; set to the {bound}, {} {unit}",
             // As typed (0.5 mph, not "0 mph" at the slider's decimals).
             crate::physics::error::readable(match typed {
                 Some(Ok(number)) => number,
                 _ => out,
             }),
-            *value
+            tidy(min, decimals),
+            tidy(max, decimals),
+            tidy(*value, decimals)
         );
         set_note(ui, note_id, text);
         response.mark_changed();
@@ -138,6 +152,16 @@ pub fn count_box(
         set_note(ui, note_id, text);
     }
     response
+}
+
+/// `v` at `decimals` places, or more where those would round it (a range's 0.6214 mph end
+/// shown as "0.6214", not "1"), without trailing zeros past `decimals`.
+fn tidy(v: f64, decimals: usize) -> String {
+    let shown = format!("{v:.decimals$}");
+    match shown.parse::<f64>() {
+        Ok(back) if (back - v).abs() <= 1e-9 * v.abs().max(1.0) => shown,
+        _ => crate::physics::error::readable(v),
+    }
 }
 
 /// What was typed into a number box this frame, as its parser saw it: the number read, or
