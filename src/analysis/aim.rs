@@ -153,13 +153,13 @@ pub fn solve_aim(
     target_m: DVec2,
     tolerance_m: f64,
 ) -> Result<AimSolution, SimError> {
-    let mut solution = solve_low(position_m, angles, model, target_m, tolerance_m)?;
+    let shooter = Shooter {
+        position_m,
+        angles,
+        model,
+    };
+    let mut solution = solve_low(&shooter, target_m, tolerance_m)?;
     if solution.unreachable == Some(Unreachable::NetInTheWay) {
-        let shooter = Shooter {
-            position_m,
-            angles,
-            model,
-        };
         solution.lob_elevation_deg = lob_elevation(&shooter, target_m)?;
     }
     Ok(solution)
@@ -167,51 +167,43 @@ pub fn solve_aim(
 
 /// The high branch's elevation (deg) along the straight line to `target_m` whose range is
 /// the target's: scanned down from 88.5° in 1.5° steps to the first launch that carries that
-/// far (and lands), then bisected to 1e-6°. `None` if no launch down to 30° carries that far.
+/// far (and lands), then bisected ([`super::bisect`]) to 1e-6°. `None` if no launch down to
+/// 30° carries that far.
 fn lob_elevation(shooter: &Shooter<'_>, target_m: DVec2) -> Result<Option<f64>, SimError> {
     let to_target = target_m - shooter.position_m.truncate();
     let azimuth = to_target.x.atan2(to_target.y).to_degrees();
     let d = to_target.normalize();
-    let reaches = |elevation: f64| -> Result<bool, SimError> {
+    // How much farther than the target a launch carries along the line (m); one that does
+    // not land counts as short.
+    let beyond = |elevation: f64| -> Result<f64, SimError> {
         let shot = shooter.shoot(elevation, azimuth)?;
-        Ok(shot.landing_m.is_some() && shooter.range_along(&shot, d) >= to_target.length())
+        Ok(match shot.landing_m {
+            Some(_) => shooter.range_along(&shot, d) - to_target.length(),
+            None => -to_target.length(),
+        })
     };
+    // Down from the top, the first 1.5° step where the range passes the target's.
     let mut above = 88.5;
-    if reaches(above)? {
+    if beyond(above)? >= 0.0 {
         return Ok(Some(above));
     }
-    let mut below = above - SCAN_STEP_DEG;
-    while below >= 30.0 {
-        if reaches(below)? {
-            while above - below > 1e-6 {
-                let mid = 0.5 * (above + below);
-                if reaches(mid)? {
-                    below = mid;
-                } else {
-                    above = mid;
-                }
-            }
-            return Ok(Some(below));
+    while above - SCAN_STEP_DEG >= 30.0 {
+        let below = above - SCAN_STEP_DEG;
+        if beyond(below)? >= 0.0 {
+            return super::bisect(beyond, below, above, 1e-6);
         }
         above = below;
-        below -= SCAN_STEP_DEG;
     }
     Ok(None)
 }
 
 /// [`solve_aim`] on the low branch only.
 fn solve_low(
-    position_m: DVec3,
-    angles: LaunchAngles,
-    model: &Model,
+    shooter: &Shooter<'_>,
     target_m: DVec2,
     tolerance_m: f64,
 ) -> Result<AimSolution, SimError> {
-    let shooter = Shooter {
-        position_m,
-        angles,
-        model,
-    };
+    let (position_m, angles, model) = (shooter.position_m, shooter.angles, shooter.model);
     let to_target = target_m - position_m.truncate();
     if to_target.y <= 0.0 || !to_target.is_finite() {
         // A serve goes toward the net: launch azimuths are within ±90° of +y.
@@ -262,7 +254,7 @@ fn solve_low(
             })
         };
         let elevation = golden_max(range_at, scanned - SCAN_STEP_DEG, scanned + SCAN_STEP_DEG)?;
-        let (elevation, azimuth) = closest_short(&shooter, target_m, elevation, azimuth0)?;
+        let (elevation, azimuth) = closest_short(shooter, target_m, elevation, azimuth0)?;
         let shot = shooter.shoot(elevation, azimuth)?;
         return Ok(AimSolution {
             aim: aim_of(shot, elevation, azimuth, target_m, 0),
@@ -295,7 +287,7 @@ fn solve_low(
         // the launch given is the first one over the net on the grid of the angles as printed
         // (1e-4°): typed back in, it clears.
         let (elevation, azimuth, shot) =
-            clearing_on_print_grid(&shooter, hi, azimuth0)?.unwrap_or((hi, azimuth0, hi_shot));
+            clearing_on_print_grid(shooter, hi, azimuth0)?.unwrap_or((hi, azimuth0, hi_shot));
         return Ok(AimSolution {
             aim: aim_of(shot, elevation, azimuth, target_m, 0),
             unreachable: Some(Unreachable::NetInTheWay),

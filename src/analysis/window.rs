@@ -414,14 +414,14 @@ pub fn compute_map(
 /// just over the deepest corner, and across both far corners and the near corners the
 /// net-skimming path reaches. A slow serve that cannot reach a far corner is covered up to
 /// its longest launch toward it (the part of the box it can reach), and the grid's top is
-/// then a cap (returned with the grid): above it lie the lobs. `None` when a far corner is
-/// only kept out by the net.
+/// then a cap (the `true` returned with the grid): above it lie the lobs. `None` when a far
+/// corner is only kept out by the net.
 fn covering_grid(
     position_m: DVec3,
     angles: LaunchAngles,
     model: &Model,
     n: usize,
-) -> Result<Option<(WindowGrid, Option<f64>)>, SimError> {
+) -> Result<Option<(WindowGrid, bool)>, SimError> {
     let rect = BoxSide::for_server_x(position_m.x).rect();
     let inset = 0.05;
     let far = [
@@ -479,8 +479,7 @@ fn covering_grid(
         azimuth: range(&azimuths).padded(0.12, 0.1),
         n,
     };
-    let cap = beyond_reach.then_some(grid.elevation.max_deg);
-    Ok(Some((grid, cap)))
+    Ok(Some((grid, beyond_reach)))
 }
 
 /// The grid around the serve's own aim, for a serve whose box is out of reach.
@@ -516,15 +515,15 @@ pub fn service_window(
         angles.elevation_rad.to_degrees(),
         angles.azimuth_rad.to_degrees(),
     );
-    let (mut grid, elevation_cap_deg) = covering_grid(spec.position_m, angles, &fast, n)?
-        .unwrap_or_else(|| (grid_around_aim(aim_deg, n), None));
+    let (mut grid, top_capped) = covering_grid(spec.position_m, angles, &fast, n)?
+        .unwrap_or_else(|| (grid_around_aim(aim_deg, n), false));
     let mut map = compute_map(spec.position_m, angles, &fast, grid, threads)?;
     // The corners bound the window for every serve tried; should spin bend it past the
     // grid anyway, widen that side and fly again.
     for _ in 0..3 {
         let [low, mut high, left, right] = map.touches_edge();
         // A slow serve's longest launch tops the grid: higher ones are lobs.
-        high &= elevation_cap_deg.is_none();
+        high &= !top_capped;
         if !(low || high || left || right) {
             break;
         }

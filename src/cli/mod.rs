@@ -136,6 +136,11 @@ pub fn require_folder_of(flag: &str, path: &std::path::Path) -> anyhow::Result<(
     )))
 }
 
+/// The file `flag` names could not be written: the flag, why, and what it accepts.
+pub fn unwritable(flag: &str, error: impl std::fmt::Display) -> anyhow::Error {
+    anyhow::anyhow!("{flag}: {error}; accepted a path where this user may write")
+}
+
 /// `value`, or +0.0 where it prints as zero at `decimals` places: a readout never shows
 /// "-0.0" for a value that is zero to the digits shown.
 pub fn tidy(value: f64, decimals: usize) -> f64 {

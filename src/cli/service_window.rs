@@ -81,9 +81,8 @@ pub fn run(args: &ServiceWindowArgs) -> anyhow::Result<()> {
     let compute_ms = started.elapsed().as_secs_f64() * 1e3;
     if let Some(out) = &args.out {
         let canvas = window_map::draw(&window, &title(&serve.name, &window));
-        write_rgba_png_atomic(out, canvas.size_px, &canvas.rgba).map_err(|error| {
-            anyhow::anyhow!("--out: {error}; accepted a path where this user may write")
-        })?;
+        write_rgba_png_atomic(out, canvas.size_px, &canvas.rgba)
+            .map_err(|error| super::unwritable("--out", error))?;
     }
     if args.csv {
         print_csv(&window)?;

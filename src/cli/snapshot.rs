@@ -178,13 +178,13 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
             args.size
         )),
         // Name the flag, and what it accepts.
-        Err(error @ SnapshotError::Write { .. }) => Err(anyhow::anyhow!(
-            "{}: {error}; accepted a path where this user may write",
+        Err(error @ SnapshotError::Write { .. }) => Err(super::unwritable(
             if args.frames.is_some() {
                 "--frames"
             } else {
                 "--out"
-            }
+            },
+            error,
         )),
         // The library's messages name the file or the adapter already.
         Err(error) => Err(error.into()),

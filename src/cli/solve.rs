@@ -11,10 +11,10 @@ use spinlab::physics::{Call, Launch};
 /// How close to the target a solution must land (m).
 pub const TOLERANCE_M: f64 = 1e-4;
 
-/// Accepted target coordinates (m): the court and its surround (y: in front of the contact
-/// point, up to the far end).
+/// Accepted target coordinates (m): the court and its surround (x across; y from in front of
+/// the contact point to the far end).
 const TARGET_X_RANGE_M: (f64, f64) = (-10.0, 10.0);
-const TARGET_Y_RANGE_M: (f64, f64) = (0.0, 40.0);
+const TARGET_Y_MAX_M: f64 = 40.0;
 
 /// Parses "X,Y" into two numbers.
 fn vec2(text: &str) -> Result<[f64; 2], String> {
@@ -96,13 +96,13 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<()> {
     // A serve goes toward the net: the target must lie in front of the contact point (and on
     // the court or its surround).
     let contact_y_m = serve.spec.position_m.y;
-    if !(args.target[1] > contact_y_m && args.target[1] <= TARGET_Y_RANGE_M.1) {
+    if !(args.target[1] > contact_y_m && args.target[1] <= TARGET_Y_MAX_M) {
         return Err(usage(format!(
             "--target y: {} is out of range; accepted above {} m (in front of the server, \
              up to {} m)",
             spinlab::physics::error::readable(args.target[1]),
             spinlab::physics::error::readable(contact_y_m),
-            TARGET_Y_RANGE_M.1
+            TARGET_Y_MAX_M
         )));
     }
     let angles = serve.spec.launch.angles();

@@ -181,7 +181,8 @@ impl Builder {
     }
 }
 
-fn sample(t_s: f64, s: &State, phase: u8, event: bool) -> Sample {
+/// The sample every record writes for `s` at `t_s` (and the one `sample_rows` must match).
+pub(super) fn sample(t_s: f64, s: &State, phase: u8, event: bool) -> Sample {
     Sample {
         t_s,
         position_m: s.p,

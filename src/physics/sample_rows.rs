@@ -212,15 +212,13 @@ mod tests {
             unsafe { write_group(&states, &t_s, &phase, first, &slots) };
             for k in 0..GROUP {
                 let lane = first + k;
-                let s = states.get(lane);
-                let expected = Sample {
-                    t_s: t_s[lane],
-                    position_m: s.p,
-                    velocity_mps: s.v + DVec3::ZERO,
-                    spin_rad_s: s.w + DVec3::ZERO,
-                    phase: phase[lane],
-                    event: false,
-                };
+                // What `Record::step_sample` pushes for the lane.
+                let expected = crate::physics::builder::sample(
+                    t_s[lane],
+                    &states.get(lane),
+                    phase[lane],
+                    false,
+                );
                 assert_eq!(
                     format!("{:?}", out[2 * k]),
                     format!("{expected:?}"),

@@ -41,7 +41,7 @@ pub struct CourtKey {
 struct PaneCourt {
     viewport_px: [u32; 4],
     /// The pane's [`FrameUniform`] as bytes (every field of it reaches the court's shaders).
-    frame: Vec<u8>,
+    frame: [u8; std::mem::size_of::<FrameUniform>()],
     court: CourtLook,
 }
 
@@ -55,7 +55,7 @@ impl CourtKey {
                 .iter()
                 .map(|(viewport_px, frame, court)| PaneCourt {
                     viewport_px: *viewport_px,
-                    frame: bytemuck::bytes_of(frame).to_vec(),
+                    frame: bytemuck::cast(*frame),
                     court: *court,
                 })
                 .collect(),

@@ -51,7 +51,7 @@ pub fn sun_direction() -> Vec3 {
 
 /// What a scene adds to the static court: its trails, balls and marks, in GPU buffers.
 pub struct PreparedScene {
-    surface: SurfaceLook,
+    /// Its court's surface and stands (the court layer's key, and which ground to draw).
     court: CourtLook,
     stands: Option<GpuMesh>,
     trails: Option<GpuMesh>,
@@ -176,7 +176,6 @@ impl Renderer {
         });
         let stands_y = stands_y_m(scene.whole_paths_y_range_m());
         PreparedScene {
-            surface: scene.surface,
             court: CourtLook {
                 surface: scene.surface,
                 stands_y_bits: stands_y.map(f32::to_bits),
@@ -409,7 +408,11 @@ impl Renderer {
         if pane.camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
             draw(pass, &prepared.stands);
         }
-        if let Some((_, ground)) = self.ground.iter().find(|(l, _)| *l == prepared.surface) {
+        if let Some((_, ground)) = self
+            .ground
+            .iter()
+            .find(|(l, _)| *l == prepared.court.surface)
+        {
             ground.draw(pass);
         }
 

@@ -138,8 +138,7 @@ fn range(
     naming: Naming,
     key: &str,
     value: Option<f64>,
-    min: f64,
-    max: f64,
+    (min, max): (f64, f64),
     unit: &str,
 ) -> Result<(), InputError> {
     match value {
@@ -196,7 +195,7 @@ fn one_of(
 /// typed values over the same ranges (their rails are narrower, for dragging).
 pub mod accepted {
     /// Launch speed (km/h).
-    pub const SPEED_KMH: (f64, f64) = (1.0, super::MAX_KMH);
+    pub const SPEED_KMH: (f64, f64) = (1.0, 300.0);
     /// Elevation and azimuth (degrees).
     pub const ANGLE_DEG: (f64, f64) = (-90.0, 90.0);
     /// Topspin, sidespin and gyro spin (rpm).
@@ -210,8 +209,6 @@ pub mod accepted {
     /// Each wind component (m/s).
     pub const WIND_MPS: (f64, f64) = (-30.0, 30.0);
 }
-
-const MAX_KMH: f64 = 300.0;
 
 impl ServeLayer {
     /// Parses a TOML serve file's text; `path` names it in errors.
@@ -300,45 +297,28 @@ impl ServeLayer {
             naming,
             "speed_kmh",
             self.speed_kmh,
-            kmh_min,
-            kmh_max,
+            accepted::SPEED_KMH,
             "km/h",
         )?;
-        range(
-            naming,
-            "speed_mps",
-            self.speed_mps,
-            kmh_to_mps(1.0),
-            kmh_to_mps(MAX_KMH),
-            "m/s",
-        )?;
+        let mps = (kmh_to_mps(kmh_min), kmh_to_mps(kmh_max));
+        range(naming, "speed_mps", self.speed_mps, mps, "m/s")?;
         // The km/h range in mph (0.6214 to 186.4114), so every unit accepts the same speeds.
-        let mph = |kmh: f64| kmh_to_mps(kmh) * MPH_PER_MPS;
-        range(
-            naming,
-            "speed_mph",
-            self.speed_mph,
-            mph(1.0),
-            mph(MAX_KMH),
-            "mph",
-        )?;
-        let (angle_min, angle_max) = accepted::ANGLE_DEG;
+        let mph = (mps.0 * MPH_PER_MPS, mps.1 * MPH_PER_MPS);
+        range(naming, "speed_mph", self.speed_mph, mph, "mph")?;
         for (key, value) in [
             ("elevation_deg", self.elevation_deg),
             ("azimuth_deg", self.azimuth_deg),
         ] {
-            range(naming, key, value, angle_min, angle_max, "°")?;
+            range(naming, key, value, accepted::ANGLE_DEG, "°")?;
         }
-        for key in ["topspin_rpm", "sidespin_rpm", "gyro_rpm"] {
-            let value = match key {
-                "topspin_rpm" => self.topspin_rpm,
-                "sidespin_rpm" => self.sidespin_rpm,
-                _ => self.gyro_rpm,
-            };
-            let (spin_min, spin_max) = accepted::SPIN_RPM;
-            range(naming, key, value, spin_min, spin_max, "rpm")?;
+        for (key, value) in [
+            ("topspin_rpm", self.topspin_rpm),
+            ("sidespin_rpm", self.sidespin_rpm),
+            ("gyro_rpm", self.gyro_rpm),
+        ] {
+            range(naming, key, value, accepted::SPIN_RPM, "rpm")?;
         }
-        let v_max = kmh_to_mps(MAX_KMH);
+        let v_max = mps.1;
         range3(
             naming,
             "velocity_mps",
@@ -580,43 +560,37 @@ impl ModelLayer {
         )?;
         one_of(naming, "bounce", &self.bounce, &["cross", "seed"])?;
         one_of(naming, "surface", &self.surface, &SURFACE_PRESETS)?;
-        range(naming, "mu", self.mu, 0.0, 2.0, "")?;
-        range(naming, "e_y", self.e_y, 0.1, 1.0, "")?;
-        range(naming, "e_x", self.e_x, 0.0, 1.0, "")?;
-        range(naming, "cd", self.cd, 0.1, 1.5, "")?;
-        range(naming, "dt_ms", self.dt_ms, MIN_DT_MS, 10.0, "ms")?;
+        range(naming, "mu", self.mu, (0.0, 2.0), "")?;
+        range(naming, "e_y", self.e_y, (0.1, 1.0), "")?;
+        range(naming, "e_x", self.e_x, (0.0, 1.0), "")?;
+        range(naming, "cd", self.cd, (0.1, 1.5), "")?;
+        range(naming, "dt_ms", self.dt_ms, (MIN_DT_MS, 10.0), "ms")?;
         range(
             naming,
             "air_density_kg_m3",
             self.air_density_kg_m3,
-            0.5,
-            1.5,
+            (0.5, 1.5),
             "kg/m³",
         )?;
-        let (temperature_min, temperature_max) = accepted::TEMPERATURE_C;
         range(
             naming,
             "temperature_c",
             self.temperature_c,
-            temperature_min,
-            temperature_max,
+            accepted::TEMPERATURE_C,
             "°C",
         )?;
-        let (altitude_min, altitude_max) = accepted::ALTITUDE_M;
         range(
             naming,
             "altitude_m",
             self.altitude_m,
-            altitude_min,
-            altitude_max,
+            accepted::ALTITUDE_M,
             "m",
         )?;
         range(
             naming,
             "humidity_percent",
             self.humidity_percent,
-            0.0,
-            100.0,
+            (0.0, 100.0),
             "%",
         )?;
         range3(

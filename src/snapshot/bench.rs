@@ -119,7 +119,6 @@ pub fn render_benchmark(
     };
     let adapter = gpu.adapter_description();
     let msaa_samples = renderer.sample_count();
-    let renderer_caches = renderer.caches_court();
     drop(renderer);
     drop(device);
 
@@ -143,7 +142,7 @@ pub fn render_benchmark(
     Ok(RenderBench {
         render_frame_ms_median: median(still_ms),
         render_frame_moving_ms_median: median(moving_ms),
-        court_reused: court_reused && renderer_caches,
+        court_reused,
         snapshot_ms,
         adapter,
         msaa_samples,

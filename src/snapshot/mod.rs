@@ -17,6 +17,7 @@ use glam::Vec3;
 
 use crate::physics::Stepping;
 use crate::physics::{self, Trajectory};
+use crate::render::ball::ball_states;
 use crate::render::readback::{read_rgba, OffscreenTarget};
 use crate::render::{
     palette, Camera, Gpu, Pane, RenderError, Renderer, Scene, SceneServe, SurfaceLook, ViewName,
@@ -281,35 +282,24 @@ pub fn check_size_nonzero(size_px: [u32; 2]) -> Result<(), SnapshotError> {
     Ok(())
 }
 
-/// Where the balls of a pane's serves are drawn (at `time_s`, or at their ends) and where
-/// they bounced by then, in the picture's pixels: what its legend must not cover.
-fn keep_clear_px(
-    serves: &[SimulatedServe],
-    group: &[usize],
-    rect_px: [u32; 4],
-    camera: &Camera,
-    time_s: Option<f64>,
-) -> Vec<[f32; 2]> {
+/// Where a pane's balls are drawn ([`ball_states`]) and where they bounced by the scene's
+/// time, in the picture's pixels: what its legend must not cover.
+fn keep_clear_px(scene: &Scene<'_>, rect_px: [u32; 4], camera: &Camera) -> Vec<[f32; 2]> {
     let [x, y, w, h] = rect_px;
-    let mut points = Vec::new();
-    for serve in group.iter().filter_map(|&i| serves.get(i)) {
-        let trajectory = &serve.trajectory;
-        let ball = match time_s {
-            Some(t) => trajectory.state_at(t).map(|s| s.position_m),
-            None => trajectory.samples.last().map(|s| s.position_m),
-        };
-        let bounces = trajectory
+    let balls = ball_states(scene).into_iter().map(|(s, _)| s.position_m);
+    let bounces = scene.serves.iter().flat_map(|serve| {
+        serve
+            .trajectory
             .bounces
             .iter()
-            .filter(|b| time_s.is_none_or(|t| b.t_s <= t))
-            .map(|b| b.position_m);
-        for p in ball.into_iter().chain(bounces) {
-            if let Some(px) = camera.pixel_of(p.as_vec3(), [w, h]) {
-                points.push([px.x + x as f32, px.y + y as f32]);
-            }
-        }
-    }
-    points
+            .filter(|b| scene.time_s.is_none_or(|t| b.t_s <= t))
+            .map(|b| b.position_m)
+    });
+    balls
+        .chain(bounces)
+        .filter_map(|p| camera.pixel_of(p.as_vec3(), [w, h]))
+        .map(|px| [px.x + x as f32, px.y + y as f32])
+        .collect()
 }
 
 /// A pane draws the court of its first serve: where its serves are on courts that look
@@ -321,12 +311,7 @@ fn court_note(serves: &[SimulatedServe], group: &[usize]) -> Option<String> {
         .iter()
         .filter_map(|&i| serves.get(i))
         .any(|s| look(s) != look(first))
-        .then(|| {
-            format!(
-                "court drawn: {}, {}'s (each serve bounces on its own)",
-                first.court, first.name
-            )
-        })
+        .then(|| crate::ui::view::court_drawn_note(&first.court, &first.name))
 }
 
 /// A device and renderer kept for several snapshots (tests and benchmarks reuse one).
@@ -499,11 +484,12 @@ impl Snapshotter {
                     .iter()
                     .zip(&rects)
                     .zip(&pane_cameras)
-                    .map(|((group, rect), camera)| overlay::Legend {
+                    .zip(&scenes)
+                    .map(|(((group, rect), camera), scene)| overlay::Legend {
                         rect_px: *rect,
                         rows: group.iter().filter_map(|&i| rows.get(i).cloned()).collect(),
                         note: court_note(serves, group),
-                        keep_clear_px: keep_clear_px(serves, group, *rect, camera, options.time_s),
+                        keep_clear_px: keep_clear_px(scene, *rect, camera),
                     })
                     .collect()
             } else {
@@ -528,9 +514,7 @@ impl Snapshotter {
                 return Err(RenderError::Gpu(error.to_string()).into());
             }
         }
-        let rgba = read_rgba(&self.gpu, &buffer, padded, size_px).inspect_err(|_| {
-            self.renderer.forget_court();
-        })?;
+        let rgba = read_rgba(&self.gpu, &buffer, padded, size_px)?;
         Ok(Picture {
             size_px,
             rgba,

@@ -26,10 +26,8 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
     let surface = ui
         .state
         .court_serve(shown)
-        .and_then(|i| ui.state.serves.get(i))
-        .map_or(SurfaceLook::Hard, |s| {
-            SurfaceLook::of_surface_name(&s.conditions.surface)
-        });
+        .and_then(|i| ui.state.surface_look(i))
+        .unwrap_or(SurfaceLook::Hard);
     let mut scene = Scene::new(surface, serves, Some(time_s));
     // The service window's landing cloud, in the panes that show the selected serve.
     if ui.state.window_panel.open

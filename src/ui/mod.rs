@@ -182,6 +182,13 @@ impl UiState {
         }
     }
 
+    /// How serve `i`'s court looks (its surface's colours), if there is such a serve.
+    pub fn surface_look(&self, i: usize) -> Option<crate::render::SurfaceLook> {
+        self.serves
+            .get(i)
+            .map(|s| crate::render::SurfaceLook::of_surface_name(&s.conditions.surface))
+    }
+
     /// The serves each pane of the view shows: one pane with every visible serve, or in
     /// split one pane per visible serve: the first four, the last of them given to the
     /// selected serve when it is visible and later in the list (the one being edited is

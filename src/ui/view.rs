@@ -9,7 +9,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::Vec3;
 
-use crate::render::{pane_rects_px, Camera, SurfaceLook, ViewName};
+use crate::render::{pane_rects_px, Camera, ViewName};
 
 use super::readouts::{verdict_colour, verdict_text};
 use super::{PaneRequest, SpinLabUi, ViewImage, ViewRequest};
@@ -200,19 +200,18 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
 /// different surfaces, the legend's line saying whose court it is.
 fn court_note(state: &super::UiState, group: &[usize]) -> Option<String> {
     let court = state.court_serve(group)?;
-    let look = |i: usize| {
-        state
-            .serves
-            .get(i)
-            .map(|s| SurfaceLook::of_surface_name(&s.conditions.surface))
-    };
+    let look = |i: usize| state.surface_look(i);
     let owner = state.serves.get(court)?;
-    group.iter().any(|&i| look(i) != look(court)).then(|| {
-        format!(
-            "court drawn: {}, {}'s (each serve bounces on its own)",
-            owner.conditions.surface, owner.name
-        )
-    })
+    group
+        .iter()
+        .any(|&i| look(i) != look(court))
+        .then(|| court_drawn_note(&owner.conditions.surface, &owner.name))
+}
+
+/// A legend's line for a picture of serves on courts that look different: the one court
+/// drawn is `surface`, `owner`'s (the window's and the snapshot's legends both say it).
+pub fn court_drawn_note(surface: &str, owner: &str) -> String {
+    format!("court drawn: {surface}, {owner}'s (each serve bounces on its own)")
 }
 
 /// Where a label of `rect` goes: inside `clip`, clear of every one of `taken` (the legend, the
