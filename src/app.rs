@@ -361,7 +361,9 @@ impl Running {
             let _ = analysis_proxy.send_event(UserEvent::SimFinished);
         })?;
         let mut ui = SpinLabUi::new(state.clone());
-        ui.notice = notice;
+        if let Some(notice) = notice {
+            ui.notice.say(notice);
+        }
         log::info!("window adapter: {}", gpu.adapter_description());
         Ok(Self {
             window,
@@ -416,7 +418,7 @@ impl Running {
                 if self.save_error.as_deref() != Some(&e.to_string()) {
                     log::error!("{e}");
                 }
-                self.ui.notice = Some(format!("settings not saved: {e}"));
+                self.ui.notice.say(format!("settings not saved: {e}"));
                 self.save_error = Some(e.to_string());
             }
         }
@@ -435,7 +437,7 @@ impl Running {
             "screenshot handed off in {:.2} ms",
             started.elapsed().as_secs_f64() * 1e3
         );
-        self.ui.notice = Some(format!(
+        self.ui.notice.say(format!(
             "saving screenshot {}×{} to {}…",
             shot.size_px[0],
             shot.size_px[1],

@@ -198,3 +198,20 @@ fn physics_modules_import_each_other_without_cycles() {
         cycles.join("\n")
     );
 }
+
+#[test]
+fn no_window_panel_is_handed_the_whole_ui() {
+    // Issue 15: each panel is lent the state it edits and asks for the rest with a Command;
+    // only the window's own module (which lends the parts and carries the commands out) and
+    // its whole-list operations (Undo, Load) work on `SpinLabUi`.
+    let whole_ui_rooms = ["src/ui/mod.rs", "src/ui/serve_list_ops.rs"];
+    let bad: Vec<String> = offending_lines("src/ui", &["SpinLabUi"])
+        .into_iter()
+        .filter(|line| {
+            !whole_ui_rooms
+                .iter()
+                .any(|room| line.contains(&format!("{room}:")))
+        })
+        .collect();
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -91,7 +91,7 @@ fn aiming_at_a_court_point_moves_the_serve_there_and_undo_takes_it_back() {
         .position_m
         .truncate();
     assert!((landing - target).length() < 1e-3, "lands at {landing}");
-    assert!(app.notice.as_deref().unwrap_or("").starts_with("aimed"));
+    assert!(app.notice.text().unwrap_or("").starts_with("aimed"));
     assert!(harness.state_mut().undo_last());
     assert_eq!(harness.state().state.serves[0], before);
 
@@ -101,10 +101,7 @@ fn aiming_at_a_court_point_moves_the_serve_there_and_undo_takes_it_back() {
     let app = harness.state();
     assert_eq!(app.state.serves[0], before);
     assert!(
-        app.notice
-            .as_deref()
-            .unwrap_or("")
-            .contains("no launch lands"),
+        app.notice.text().unwrap_or("").contains("no launch lands"),
         "{:?}",
         app.notice
     );

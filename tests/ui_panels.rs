@@ -351,7 +351,7 @@ fn type_into_size_box(
 fn the_screenshot_size_boxes_say_what_they_did_with_bad_typing() {
     let mut harness = harness();
     harness.state_mut().state.export.size_px = [1920, 1080];
-    harness.state_mut().show_export = true;
+    harness.state_mut().export.open = true;
     harness.run_steps(2);
     type_into_size_box(&mut harness, 1920.0, "abc", egui::Key::Enter);
     assert_eq!(harness.state().state.export.size_px, [1920, 1080]);
@@ -385,7 +385,7 @@ fn escape_cancels_typing_without_a_note() {
     }
     // The export window's size boxes alike.
     harness.state_mut().state.export.size_px = [1920, 1080];
-    harness.state_mut().show_export = true;
+    harness.state_mut().export.open = true;
     harness.run_steps(2);
     type_into_size_box(&mut harness, 1920.0, "640", egui::Key::Escape);
     harness.run_steps(1);
@@ -445,14 +445,14 @@ fn a_notice_floats_over_the_window_without_moving_the_panels() {
         harness.get_by_role_and_label(Role::Slider, "Speed").rect()
     };
     let before = speed_at(&harness);
-    harness.state_mut().notice = Some("saved /tmp/spinlab-1.png".into());
+    harness.state_mut().notice.say("saved /tmp/spinlab-1.png");
     harness.run_steps(2);
     harness.get_by_label("saved /tmp/spinlab-1.png");
     // As a row of the top bar it pushed every panel down 23 points.
     assert_eq!(speed_at(&harness), before);
     harness.get_by_label("dismiss").click();
     harness.run_steps(2);
-    assert_eq!(harness.state().notice, None);
+    assert_eq!(harness.state().notice.text(), None);
 }
 
 #[test]
@@ -540,7 +540,7 @@ fn a_bad_set_file_is_reported_with_its_line_and_the_list_is_kept() {
     harness.get_by_label("Load").click();
     harness.run_steps(2);
     assert_eq!(harness.state().state.serves, before);
-    let notice = harness.state().notice.clone().unwrap();
+    let notice = harness.state().notice.text().unwrap().to_string();
     assert!(
         notice.contains("bad.toml:4: serve 1: speed_kmh: 900 is out of range"),
         "{notice}"
@@ -591,7 +591,8 @@ fn the_screenshot_has_the_requested_size_whatever_the_window_size() {
         harness.run_steps(1);
         let request = harness
             .state_mut()
-            .screenshot_request
+            .export
+            .screenshot
             .take()
             .expect("S asks for a screenshot");
         assert_eq!(request.size_px, shot);
@@ -726,7 +727,7 @@ fn screenshots_are_written_off_the_ui_thread_each_to_its_own_file() {
         harness.state_mut().state.export.with_panels = with_panels;
         harness.key_press(egui::Key::S);
         harness.run_steps(1);
-        let request = harness.state_mut().screenshot_request.take().unwrap();
+        let request = harness.state_mut().export.screenshot.take().unwrap();
         let started = std::time::Instant::now();
         let copy = harness.state().screenshot_copy();
         shots.request(copy, request);
@@ -827,13 +828,13 @@ fn a_screenshot_that_failed_gives_its_number_back() {
     harness.state_mut().state.export.directory = missing.display().to_string();
     let next = |harness: &mut Harness<'static, SpinLabUi>| {
         harness.state_mut().request_screenshot();
-        harness.state_mut().screenshot_request.take().unwrap().path
+        harness.state_mut().export.screenshot.take().unwrap().path
     };
     let first = next(&mut harness);
     assert!(first.ends_with("spinlab-shot-001.png"), "{first:?}");
     // While it is on its way, the next one takes 002.
     assert!(next(&mut harness).ends_with("spinlab-shot-002.png"));
-    harness.state_mut().release_shot_path(&first);
+    harness.state_mut().export.release_shot_path(&first);
     assert!(next(&mut harness).ends_with("spinlab-shot-001.png"));
 }
 

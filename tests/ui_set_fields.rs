@@ -80,7 +80,12 @@ fn a_set_loaded_and_saved_in_the_window_keeps_every_field() {
     }
     let output = dir.join("out.toml");
     click_set_button(&mut harness, "Save", &output);
-    let notice = harness.state().notice.clone().unwrap_or_default();
+    let notice = harness
+        .state()
+        .notice
+        .text()
+        .unwrap_or_default()
+        .to_string();
     assert!(notice.starts_with("saved 4 serves"), "{notice}");
     assert_same_fields(&load(&output).unwrap(), &original);
 }

@@ -18,17 +18,17 @@ impl Running {
             .flatten()
         {
             log::error!("{failure}");
-            self.ui.notice = Some(failure);
+            self.ui.notice.say(failure);
         }
         for done in self.screenshots.poll() {
-            self.ui.notice = Some(match done.result {
+            self.ui.notice.say(match done.result {
                 Ok([w, h]) => format!(
                     "screenshot {w}×{h} saved to {} ({:.0} ms)",
                     done.request.path.display(),
                     done.elapsed_ms
                 ),
                 Err(e) => {
-                    self.ui.release_shot_path(&done.request.path);
+                    self.ui.export.release_shot_path(&done.request.path);
                     format!("screenshot not saved: {e}")
                 }
             });
@@ -62,7 +62,7 @@ impl Running {
                 }
             }
         }
-        if let Some(shot) = self.ui.screenshot_request.take() {
+        if let Some(shot) = self.ui.export.screenshot.take() {
             self.take_screenshot(&shot);
         }
 

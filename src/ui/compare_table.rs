@@ -7,7 +7,7 @@ use egui::{RichText, Ui};
 use crate::export::{CompareRow, CompareTable};
 
 use super::view_state::Seen;
-use super::{SpeedUnit, SpinLabUi};
+use super::{egui_colour, SpeedUnit};
 
 /// The table of the visible, simulated serves against the selected one (the first visible
 /// one when the selected serve is hidden).
@@ -95,8 +95,7 @@ pub fn compare_ui(ui: &mut Ui, seen: Seen<'_>) {
                             let colour = crate::serve_set::parse_colour(&r.colour).unwrap_or(0);
                             let (rect, _) = ui
                                 .allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-                            ui.painter()
-                                .rect_filled(rect, 2.0, SpinLabUi::egui_colour(colour));
+                            ui.painter().rect_filled(rect, 2.0, egui_colour(colour));
                             ui.label(RichText::new(&r.name).strong());
                         });
                         let cell = |value: String, delta: String| {

@@ -10,9 +10,11 @@ use crate::physics::units::kmh_to_mps;
 use crate::serve_file::{accepted, presets};
 use strum::IntoEnumIterator;
 
+use super::command::Commands;
 use super::serve_edit::{ServeEdit, BALL_WEAR};
+use super::undo::UndoStack;
 use super::value_slider::value_slider;
-use super::{SpinLabUi, UiState};
+use super::UiState;
 
 /// Slider ranges, in SI or the unit the label names.
 pub mod ranges {
@@ -44,14 +46,19 @@ pub mod ranges {
 pub const ADD_ORDER: [&str; 5] = ["flat", "slice", "kick", "topspin", "second-serve"];
 
 /// Draws the serve list and the editor of the selected serve.
-pub fn editor_ui(ui: &mut Ui, app: &mut SpinLabUi) {
+pub fn editor_ui(
+    ui: &mut Ui,
+    state: &mut UiState,
+    undo: &mut UndoStack,
+    loading: bool,
+    commands: &mut Commands,
+) {
     ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            super::serve_list::serve_list_ui(ui, app);
+            super::serve_list::serve_list_ui(ui, state, undo, loading, commands);
             ui.separator();
-            let state = &mut app.state;
             let units = state.units;
             let selected = state.selected;
             if let Some(serve) = state.serves.get_mut(selected) {

@@ -10,8 +10,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::export::{save_text, trajectory_csv::serves_csv};
 
+use super::notice::Notice;
 use super::value_slider::{count_box, show_note};
-use super::SpinLabUi;
+use super::view_state::Seen;
 
 /// The largest screenshot (px): the cap of every picture.
 pub const MAX_SCREENSHOT_PX: [u32; 2] = crate::render::MAX_PICTURE_PX;
@@ -78,10 +79,34 @@ pub fn next_free_path_except(
         .expect("a folder cannot hold a file of every number")
 }
 
-impl SpinLabUi {
-    /// Asks the app for a screenshot with the export settings (the S key, the button).
-    pub fn request_screenshot(&mut self) {
-        let export = &self.state.export;
+/// The export window and the screenshots asked for: whether it is shown, the screenshot
+/// waiting for the app to render, and the names of those not written yet.
+#[derive(Debug, Default)]
+pub struct ExportWindow {
+    /// The window is shown.
+    pub open: bool,
+    /// A screenshot the user asked for, for the app to render off-screen and save.
+    pub screenshot: Option<ScreenshotRequest>,
+    /// Screenshot files asked for (newest last), whose names are not given out again.
+    shot_paths: Vec<PathBuf>,
+}
+
+/// A button of the export window that writes a file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportAction {
+    /// A screenshot with the settings.
+    Screenshot,
+    /// The visible serves' trajectories as CSV.
+    TrajectoriesCsv,
+    /// The comparison table as JSON.
+    ComparisonJson,
+    /// The comparison table as CSV.
+    ComparisonCsv,
+}
+
+impl ExportWindow {
+    /// Asks the app for a screenshot with `export`'s settings (the S key, the button).
+    pub fn request_screenshot(&mut self, export: &ExportSettings) {
         let size_px = [
             export.size_px[0].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[0]),
             export.size_px[1].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[1]),
@@ -95,7 +120,7 @@ impl SpinLabUi {
             self.shot_paths.remove(0);
         }
         self.shot_paths.push(path.clone());
-        self.screenshot_request = Some(ScreenshotRequest {
+        self.screenshot = Some(ScreenshotRequest {
             path,
             size_px,
             with_panels: export.with_panels,
@@ -108,32 +133,66 @@ impl SpinLabUi {
         self.shot_paths.retain(|p| p != path);
     }
 
-    /// The visible serves' trajectories as CSV (the `spinlab trajectory` columns after a
-    /// `serve` column).
-    pub fn trajectories_csv(&self) -> String {
-        let serves: Vec<(&str, &crate::physics::Trajectory)> = self
-            .trajectories()
-            .into_iter()
-            .map(|(i, t)| (self.state.serves[i].name.as_str(), t))
-            .collect();
-        serves_csv(&serves, self.state.export.every_ms)
+    /// Draws the window while it is open, editing `export`; returns the button pressed.
+    pub fn show(
+        &mut self,
+        ctx: &egui::Context,
+        export: &mut ExportSettings,
+    ) -> Option<ExportAction> {
+        if !self.open {
+            return None;
+        }
+        let mut open = true;
+        let mut action = None;
+        egui::Window::new("Export")
+            .open(&mut open)
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| action = export_ui(ui, export));
+        self.open &= open;
+        action
+    }
+
+    /// Does what `action` asks: a screenshot request, or a file of what `seen` shows, written
+    /// next to the screenshots; the notice says where (or why not).
+    pub fn perform(&mut self, action: ExportAction, seen: Seen<'_>, notice: &mut Notice) {
+        let export = &seen.state.export;
+        let directory = PathBuf::from(export.directory.trim());
+        let (stem, extension, text) = match action {
+            ExportAction::Screenshot => return self.request_screenshot(export),
+            ExportAction::TrajectoriesCsv => {
+                ("spinlab-trajectories", "csv", trajectories_csv(seen))
+            }
+            ExportAction::ComparisonJson => (
+                "spinlab-comparison",
+                "json",
+                super::compare_table::table(seen).to_json(),
+            ),
+            ExportAction::ComparisonCsv => (
+                "spinlab-comparison",
+                "csv",
+                super::compare_table::table(seen).to_csv(),
+            ),
+        };
+        let path = next_free_path(&directory, stem, extension);
+        notice.say(saved(&path, save_text(&path, &text)));
     }
 }
 
-/// The export window.
-pub fn export_window(ctx: &egui::Context, app: &mut SpinLabUi) {
-    let mut open = app.show_export;
-    egui::Window::new("Export")
-        .open(&mut open)
-        .collapsible(false)
-        .resizable(false)
-        .show(ctx, |ui| export_ui(ui, app));
-    app.show_export &= open;
+/// The visible serves' trajectories as CSV (the `spinlab trajectory` columns after a `serve`
+/// column).
+pub fn trajectories_csv(seen: Seen<'_>) -> String {
+    let serves: Vec<(&str, &crate::physics::Trajectory)> = seen
+        .trajectories()
+        .into_iter()
+        .map(|(i, t)| (seen.state.serves[i].name.as_str(), t))
+        .collect();
+    serves_csv(&serves, seen.state.export.every_ms)
 }
 
-fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
+fn export_ui(ui: &mut Ui, export: &mut ExportSettings) -> Option<ExportAction> {
+    let mut action = None;
     ui.label(RichText::new("Screenshot (S)").strong());
-    let export = &mut app.state.export;
     let note_id = ui.scope_id().with("screenshot size note");
     ui.horizontal(|ui| {
         ui.label("Size");
@@ -161,28 +220,23 @@ fn export_ui(ui: &mut Ui, app: &mut SpinLabUi) {
         ui.text_edit_singleline(&mut export.directory);
     });
     if ui.button("Save screenshot").clicked() {
-        app.request_screenshot();
+        action = Some(ExportAction::Screenshot);
     }
     ui.separator();
     ui.label(RichText::new("Data (visible serves)").strong());
-    let directory = PathBuf::from(app.state.export.directory.trim());
     ui.horizontal(|ui| {
-        if ui.button("Trajectories CSV").clicked() {
-            let path = next_free_path(&directory, "spinlab-trajectories", "csv");
-            let text = app.trajectories_csv();
-            app.notice = Some(saved(&path, save_text(&path, &text)));
-        }
-        if ui.button("Comparison JSON").clicked() {
-            let path = next_free_path(&directory, "spinlab-comparison", "json");
-            let text = super::compare_table::table(app.seen()).to_json();
-            app.notice = Some(saved(&path, save_text(&path, &text)));
-        }
-        if ui.button("Comparison CSV").clicked() {
-            let path = next_free_path(&directory, "spinlab-comparison", "csv");
-            let text = super::compare_table::table(app.seen()).to_csv();
-            app.notice = Some(saved(&path, save_text(&path, &text)));
+        let buttons = [
+            ("Trajectories CSV", ExportAction::TrajectoriesCsv),
+            ("Comparison JSON", ExportAction::ComparisonJson),
+            ("Comparison CSV", ExportAction::ComparisonCsv),
+        ];
+        for (label, pressed) in buttons {
+            if ui.button(label).clicked() {
+                action = Some(pressed);
+            }
         }
     });
+    action
 }
 
 fn saved(path: &Path, result: Result<(), crate::atomic_file::WriteError>) -> String {

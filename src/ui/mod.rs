@@ -8,11 +8,13 @@
 //! size the 3D view needs. So the whole UI runs in tests without a window (egui_kittest).
 
 pub mod camera_rig;
+pub mod command;
 pub mod compare_table;
 pub mod conditions;
 pub mod editor;
 pub mod export_panel;
 pub mod loaded_serve;
+pub mod notice;
 pub mod plots;
 pub mod readouts;
 pub mod serve_edit;
@@ -23,6 +25,7 @@ pub mod shortcuts;
 mod state;
 pub mod timeline;
 mod top_bar;
+pub mod undo;
 pub mod units;
 pub mod value_slider;
 pub mod view;
@@ -32,41 +35,48 @@ pub mod window_panel;
 
 use std::sync::Arc;
 
-use glam::Vec3;
-
 use crate::physics::Trajectory;
-use crate::render::{palette, Camera, Layout, MAX_SPLIT_PANES};
+use crate::render::{palette, Camera};
 use crate::serve_file::NamedServe;
 use crate::sim::SimResult;
 
 pub use camera_rig::{CameraRig, OrbitPose};
-pub use export_panel::{ExportSettings, ScreenshotRequest};
+pub use command::{Command, Commands};
+pub use export_panel::{ExportSettings, ExportWindow, ScreenshotRequest};
+pub use notice::Notice;
 pub use serve_edit::{Conditions, ServeEdit};
 pub use state::{CompareSettings, PanelLayout, UiState, STATE_VERSION};
 pub use timeline::Playback;
+pub use undo::UndoStack;
 pub use units::SpeedUnit;
 pub use view_request::{PaneRequest, ViewImage, ViewRequest};
 
 /// The most serves in the list.
 pub const MAX_SERVES: usize = crate::serve_set::MAX_SET_SERVES;
 
-/// The UI: persisted state plus what lives only while the window is open.
+/// An sRGB 0xRRGGBB colour as egui draws it.
+pub fn egui_colour(srgb: u32) -> egui::Color32 {
+    let [r, g, b] = palette::srgb_bytes(srgb);
+    egui::Color32::from_rgb(r, g, b)
+}
+
+/// The UI: persisted state plus what lives only while the window is open, each part in a
+/// room of its own. A panel is lent only the parts it edits (see [`Self::ui`]) and asks for
+/// anything further with a [`Command`], carried out in [`Self::apply`].
 pub struct SpinLabUi {
     /// What persists.
     pub state: UiState,
     /// What the window shows beyond the saved state: cameras, results, the map, the aim mode.
     /// A screenshot clones it whole ([`Self::screenshot_copy`]).
     pub shown: view_state::ViewState,
-    /// Earlier serve lists (and selections), newest last, for Undo (Ctrl+Z).
-    pub undo: Vec<(Vec<ServeEdit>, usize)>,
-    /// A screenshot the user asked for, for the app to render off-screen and save.
-    pub screenshot_request: Option<ScreenshotRequest>,
+    /// Earlier serve lists (and selections), for Undo (Ctrl+Z).
+    pub undo: UndoStack,
+    /// The message for the user (e.g. the settings file was replaced), until dismissed.
+    pub notice: Notice,
+    /// The export window, and the screenshot asked for.
+    pub export: ExportWindow,
     /// Shortcut help shown.
     pub show_help: bool,
-    /// The export window shown.
-    pub show_export: bool,
-    /// A message for the user (e.g. the settings file was replaced), until dismissed.
-    pub notice: Option<String>,
     /// The user asked to quit (Ctrl+Q); the app saves and closes.
     pub quit_requested: bool,
     /// The service window and click-to-aim: requests for the analysis thread and the panel's
@@ -76,10 +86,8 @@ pub struct SpinLabUi {
     pub loading: Option<set_loading::PendingLoad>,
     /// What the view asked for last frame.
     last_view: Option<ViewRequest>,
-    /// Screenshot files asked for (newest last), whose names are not given out again.
-    shot_paths: Vec<std::path::PathBuf>,
     /// The layout (overlay, split with how many panes) the named view was last framed for.
-    framed_for: Option<(Layout, usize)>,
+    framed_for: Option<(crate::render::Layout, usize)>,
 }
 
 impl SpinLabUi {
@@ -91,17 +99,15 @@ impl SpinLabUi {
                 view: state.view,
                 ..CameraRig::at(state.camera)
             }),
-            undo: Vec::new(),
-            screenshot_request: None,
+            undo: UndoStack::default(),
             state,
+            notice: Notice::default(),
+            export: ExportWindow::default(),
             show_help: false,
-            show_export: false,
-            notice: None,
             quit_requested: false,
             analysis: window_panel::AnalysisLink::default(),
             loading: None,
             last_view: None,
-            shot_paths: Vec::new(),
             framed_for: None,
         }
     }
@@ -142,7 +148,7 @@ impl SpinLabUi {
                     .is_none_or(|old| w.generation >= old.generation);
                 if newer {
                     if let Err(e) = &w.window {
-                        self.notice = Some(format!("service window: {e}"));
+                        self.notice.say(format!("service window: {e}"));
                     }
                     self.shown.window = Some(w);
                 }
@@ -151,7 +157,7 @@ impl SpinLabUi {
                 Some(Ok((index, elevation_deg, azimuth_deg))) => {
                     self.aimed(index, elevation_deg, azimuth_deg, a.target_m);
                 }
-                Some(Err(message)) => self.notice = Some(message),
+                Some(Err(message)) => self.notice.say(message),
                 _ => {}
             },
         }
@@ -163,7 +169,7 @@ impl SpinLabUi {
         if let Some(serve) = self.state.serves.get(index) {
             let named = serve.to_named();
             self.analysis.want_aim(index, named, target_m);
-            self.notice = Some(format!(
+            self.notice.say(format!(
                 "aiming at ({:.2}, {:.2}) m…",
                 target_m.x, target_m.y
             ));
@@ -178,67 +184,11 @@ impl SpinLabUi {
         Some((window, result.generation, self.shown.is_stale(&selected)))
     }
 
-    /// The service-window panel, as a floating window while it is open.
-    fn window_panel(&mut self, ctx: &egui::Context) {
-        if !self.state.window_panel.open {
-            return;
-        }
-        let selected = self
-            .state
-            .serves
-            .get(self.state.selected)
-            .map(ServeEdit::to_named);
-        if let Some(named) = &selected {
-            self.analysis
-                .want_window(named, self.state.window_panel.grid);
-        }
-        let mut open = true;
-        let mut state = self.state.window_panel.clone();
-        let mut action = None;
-        // The result's Arc, not the map: no copy of 40,000 cells per frame.
-        let shown = self.shown.window.clone();
-        let stale = selected.as_ref().is_some_and(|s| self.shown.is_stale(s));
-        // First shown at the top right of the 3D view, clear of the notice line and the
-        // serve's legend.
-        let top_right = egui::pos2(
-            ctx.content_rect().right() - self.state.layout.readouts_width - 16.0,
-            90.0,
-        );
-        egui::Window::new("Service window")
-            .open(&mut open)
-            .default_width(300.0)
-            .pivot(egui::Align2::RIGHT_TOP)
-            .default_pos(top_right)
-            .show(ctx, |ui| {
-                ui.label("Launch angles that land in the box (click to aim there)");
-                let window = shown
-                    .as_ref()
-                    .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
-                action = self.analysis.panel.show(ui, &mut state, window, stale);
-                ui.checkbox(
-                    &mut self.shown.aim_mode,
-                    "click the court to aim (or Ctrl + click)",
-                );
-            });
-        if state.grid != self.state.window_panel.grid {
-            self.analysis.invalidate();
-        }
-        state.open = open;
-        self.state.window_panel = state;
-        if let Some(window_panel::WindowPanelAction::AimAt {
-            elevation_deg,
-            azimuth_deg,
-        }) = action
-        {
-            self.set_aim(self.state.selected, elevation_deg, azimuth_deg);
-        }
-    }
-
     /// Applies a solved aim to serve `index` and says so.
     fn aimed(&mut self, index: usize, elevation_deg: f64, azimuth_deg: f64, target_m: glam::DVec2) {
         if self.set_aim(index, elevation_deg, azimuth_deg) {
             let serve = &self.state.serves[index];
-            self.notice = Some(format!(
+            self.notice.say(format!(
                 "aimed {} at ({:.2}, {:.2}) m: elevation {elevation_deg:+.2}°, azimuth {azimuth_deg:+.2}° (Ctrl+Z undoes)",
                 serve.name, target_m.x, target_m.y
             ));
@@ -255,6 +205,45 @@ impl SpinLabUi {
         serve.elevation_deg = elevation_deg;
         serve.azimuth_deg = azimuth_deg;
         true
+    }
+
+    /// Asks the app for a screenshot with the export settings (the S key, the button).
+    pub fn request_screenshot(&mut self) {
+        self.export.request_screenshot(&self.state.export);
+    }
+
+    /// Carries out what the panels and keys asked for, in order.
+    pub fn apply(&mut self, commands: Vec<Command>) {
+        for command in commands {
+            match command {
+                Command::Say(text) => self.notice.say(text),
+                Command::Undo => {
+                    if !self.undo_last() {
+                        self.notice.say("nothing to undo");
+                    }
+                }
+                Command::Load(path) => self.start_load(path),
+                Command::AimAt(target_m) => self.aim_selected_at(target_m),
+                Command::SetAim {
+                    elevation_deg,
+                    azimuth_deg,
+                } => {
+                    self.set_aim(self.state.selected, elevation_deg, azimuth_deg);
+                }
+                Command::GoToView(view) => self.go_to_view(view),
+                Command::ToggleHelp => self.show_help = !self.show_help,
+                Command::ToggleExport => self.export.open = !self.export.open,
+                Command::CloseDialog => {
+                    if self.show_help {
+                        self.show_help = false;
+                    } else {
+                        self.export.open = false;
+                    }
+                }
+                Command::Screenshot => self.request_screenshot(),
+                Command::Quit => self.quit_requested = true,
+            }
+        }
     }
 
     /// The simulated trajectory of serve `index`, once there is one.
@@ -275,23 +264,9 @@ impl SpinLabUi {
         }
     }
 
-    /// The rig that moves pane `pane`'s camera: the shared one while linked (or not split).
-    pub fn rig_of_pane(&mut self, pane: usize) -> &mut CameraRig {
-        let free = self.state.compare.layout == Layout::Split && !self.state.compare.linked_cameras;
-        if !free {
-            return &mut self.shown.rig;
-        }
-        while self.shown.pane_rigs.len() <= pane {
-            self.shown
-                .pane_rigs
-                .push(CameraRig::at(self.shown.rig.pose));
-        }
-        &mut self.shown.pane_rigs[pane]
-    }
-
     /// Moves every camera (shared and per pane) smoothly to the named view.
     pub fn go_to_view(&mut self, view: crate::render::ViewName) {
-        let points = self.path_points_m();
+        let points = self.seen().path_points_m();
         let size = self.last_view.as_ref().map_or([1280, 720], |v| {
             v.panes
                 .first()
@@ -305,34 +280,7 @@ impl SpinLabUi {
 
     /// The camera of pane `pane`.
     pub fn pane_camera(&self, pane: usize) -> Camera {
-        let free = self.state.compare.layout == Layout::Split && !self.state.compare.linked_cameras;
-        match self.shown.pane_rigs.get(pane) {
-            Some(rig) if free => rig.camera(),
-            _ => self.shown.rig.camera(),
-        }
-    }
-
-    /// The end of the longest path (s), for the timeline.
-    pub fn end_time_s(&self) -> f64 {
-        self.trajectories()
-            .iter()
-            .map(|(_, t)| t.end.t_s)
-            .fold(0.0, f64::max)
-    }
-
-    /// Points along every path, for framing the named views.
-    pub fn path_points_m(&self) -> Vec<Vec3> {
-        let mut points = Vec::new();
-        for (_, t) in self.trajectories() {
-            points.extend(
-                t.samples
-                    .iter()
-                    .step_by(10)
-                    .chain(t.samples.last())
-                    .map(|s| s.position_m.as_vec3()),
-            );
-        }
-        points
+        self.shown.pane_camera(&self.state.compare, pane)
     }
 
     /// A copy of this UI to draw the window off-screen (a screenshot with the panels): the
@@ -357,13 +305,9 @@ impl SpinLabUi {
         self.seen().colour_of(index)
     }
 
-    /// An sRGB 0xRRGGBB colour as egui draws it.
-    pub fn egui_colour(srgb: u32) -> egui::Color32 {
-        let [r, g, b] = palette::srgb_bytes(srgb);
-        egui::Color32::from_rgb(r, g, b)
-    }
-
     /// Lays out one frame of the whole window inside `ui`; returns what the 3D view needs.
+    /// Each panel is lent what it edits; what it asks beyond that is carried out once the
+    /// keys (before the panels) and the panels (after them) have been read.
     pub fn ui(&mut self, ui: &mut egui::Ui, image: ViewImage) -> ViewRequest {
         let ctx = ui.ctx().clone();
         if ctx.global_style().visuals.dark_mode != self.state.layout.dark_theme {
@@ -379,8 +323,11 @@ impl SpinLabUi {
             ctx.request_repaint_after(std::time::Duration::from_millis(50));
         }
         let dt_s = ui.input(|i| i.stable_dt).min(0.1);
-        let end_s = self.end_time_s();
-        shortcuts::handle(self, &ctx, end_s);
+        let end_s = self.seen().end_time_s();
+        let mut commands = Commands::default();
+        let dialog_open = self.show_help || self.export.open;
+        shortcuts::handle(&ctx, &mut self.state, dialog_open, end_s, &mut commands);
+        self.apply(commands.take());
 
         self.state.playback.advance(f64::from(dt_s), end_s);
         if self.state.playback.playing {
@@ -394,12 +341,15 @@ impl SpinLabUi {
             ctx.request_repaint();
         }
 
-        self.top_bar(ui);
+        top_bar::top_bar(ui, &mut self.state, &mut self.shown, &mut commands);
+        let loading = self.loading.is_some();
         let editor = egui::Panel::left("serve editor")
             .resizable(true)
             .default_size(self.state.layout.editor_width)
             .size_range(state::EDITOR_WIDTH.0..=state::EDITOR_WIDTH.1)
-            .show(ui, |ui| editor::editor_ui(ui, self));
+            .show(ui, |ui| {
+                editor::editor_ui(ui, &mut self.state, &mut self.undo, loading, &mut commands)
+            });
         self.state.layout.editor_width = editor.response.rect.width();
         let readouts = egui::Panel::right("readouts")
             .resizable(true)
@@ -427,16 +377,24 @@ impl SpinLabUi {
                 .show(ui, |ui| plots::plots_ui(ui, self.seen()));
             self.state.layout.plots_height = plots.response.rect.height();
         }
-        let central = egui::CentralPanel::no_frame().show(ui, |ui| view::view_ui(ui, self, image));
+        let central = egui::CentralPanel::no_frame().show(ui, |ui| {
+            view::view_ui(ui, &self.state, &mut self.shown, image, &mut commands)
+        });
         let (request, view_rect) = (central.inner, central.response.rect);
         if self.show_help {
             shortcuts::help_window(&ctx, &mut self.show_help);
         }
-        if self.show_export {
-            export_panel::export_window(&ctx, self);
+        if let Some(action) = self.export.show(&ctx, &mut self.state.export) {
+            let seen = view_state::Seen {
+                state: &self.state,
+                shown: &self.shown,
+            };
+            self.export.perform(action, seen, &mut self.notice);
         }
-        self.window_panel(&ctx);
-        self.notice_overlay(&ctx, view_rect);
+        self.analysis
+            .window_ui(&ctx, &mut self.state, &mut self.shown, &mut commands);
+        self.apply(commands.take());
+        self.notice.overlay(&ctx, view_rect);
         // Where the camera is heading, if it moves: a named view saved mid-move would come
         // back lit on a camera short of it.
         self.state.camera = self.shown.rig.goal.unwrap_or(self.shown.rig.pose);

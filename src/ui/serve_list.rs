@@ -7,8 +7,10 @@ use egui::{ComboBox, RichText, Ui};
 use crate::render::palette;
 use crate::serve_file::presets;
 
+use super::command::{Command, Commands};
 use super::serve_edit::ServeEdit;
-use super::{SpinLabUi, MAX_SERVES};
+use super::undo::UndoStack;
+use super::{UiState, MAX_SERVES};
 
 /// The first palette colour no serve uses (the palette by count when all are used).
 pub fn unused_colour(serves: &[ServeEdit]) -> u32 {
@@ -19,20 +21,19 @@ pub fn unused_colour(serves: &[ServeEdit]) -> u32 {
 }
 
 /// Adds `serve` at the end (in an unused colour, visible) and selects it.
-pub fn add_serve(app: &mut SpinLabUi, mut serve: ServeEdit) {
-    if app.state.serves.len() >= MAX_SERVES {
+pub fn add_serve(state: &mut UiState, undo: &mut UndoStack, mut serve: ServeEdit) {
+    if state.serves.len() >= MAX_SERVES {
         return;
     }
-    app.push_undo();
-    serve.colour_srgb = unused_colour(&app.state.serves);
+    undo.remember(state);
+    serve.colour_srgb = unused_colour(&state.serves);
     serve.visible = true;
-    app.state.serves.push(serve);
-    app.state.selected = app.state.serves.len() - 1;
+    state.serves.push(serve);
+    state.selected = state.serves.len() - 1;
 }
 
 /// Duplicates the selected serve right after it and selects the copy.
-pub fn duplicate_selected(app: &mut SpinLabUi) {
-    let state = &app.state;
+pub fn duplicate_selected(state: &mut UiState, undo: &mut UndoStack) {
     if state.serves.len() >= MAX_SERVES {
         return;
     }
@@ -43,52 +44,57 @@ pub fn duplicate_selected(app: &mut SpinLabUi) {
     copy.name = format!("{} (copy)", original.name);
     copy.colour_srgb = unused_colour(&state.serves);
     let at = state.selected + 1;
-    app.push_undo();
-    app.state.serves.insert(at, copy);
-    app.state.selected = at;
+    undo.remember(state);
+    state.serves.insert(at, copy);
+    state.selected = at;
 }
 
 /// Deletes the selected serve (never the last one); Undo brings it back.
-pub fn delete_selected(app: &mut SpinLabUi) {
-    if app.state.serves.len() <= 1 {
+pub fn delete_selected(state: &mut UiState, undo: &mut UndoStack) {
+    if state.serves.len() <= 1 {
         return;
     }
-    app.push_undo();
-    let state = &mut app.state;
+    undo.remember(state);
     state.serves.remove(state.selected);
     state.selected = state.selected.min(state.serves.len() - 1);
 }
 
 /// Moves the selected serve one place up (`-1`) or down (`+1`) the list.
-pub fn move_selected(app: &mut SpinLabUi, by: isize) {
-    let from = app.state.selected;
+pub fn move_selected(state: &mut UiState, undo: &mut UndoStack, by: isize) {
+    let from = state.selected;
     let Some(to) = from.checked_add_signed(by) else {
         return;
     };
-    if to >= app.state.serves.len() {
+    if to >= state.serves.len() {
         return;
     }
-    app.push_undo();
-    app.state.serves.swap(from, to);
-    app.state.selected = to;
+    undo.remember(state);
+    state.serves.swap(from, to);
+    state.selected = to;
 }
 
 /// Draws the list, its actions and the set file row.
-pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
+pub fn serve_list_ui(
+    ui: &mut Ui,
+    state: &mut UiState,
+    undo: &mut UndoStack,
+    loading: bool,
+    commands: &mut Commands,
+) {
     ui.horizontal(|ui| {
         ui.heading("Serves");
-        let can_undo = !app.undo.is_empty();
+        let can_undo = !undo.is_empty();
         if ui
             .add_enabled(can_undo, egui::Button::new("Undo").small())
             .on_hover_text("Undo the last change to the list (Ctrl+Z)")
             .clicked()
         {
-            app.undo_last();
+            commands.push(Command::Undo);
         }
     });
-    for i in 0..app.state.serves.len() {
+    for i in 0..state.serves.len() {
         ui.horizontal(|ui| {
-            let serve = &mut app.state.serves[i];
+            let serve = &mut state.serves[i];
             let mut rgb = palette::srgb_bytes(serve.colour_srgb);
             if ui
                 .color_edit_button_srgb(&mut rgb)
@@ -106,41 +112,38 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             } else {
                 RichText::new(label).weak()
             };
-            if ui.selectable_label(app.state.selected == i, text).clicked() {
-                app.state.selected = i;
+            if ui.selectable_label(state.selected == i, text).clicked() {
+                state.selected = i;
             }
         });
     }
-    let count = app.state.serves.len();
+    let count = state.serves.len();
     ui.horizontal_wrapped(|ui| {
         if ui
             .add_enabled(count < MAX_SERVES, egui::Button::new("Duplicate"))
             .on_hover_text("A copy of the selected serve, to change one thing")
             .clicked()
         {
-            duplicate_selected(app);
+            duplicate_selected(state, undo);
         }
         if ui
             .add_enabled(count > 1, egui::Button::new("Delete"))
             .on_hover_text("Delete the selected serve (Undo brings it back)")
             .clicked()
         {
-            delete_selected(app);
+            delete_selected(state, undo);
         }
         if ui
-            .add_enabled(app.state.selected > 0, egui::Button::new("Move up"))
+            .add_enabled(state.selected > 0, egui::Button::new("Move up"))
             .clicked()
         {
-            move_selected(app, -1);
+            move_selected(state, undo, -1);
         }
         if ui
-            .add_enabled(
-                app.state.selected + 1 < count,
-                egui::Button::new("Move down"),
-            )
+            .add_enabled(state.selected + 1 < count, egui::Button::new("Move down"))
             .clicked()
         {
-            move_selected(app, 1);
+            move_selected(state, undo, 1);
         }
     });
     ui.horizontal_wrapped(|ui| {
@@ -150,10 +153,11 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             .on_hover_text("A new serve with the editor's current values")
             .clicked()
         {
-            if let Some(current) = app.state.serves.get(app.state.selected).cloned() {
-                let n = app.state.serves.len() + 1;
+            if let Some(current) = state.serves.get(state.selected).cloned() {
+                let n = state.serves.len() + 1;
                 add_serve(
-                    app,
+                    state,
+                    undo,
                     ServeEdit {
                         name: format!("serve {n}"),
                         ..current
@@ -168,8 +172,8 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
                     for name in presets::names() {
                         if ui.selectable_label(false, name).clicked() {
                             match ServeEdit::from_preset(name) {
-                                Ok(serve) => add_serve(app, serve),
-                                Err(e) => app.notice = Some(format!("preset {name}: {e}")),
+                                Ok(serve) => add_serve(state, undo, serve),
+                                Err(e) => commands.say(format!("preset {name}: {e}")),
                             }
                         }
                     }
@@ -184,39 +188,40 @@ pub fn serve_list_ui(ui: &mut Ui, app: &mut SpinLabUi) {
             .color(egui::Color32::from_rgb(0xE6, 0x9F, 0x00)),
         );
     }
-    set_file_row(ui, app);
+    set_file_row(ui, state, loading, commands);
 }
 
-fn set_file_row(ui: &mut Ui, app: &mut SpinLabUi) {
+fn set_file_row(ui: &mut Ui, state: &mut UiState, loading: bool, commands: &mut Commands) {
     ui.horizontal(|ui| {
         ui.label("Set file");
         ui.add(
-            egui::TextEdit::singleline(&mut app.state.export.set_path)
+            egui::TextEdit::singleline(&mut state.export.set_path)
                 .desired_width(130.0)
                 .hint_text("serves.toml"),
         )
         .on_hover_text("A serve-set TOML file (see the README)");
-        let path = std::path::PathBuf::from(app.state.export.set_path.trim());
-        let has_path = !app.state.export.set_path.trim().is_empty();
-        let idle = app.loading.is_none();
+        let path = std::path::PathBuf::from(state.export.set_path.trim());
+        let has_path = !state.export.set_path.trim().is_empty();
+        let idle = !loading;
         if ui
             .add_enabled(has_path && idle, egui::Button::new("Load"))
             .clicked()
         {
-            app.start_load(path.clone());
+            commands.push(Command::Load(path.clone()));
         }
         if ui
             .add_enabled(has_path, egui::Button::new("Save"))
             .clicked()
         {
-            app.notice = Some(match app.save_set(&path) {
-                Ok(()) => format!(
-                    "saved {} serves to {}",
-                    app.state.serves.len(),
-                    path.display()
-                ),
+            commands.say(match save_set(state, &path) {
+                Ok(()) => format!("saved {} serves to {}", state.serves.len(), path.display()),
                 Err(e) => format!("not saved: {e}"),
             });
         }
     });
+}
+
+/// Saves the list as a serve set in `path` (a temporary file, then a rename).
+fn save_set(state: &UiState, path: &std::path::Path) -> Result<(), String> {
+    crate::serve_set::save(path, &state.serve_set()).map_err(|e| e.to_string())
 }

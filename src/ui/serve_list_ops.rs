@@ -1,35 +1,23 @@
-//! What the serve list's buttons do to the window's serves: Undo, Load (read off the UI
-//! thread, [`super::set_loading`]) and Save.
+//! What the window does with a serve list as a whole: Undo, and Load (read off the UI
+//! thread, [`super::set_loading`]).
 
 use super::{set_loading, ServeEdit, SpinLabUi};
 
 impl SpinLabUi {
     /// Remembers the serve list before a change to it, for Undo.
     pub fn push_undo(&mut self) {
-        const MAX_UNDO: usize = 50;
-        self.undo
-            .push((self.state.serves.clone(), self.state.selected));
-        if self.undo.len() > MAX_UNDO {
-            self.undo.remove(0);
-        }
+        self.undo.remember(&self.state);
     }
 
     /// Puts back the serve list as it was before the last change; false if there is none.
     pub fn undo_last(&mut self) -> bool {
-        match self.undo.pop() {
-            Some((serves, selected)) => {
-                self.state.serves = serves;
-                self.state.selected = selected.min(self.state.serves.len().saturating_sub(1));
-                true
-            }
-            None => false,
-        }
+        self.undo.undo(&mut self.state)
     }
 
     /// Starts loading the serve set in `path` (read on a thread of its own; see
     /// [`set_loading`]): its serves replace the list when it comes, with a notice.
     pub fn start_load(&mut self, path: std::path::PathBuf) {
-        self.notice = Some(format!("loading {} …", path.display()));
+        self.notice.say(format!("loading {} …", path.display()));
         self.loading = Some(set_loading::PendingLoad::start(path));
         self.finish_load();
     }
@@ -46,10 +34,11 @@ impl SpinLabUi {
         };
         let path = pending.path().to_path_buf();
         self.loading = None;
-        self.notice = Some(match set.and_then(|set| self.take_set(&path, &set)) {
+        let said = match set.and_then(|set| self.take_set(&path, &set)) {
             Ok(n) => format!("loaded {n} serves from {}", path.display()),
             Err(e) => format!("not loaded, the list is unchanged: {e}"),
-        });
+        };
+        self.notice.say(said);
     }
 
     /// Replaces the list by `set`, read from `path`; on any error the list is kept as it was
@@ -70,10 +59,5 @@ impl SpinLabUi {
         self.state.serves = serves;
         self.state.selected = 0;
         Ok(count)
-    }
-
-    /// Saves the list as a serve set in `path` (a temporary file, then a rename).
-    pub fn save_set(&self, path: &std::path::Path) -> Result<(), String> {
-        crate::serve_set::save(path, &self.state.serve_set()).map_err(|e| e.to_string())
     }
 }

@@ -5,7 +5,8 @@ use egui::{Context, Key, Modifiers};
 
 use crate::render::ViewName;
 
-use super::SpinLabUi;
+use super::command::{Command, Commands};
+use super::UiState;
 
 /// Every shortcut and what it does, as the help window lists them.
 pub const SHORTCUTS: [(&str, &str); 17] = [
@@ -28,29 +29,37 @@ pub const SHORTCUTS: [(&str, &str); 17] = [
     ("Ctrl + Q", "quit (the state is saved)"),
 ];
 
-/// Applies this frame's shortcut keys to `app`.
-pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
+/// Takes this frame's shortcut keys: the playback and the service-window panel change in
+/// `state`, the rest is asked for in `commands`. `dialog_open`: the help or the export window
+/// is shown (Esc closes it).
+pub fn handle(
+    ctx: &Context,
+    state: &mut UiState,
+    dialog_open: bool,
+    end_s: f64,
+    commands: &mut Commands,
+) {
     if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Q)) {
-        app.quit_requested = true;
+        commands.push(Command::Quit);
     }
     if ctx.egui_wants_keyboard_input() {
         return;
     }
-    if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Z)) && !app.undo_last() {
-        app.notice = Some("nothing to undo".into());
+    if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Z)) {
+        commands.push(Command::Undo);
     }
     let pressed = |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key));
     if pressed(Key::Space) {
-        app.state.playback.toggle(end_s);
+        state.playback.toggle(end_s);
     }
     if pressed(Key::W) {
-        app.state.window_panel.open = !app.state.window_panel.open;
+        state.window_panel.open = !state.window_panel.open;
     }
     if pressed(Key::S) {
-        app.request_screenshot();
+        commands.push(Command::Screenshot);
     }
     if pressed(Key::R) {
-        app.state.playback.restart();
+        state.playback.restart();
     }
     // Shifted first: egui's plain match ignores a held Shift, so it would take Shift+→ as
     // one frame. Every press in the frame counts: presses, or a held key's repeats, come
@@ -64,7 +73,7 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
         presses(Modifiers::NONE, Key::ArrowRight) - presses(Modifiers::NONE, Key::ArrowLeft);
     let frames = 6.0 * shifted_steps + frame_steps;
     if frames != 0.0 {
-        app.state.playback.step(frames, end_s);
+        state.playback.step(frames, end_s);
     }
     let question = ctx.input(|i| {
         i.events
@@ -72,19 +81,15 @@ pub fn handle(app: &mut SpinLabUi, ctx: &Context, end_s: f64) {
             .any(|e| matches!(e, egui::Event::Text(t) if t == "?"))
     });
     if pressed(Key::F1) || question {
-        app.show_help = !app.show_help;
+        commands.push(Command::ToggleHelp);
     }
-    if (app.show_help || app.show_export) && pressed(Key::Escape) {
-        if app.show_help {
-            app.show_help = false;
-        } else {
-            app.show_export = false;
-        }
+    if dialog_open && pressed(Key::Escape) {
+        commands.push(Command::CloseDialog);
     }
     let views = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
     for (key, view) in views.into_iter().zip(ViewName::ALL) {
         if pressed(key) {
-            app.go_to_view(view);
+            commands.push(Command::GoToView(view));
         }
     }
 }

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::*;
+use crate::render::Layout;
 
 /// Version of [`UiState`]'s file layout; a file of another version is kept
 /// aside and defaults are used (`settings::load`).

@@ -11,14 +11,23 @@ use glam::Vec3;
 
 use crate::render::{pane_rects_px, Camera, ViewName};
 
+use super::command::{Command, Commands};
 use super::readouts::{verdict_colour, verdict_text};
-use super::{PaneRequest, SpinLabUi, ViewImage, ViewRequest};
+use super::view_state::{Seen, ViewState};
+use super::{PaneRequest, UiState, ViewImage, ViewRequest};
 
 /// Length of the spin-axis arrow (m in the world; the ball is drawn 0.1 m in radius).
 pub const SPIN_ARROW_M: f32 = 0.6;
 
-/// Draws the view filling `ui`'s space; returns what the app must draw into its texture.
-pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewRequest {
+/// Draws the view filling `ui`'s space, moving `shown`'s cameras by the mouse (an aim asks in
+/// `commands`); returns what the app must draw into its texture.
+pub fn view_ui(
+    ui: &mut Ui,
+    state: &UiState,
+    shown: &mut ViewState,
+    image: ViewImage,
+    commands: &mut Commands,
+) -> ViewRequest {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
     let ppp = ui.ctx().pixels_per_point();
@@ -27,7 +36,7 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
         ((rect.height() * ppp).round() as u32).max(1),
     ];
 
-    let groups = app.state.pane_groups();
+    let groups = state.pane_groups();
     let rects_px = pane_rects_px([0, 0, size_px[0], size_px[1]], groups.len());
     // The pane under the pointer takes the mouse.
     let pane_rect = |r: [u32; 4]| {
@@ -43,12 +52,13 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
     let active_size = [rects_px[active][2], rects_px[active][3]];
     camera_input(
         ui,
-        app,
+        (state, &mut *shown),
         &response,
-        pane_rect(rects_px[active]),
-        active_size,
-        active,
+        (pane_rect(rects_px[active]), active_size, active),
+        commands,
     );
+    let shown = &*shown;
+    let seen = Seen { state, shown };
 
     let painter = ui.painter_at(rect);
     match image.texture {
@@ -65,10 +75,10 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             painter.rect_filled(rect, 0.0, Color32::from_rgb(0x3A, 0x5F, 0x8A));
         }
     }
-    let time_s = app.state.playback.time_s;
+    let time_s = state.playback.time_s;
     let mut panes = Vec::with_capacity(groups.len());
     for (index, (group, r)) in groups.iter().zip(&rects_px).enumerate() {
-        let camera = app.pane_camera(index);
+        let camera = shown.pane_camera(&state.compare, index);
         let area = pane_rect(*r);
         let pane_size = [r[2], r[3]];
         let to_screen = |world_m: Vec3| -> Option<Pos2> {
@@ -84,24 +94,24 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             group
                 .iter()
                 .copied()
-                .filter(|&i| i == app.state.selected)
+                .filter(|&i| i == state.selected)
                 .collect()
         };
         // The legend first; each label then takes a place clear of what is already there,
         // inside the pane.
-        let mut taken: Vec<Rect> = legend(&pane_painter, app, area, group)
+        let mut taken: Vec<Rect> = legend(&pane_painter, seen, area, group)
             .into_iter()
             .collect();
         call_labels(
             &pane_painter,
-            app,
+            seen,
             &to_screen,
             &camera,
             &labelled,
             &mut taken,
         );
-        if group.contains(&app.state.selected) {
-            spin_arrow(&pane_painter, app, &to_screen, time_s, &taken);
+        if group.contains(&state.selected) {
+            spin_arrow(&pane_painter, seen, &to_screen, time_s, &taken);
         }
         panes.push(PaneRequest {
             viewport_px: *r,
@@ -109,7 +119,7 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             serves: group.clone(),
         });
     }
-    if app.shown.results.is_none() {
+    if shown.results.is_none() {
         painter.text(
             rect.center(),
             Align2::CENTER_CENTER,
@@ -117,7 +127,7 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             FontId::proportional(16.0),
             Color32::WHITE,
         );
-    } else if app.state.visible().is_empty() {
+    } else if state.visible().is_empty() {
         painter.text(
             rect.center(),
             Align2::CENTER_CENTER,
@@ -132,7 +142,7 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
             (rect.min.x * ppp).round().max(0.0) as u32,
             (rect.min.y * ppp).round().max(0.0) as u32,
         ],
-        camera: panes.first().map_or(app.shown.rig.camera(), |p| p.camera),
+        camera: panes.first().map_or(shown.rig.camera(), |p| p.camera),
         time_s,
         panes,
     }
@@ -140,15 +150,15 @@ pub fn view_ui(ui: &mut Ui, app: &mut SpinLabUi, image: ViewImage) -> ViewReques
 
 /// The pane's serves in the top left corner: a swatch of each colour, the name, the court and
 /// model, and the call.
-fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize]) -> Option<Rect> {
+fn legend(painter: &egui::Painter, seen: Seen<'_>, area: Rect, group: &[usize]) -> Option<Rect> {
     if group.is_empty() {
         return None;
     }
     let font = FontId::proportional(13.0);
     let mut lines = Vec::new();
     for &i in group {
-        let serve = &app.state.serves[i];
-        let call = app.trajectory(i).map_or(String::new(), |t| {
+        let serve = &seen.state.serves[i];
+        let call = seen.trajectory(i).map_or(String::new(), |t| {
             let margin = t
                 .call
                 .margin_mm
@@ -170,7 +180,7 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
             painter.layout_no_wrap(text, font.clone(), Color32::WHITE),
         ));
     }
-    if let Some(text) = court_note(&app.state, group) {
+    if let Some(text) = court_note(seen.state, group) {
         lines.push((
             None,
             painter.layout_no_wrap(text, font.clone(), Color32::LIGHT_GRAY),
@@ -189,7 +199,7 @@ fn legend(painter: &egui::Painter, app: &SpinLabUi, area: Rect, group: &[usize])
                 Pos2::new(origin.x + 6.0, y + h / 2.0 - 3.0),
                 egui::vec2(14.0, 6.0),
             );
-            painter.rect_filled(swatch, 2.0, app.colour_of(i));
+            painter.rect_filled(swatch, 2.0, seen.colour_of(i));
         }
         painter.galley(Pos2::new(origin.x + 24.0, y), galley, Color32::WHITE);
         y += h + 2.0;
@@ -240,18 +250,23 @@ fn placed(rect: Rect, taken: &[Rect], clip: Rect) -> Rect {
     nearest(above).or_else(|| nearest(below)).unwrap_or(start)
 }
 
+/// Moves the camera of pane `pane` (at `rect`, `size_px` in pixels) by this frame's mouse
+/// input; a click that aims asks in `commands`.
 fn camera_input(
     ui: &Ui,
-    app: &mut SpinLabUi,
+    (state, shown): (&UiState, &mut ViewState),
     response: &egui::Response,
-    rect: Rect,
-    size_px: [u32; 2],
-    pane: usize,
+    (rect, size_px, pane): (Rect, [u32; 2], usize),
+    commands: &mut Commands,
 ) {
     let shift = ui.input(|i| i.modifiers.shift);
     let delta = response.drag_delta();
-    let points = app.path_points_m();
-    let rig = app.rig_of_pane(pane);
+    let points = Seen {
+        state,
+        shown: &*shown,
+    }
+    .path_points_m();
+    let rig = shown.rig_of_pane(&state.compare, pane);
     if response.dragged_by(egui::PointerButton::Secondary)
         || response.dragged_by(egui::PointerButton::Middle)
         || (response.dragged_by(egui::PointerButton::Primary) && shift)
@@ -273,14 +288,17 @@ fn camera_input(
     // Click-to-aim: in aim mode, or with Ctrl (Cmd) held, a click on the court aims the
     // selected serve's first bounce there.
     let command = ui.input(|i| i.modifiers.command);
-    if response.clicked() && (app.shown.aim_mode || command) {
+    if response.clicked() && (shown.aim_mode || command) {
         if let Some(pointer) = response.interact_pointer_pos() {
             let ppp = ui.ctx().pixels_per_point();
             let pixel = (pointer - rect.min) * ppp;
-            let camera = app.pane_camera(pane);
+            let camera = shown.pane_camera(&state.compare, pane);
             match camera.court_point_of(glam::Vec2::new(pixel.x, pixel.y), size_px) {
-                Some(p) => app.aim_selected_at(glam::DVec2::new(f64::from(p.x), f64::from(p.y))),
-                None => app.notice = Some("click on the court to aim there".into()),
+                Some(p) => commands.push(Command::AimAt(glam::DVec2::new(
+                    f64::from(p.x),
+                    f64::from(p.y),
+                ))),
+                None => commands.say("click on the court to aim there"),
             }
         }
     }
@@ -289,14 +307,14 @@ fn camera_input(
 /// "IN +35 mm" above each of `serves`' first bounce, outlined in its trail colour.
 fn call_labels(
     painter: &egui::Painter,
-    app: &SpinLabUi,
+    seen: Seen<'_>,
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     camera: &Camera,
     serves: &[usize],
     taken: &mut Vec<Rect>,
 ) {
-    let t_s = app.state.playback.time_s;
-    for (i, trajectory) in app.trajectories() {
+    let t_s = seen.state.playback.time_s;
+    for (i, trajectory) in seen.trajectories() {
         if !serves.contains(&i) {
             continue;
         }
@@ -327,7 +345,7 @@ fn call_labels(
         painter.rect_stroke(
             box_rect,
             3.0,
-            Stroke::new(1.5, app.colour_of(i)),
+            Stroke::new(1.5, seen.colour_of(i)),
             egui::StrokeKind::Outside,
         );
         painter.galley(box_rect.min + egui::vec2(5.0, 2.0), galley, Color32::WHITE);
@@ -338,15 +356,15 @@ fn call_labels(
 /// (right-hand rule: the ball turns counter-clockwise seen from the arrow's tip).
 fn spin_arrow(
     painter: &egui::Painter,
-    app: &SpinLabUi,
+    seen: Seen<'_>,
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     time_s: f64,
     taken: &[Rect],
 ) {
-    let selected = app.state.selected;
-    let (centre, spin) = match app.trajectory(selected).and_then(|t| t.state_at(time_s)) {
+    let selected = seen.state.selected;
+    let (centre, spin) = match seen.trajectory(selected).and_then(|t| t.state_at(time_s)) {
         Some(s) => (s.position_m.as_vec3(), s.spin_rad_s.as_vec3()),
-        None => match app.state.serves.get(selected) {
+        None => match seen.state.serves.get(selected) {
             Some(serve) => (
                 Vec3::new(
                     serve.lateral_m as f32,

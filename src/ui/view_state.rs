@@ -5,8 +5,11 @@
 
 use std::sync::Arc;
 
-use super::{CameraRig, SpinLabUi, UiState};
+use glam::Vec3;
+
+use super::{egui_colour, CameraRig, CompareSettings, UiState};
 use crate::physics::Trajectory;
+use crate::render::{Camera, Layout};
 use crate::serve_file::NamedServe;
 use crate::sim::analysis::WindowResult;
 use crate::sim::SimResult;
@@ -54,10 +57,35 @@ impl ViewState {
         }
     }
 
+    /// The rig that moves pane `pane`'s camera: the shared one while linked (or not split, as
+    /// `compare` says).
+    pub fn rig_of_pane(&mut self, compare: &CompareSettings, pane: usize) -> &mut CameraRig {
+        if !free_cameras(compare) {
+            return &mut self.rig;
+        }
+        while self.pane_rigs.len() <= pane {
+            self.pane_rigs.push(CameraRig::at(self.rig.pose));
+        }
+        &mut self.pane_rigs[pane]
+    }
+
+    /// The camera of pane `pane`.
+    pub fn pane_camera(&self, compare: &CompareSettings, pane: usize) -> Camera {
+        match self.pane_rigs.get(pane) {
+            Some(rig) if free_cameras(compare) => rig.camera(),
+            _ => self.rig.camera(),
+        }
+    }
+
     /// Whether the shown map is for another version of `serve` than the current one.
     pub fn is_stale(&self, serve: &NamedServe) -> bool {
         self.window.as_ref().is_some_and(|w| &w.serve != serve)
     }
+}
+
+/// Whether each split pane has a camera of its own.
+fn free_cameras(compare: &CompareSettings) -> bool {
+    compare.layout == Layout::Split && !compare.linked_cameras
 }
 
 /// The window as a panel that only reads it sees it: the saved state and what is shown
@@ -101,6 +129,29 @@ impl<'a> Seen<'a> {
             .map_or(crate::render::palette::trail_colour_srgb(index), |s| {
                 s.colour_srgb
             });
-        SpinLabUi::egui_colour(srgb)
+        egui_colour(srgb)
+    }
+
+    /// The end of the longest path (s), for the timeline.
+    pub fn end_time_s(&self) -> f64 {
+        self.trajectories()
+            .iter()
+            .map(|(_, t)| t.end.t_s)
+            .fold(0.0, f64::max)
+    }
+
+    /// Points along every path, for framing the named views.
+    pub fn path_points_m(&self) -> Vec<Vec3> {
+        let mut points = Vec::new();
+        for (_, t) in self.trajectories() {
+            points.extend(
+                t.samples
+                    .iter()
+                    .step_by(10)
+                    .chain(t.samples.last())
+                    .map(|s| s.position_m.as_vec3()),
+            );
+        }
+        points
     }
 }

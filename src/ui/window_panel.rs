@@ -11,6 +11,10 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::window::{Outcome, ServiceWindow};
 use crate::charts::window_map::outcome_colour;
 
+use super::command::{Command, Commands};
+use super::view_state::ViewState;
+use super::{ServeEdit, UiState};
+
 /// Grid sizes offered (launches per side).
 pub const GRID_CHOICES: [usize; 3] = [51, 101, 201];
 
@@ -320,5 +324,69 @@ impl AnalysisLink {
                 target.x, target.y
             )),
         })
+    }
+}
+
+impl AnalysisLink {
+    /// The service-window panel, as a floating window while `state` has it open: asks for the
+    /// selected serve's map, shows the newest one `shown` holds, and asks in `commands` for the
+    /// aim a click on the map picks.
+    pub fn window_ui(
+        &mut self,
+        ctx: &egui::Context,
+        state: &mut UiState,
+        shown: &mut ViewState,
+        commands: &mut Commands,
+    ) {
+        if !state.window_panel.open {
+            return;
+        }
+        let selected = state.serves.get(state.selected).map(ServeEdit::to_named);
+        if let Some(named) = &selected {
+            self.want_window(named, state.window_panel.grid);
+        }
+        let mut open = true;
+        let mut panel = state.window_panel.clone();
+        let mut action = None;
+        // The result's Arc, not the map: no copy of 40,000 cells per frame.
+        let map = shown.window.clone();
+        let stale = selected.as_ref().is_some_and(|s| shown.is_stale(s));
+        // First shown at the top right of the 3D view, clear of the notice line and the
+        // serve's legend.
+        let top_right = egui::pos2(
+            ctx.content_rect().right() - state.layout.readouts_width - 16.0,
+            90.0,
+        );
+        egui::Window::new("Service window")
+            .open(&mut open)
+            .default_width(300.0)
+            .pivot(egui::Align2::RIGHT_TOP)
+            .default_pos(top_right)
+            .show(ctx, |ui| {
+                ui.label("Launch angles that land in the box (click to aim there)");
+                let window = map
+                    .as_ref()
+                    .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
+                action = self.panel.show(ui, &mut panel, window, stale);
+                ui.checkbox(
+                    &mut shown.aim_mode,
+                    "click the court to aim (or Ctrl + click)",
+                );
+            });
+        if panel.grid != state.window_panel.grid {
+            self.invalidate();
+        }
+        panel.open = open;
+        state.window_panel = panel;
+        if let Some(WindowPanelAction::AimAt {
+            elevation_deg,
+            azimuth_deg,
+        }) = action
+        {
+            commands.push(Command::SetAim {
+                elevation_deg,
+                azimuth_deg,
+            });
+        }
     }
 }
