@@ -27,6 +27,7 @@ pub mod bounded_read;
 pub mod charts;
 pub mod compose;
 pub mod export;
+pub mod import;
 pub mod interrupt;
 pub use spinlab_physics as physics;
 pub mod render;

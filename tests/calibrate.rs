@@ -83,6 +83,8 @@ fn synthetic_serves_with_clearance(
                 id: format!("synthetic/{}", out.len()),
                 court: Some(CourtKind::Hard),
                 serve_number: Some(1),
+                server: None,
+                side: None,
                 speed_mps: launch.speed_mps,
                 impact_m,
                 net_m: Some(DVec3::new(net.x_m, 11.885, net.z_m) + net_noise),

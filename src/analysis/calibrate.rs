@@ -87,6 +87,7 @@ pub struct Reconstructed {
 }
 
 pub use super::fit::FOUND_M;
+use super::parallel::parallel;
 
 /// The held-out half: a serve's id hashed (FNV-1a), so the split is the same on every run
 /// and does not follow the file's order.
@@ -97,26 +98,6 @@ fn held_out(id: &str) -> bool {
         hash = hash.wrapping_mul(0x0100_0000_01b3);
     }
     hash % 2 == 1
-}
-
-/// Runs `work` over `items` on `threads` threads, results in order.
-fn parallel<T: Sync, R: Send>(
-    items: &[T],
-    threads: usize,
-    work: impl Fn(&[T]) -> Vec<R> + Sync,
-) -> Vec<R> {
-    let chunk = items.len().div_ceil(threads.max(1)).max(1);
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = items
-            .chunks(chunk)
-            .map(|c| scope.spawn(|| work(c)))
-            .collect();
-        handles
-            .into_iter()
-            // A panic in the physics is a bug: pass it on.
-            .flat_map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-            .collect()
-    })
 }
 
 /// Reconstructs every serve that has a net crossing, a bounce and a return contact; the

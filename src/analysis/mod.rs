@@ -5,6 +5,8 @@
 pub mod aim;
 pub mod calibrate;
 pub mod fit;
+pub mod fit_many;
+mod parallel;
 pub mod watch;
 pub mod window;
 

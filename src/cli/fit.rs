@@ -10,7 +10,8 @@ use spinlab::bounded_read::{read_text, TRACKING_FILE_MAX_BYTES};
 
 use super::usage;
 use spinlab::analysis::fit::{fit, return_residual, Fit, FitTarget};
-use spinlab::analysis::window::default_threads;
+use spinlab::analysis::fit_many::fit_all;
+use spinlab::analysis::watch::Unwatched;
 use spinlab::physics::{Model, Surface};
 use spinlab::serve_file::ModelLayer;
 use spinlab::serve_file::{resolve, ServeLayer};
@@ -185,14 +186,10 @@ fn check_speed(speed_kmh: f64) -> anyhow::Result<()> {
 
 /// Refuses a point outside `ranges` (m, per axis) with a message naming the flag.
 fn check_point(flag: &str, p: [f64; 3], ranges: [(f64, f64); 3]) -> anyhow::Result<()> {
-    for ((value, (lo, hi)), axis) in p.iter().zip(ranges).zip(["x", "y", "z"]) {
-        if !value.is_finite() || *value < lo || *value > hi {
-            return Err(usage(format!(
-                "{flag} {axis}: {value} is out of range; accepted {lo} to {hi} m"
-            )));
-        }
+    match spinlab::tracking::point_out_of_range(flag, p, ranges) {
+        Some(why) => Err(usage(why)),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 pub fn run(args: &FitArgs) -> anyhow::Result<()> {
@@ -207,18 +204,14 @@ fn run_flags(args: &FitArgs) -> anyhow::Result<()> {
         return Err(usage("--impact and --speed-kmh are required without --csv"));
     };
     check_speed(speed_kmh)?;
-    check_point(
-        "--impact",
-        impact,
-        [(-10.0, 10.0), (-10.0, 11.0), (0.05, 5.0)],
-    )?;
+    check_point("--impact", impact, spinlab::tracking::IMPACT_RANGES_M)?;
     for (flag, point) in [
         ("--net", args.net_m),
         ("--bounce-at", args.bounce_m),
         ("--return", args.return_m),
     ] {
         if let Some(p) = point {
-            check_point(flag, p, [(-20.0, 20.0), (-10.0, 45.0), (0.0, 10.0)])?;
+            check_point(flag, p, spinlab::tracking::POINT_RANGES_M)?;
         }
     }
     let target = FitTarget {
@@ -277,7 +270,7 @@ fn run_file(args: &FitArgs, path: &std::path::Path) -> anyhow::Result<()> {
         .iter()
         .map(|s| model_for(args, Some(s)))
         .collect::<anyhow::Result<_>>()?;
-    let outcomes = fit_all(&serves, &models, args.before_bounce);
+    let outcomes = fit_all(&serves, &models, args.before_bounce, &Unwatched);
     let mut reports = Vec::new();
     let mut failures: Vec<Failure> = read
         .skipped
@@ -330,47 +323,4 @@ fn run_file(args: &FitArgs, path: &std::path::Path) -> anyhow::Result<()> {
         )?;
     }
     Ok(())
-}
-
-/// Fits every serve, split across the machine's cores.
-fn fit_all(
-    serves: &[TrackedServe],
-    models: &[Model],
-    before_bounce: bool,
-) -> Vec<Result<Fit, String>> {
-    let threads = default_threads().max(1);
-    let chunk = serves.len().div_ceil(threads).max(1);
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = serves
-            .chunks(chunk)
-            .zip(models.chunks(chunk))
-            .map(|(serves, models)| {
-                scope.spawn(move || {
-                    serves
-                        .iter()
-                        .zip(models)
-                        .map(|(s, m)| {
-                            let target = if before_bounce {
-                                FitTarget::before_bounce(s)
-                            } else {
-                                FitTarget::of(s)
-                            };
-                            let mut fitted = fit(&target, m).map_err(|e| e.to_string())?;
-                            // Fitted without the return contact: report how far it passes.
-                            if let (true, Some(r)) = (before_bounce, s.return_m) {
-                                fitted.residuals.return_m =
-                                    return_residual(&fitted, s.impact_m, r, m).ok();
-                            }
-                            Ok(fitted)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            // A fit that panicked is a bug: pass it on rather than drop its chunk.
-            .flat_map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-            .collect()
-    })
 }

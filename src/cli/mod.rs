@@ -21,6 +21,7 @@ mod bench;
 mod calibrate;
 mod cpr;
 mod fit;
+mod import;
 mod progress;
 mod serve_args;
 mod service_window;
@@ -72,6 +73,9 @@ pub enum Command {
     /// Reconstruct tracked serves: the launch angles and spins whose path passes through
     /// Hawk-Eye's net crossing, bounce and return contact (flags, or every row of a CSV).
     Fit(fit::FitArgs),
+    /// Import a tracked match as a serve set: every chosen serve fitted to its net crossing and
+    /// bounce, with its tracked points, for the window and `snapshot --set`.
+    Import(import::ImportArgs),
     /// Fit a surface's bounce parameters to tracked serves (least squares on the height and
     /// lateral position at the returner's contact, held-out half and bootstrap errors).
     Calibrate(calibrate::CalibrateArgs),
@@ -251,6 +255,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Snapshot(args)) => snapshot::run(&args),
         Some(Command::Solve(args)) => solve::run(&args),
         Some(Command::Fit(args)) => fit::run(&args),
+        Some(Command::Import(args)) => import::run(&args),
         Some(Command::Calibrate(args)) => calibrate::run(&args),
         Some(Command::ServiceWindow(args)) => service_window::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
@@ -273,7 +278,13 @@ mod tests {
         // model, leaves the second unreachable.
         use clap::CommandFactory;
         let cli = super::Cli::command();
-        for command in std::iter::once(&cli).chain(cli.get_subcommands()) {
+        let mut commands = vec![&cli];
+        let mut i = 0;
+        while i < commands.len() {
+            commands.extend(commands[i].get_subcommands());
+            i += 1;
+        }
+        for command in commands {
             let mut seen = std::collections::BTreeSet::new();
             for long in command.get_arguments().filter_map(|a| a.get_long()) {
                 assert!(

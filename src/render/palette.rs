@@ -111,10 +111,10 @@ mod tests {
 
     #[test]
     fn a_full_serve_set_gets_eight_different_trail_colours() {
-        let colours: std::collections::BTreeSet<u32> = (0..crate::serve_set::MAX_SET_SERVES)
+        let colours: std::collections::BTreeSet<u32> = (0..TRAIL_COLOURS_SRGB.len())
             .map(trail_colour_srgb)
             .collect();
-        assert_eq!(colours.len(), crate::serve_set::MAX_SET_SERVES);
+        assert_eq!(colours.len(), 8);
     }
 
     #[test]

@@ -84,6 +84,10 @@ pub fn to_toml(set: &ServeSet) -> String {
                 out.push('\n');
             }
         }
+        if let Some(tracked) = &serve.tracked {
+            out.push_str("\n[serve.tracked]\n");
+            out.push_str(&toml::to_string(tracked).unwrap_or_default());
+        }
     }
     out
 }
@@ -139,13 +143,13 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
                     end: lines.len(),
                 });
             }
-            Some("[serve.model]") if !sections.is_empty() => {}
+            Some("[serve.model]" | "[serve.tracked]") if !sections.is_empty() => {}
             Some(other) => {
                 return Err(invalid(
                     i + 1,
                     format!(
                         "table {other}: a serve set has only [[serve]] tables (each with an \
-                         optional [serve.model])"
+                         optional [serve.model] and [serve.tracked])"
                     ),
                 ))
             }
@@ -173,7 +177,7 @@ pub fn parse(text: &str, path: &str) -> Result<ServeSet, SetFileError> {
         _ => {
             return Err(invalid(
                 lines.len().max(1),
-                "no [[serve]] table: a serve set holds 1 to 8 serves".into(),
+                format!("no [[serve]] table: a serve set holds 1 to {MAX_SET_SERVES} serves"),
             ))
         }
     };
@@ -251,17 +255,34 @@ fn parse_serve(
     // the serve-file errors (unknown fields, wrong types) with their true lines.
     let mut local = "\n".repeat(section.header + 1);
     let mut in_model = false;
-    for line in &lines[section.header + 1..section.end] {
+    let mut in_tracked = false;
+    let mut tracked_header = section.header;
+    for (i, line) in lines[section.header + 1..section.end].iter().enumerate() {
         match header_of(line).as_deref() {
             Some("[serve.model]") => {
-                in_model = true;
+                (in_model, in_tracked) = (true, false);
                 local.push_str("[model]");
             }
+            Some("[serve.tracked]") => {
+                (in_model, in_tracked) = (false, true);
+                tracked_header = section.header + 1 + i;
+            }
+            // The tracked points are read on their own below.
+            _ if in_tracked => {}
             _ if !in_model && matches!(key_of(line), Some("colour" | "visible")) => {}
             _ => local.push_str(line),
         }
         local.push('\n');
     }
+    let tracked = match table.get("tracked") {
+        None => None,
+        Some(value) => Some(tracked_of(value).map_err(|message| {
+            invalid(
+                tracked_header + 1,
+                format!("serve {number}: tracked: {message}"),
+            )
+        })?),
+    };
     let layer: ServeLayer = toml::from_str(&local).map_err(|e| {
         let line = e
             .span()
@@ -291,6 +312,7 @@ fn parse_serve(
         layer,
         colour_srgb,
         visible,
+        tracked,
     };
     match serve.resolve() {
         Ok(_) => Ok(serve),
@@ -300,4 +322,14 @@ fn parse_serve(
             format!("serve {number}: {other}"),
         )),
     }
+}
+
+/// A serve's `[serve.tracked]` table, checked: every key known, every point within
+/// [`crate::tracking::POINT_RANGES_M`], the speed a serve file accepts.
+fn tracked_of(value: &toml::Value) -> Result<crate::tracking::TrackedServe, String> {
+    use serde::Deserialize;
+    let tracked = crate::tracking::TrackedServe::deserialize(value.clone())
+        .map_err(|e| e.message().to_string())?;
+    tracked.check()?;
+    Ok(tracked)
 }

@@ -14,6 +14,10 @@
 //! [serve.model]
 //! surface = "clay"
 //! ```
+//! A serve imported from tracking data also has a `[serve.tracked]` table: the points the
+//! tracking system recorded ([`crate::tracking::TrackedServe`]'s keys: `id`, `court`,
+//! `serve_number`, `server`, `side`, `speed_mps`, `impact_m`, `net_m`, `bounce_m`,
+//! `return_m`), drawn beside the simulated path and compared with it.
 //! Each serve is resolved like a `--serve` file: on top of the `flat` preset. Loading checks
 //! every serve completely and names the file, line and field of the first fault; saving
 //! writes a temporary file and renames it (see [`crate::atomic_file`]).
@@ -28,8 +32,9 @@ pub use file::{load, parse, save, to_toml, SetFileError};
 
 use crate::serve_file::{resolve, NamedServe, ServeFileError, ServeLayer};
 
-/// The most serves a set holds (the window shows at most this many).
-pub const MAX_SET_SERVES: usize = 8;
+/// The most serves a set holds (the window's list holds as many): a whole tracked match, whose
+/// longest five-setters have about 400 serves in play.
+pub const MAX_SET_SERVES: usize = 600;
 
 /// One serve of a set.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,6 +45,8 @@ pub struct SetServe {
     pub colour_srgb: u32,
     /// Drawn in the overlay and split views, the plots and the comparison.
     pub visible: bool,
+    /// What a tracking system recorded of this serve, if it is a real one.
+    pub tracked: Option<crate::tracking::TrackedServe>,
 }
 
 impl SetServe {

@@ -8,7 +8,7 @@
 
 use glam::DVec3;
 
-use super::{CourtKind, HawkEyeFrame, TrackedServe};
+use super::{CourtKind, CourtSide, HawkEyeFrame, TrackedServe};
 
 /// A column by its accepted names (the first is the compact spelling).
 struct Column(&'static [&'static str]);
@@ -17,6 +17,8 @@ const MATCH: Column = Column(&["match", "match_id"]);
 const POINT: Column = Column(&["point", "point_ID"]);
 const SERVE_NUMBER: Column = Column(&["serve_num"]);
 const SPEED_KMH: Column = Column(&["speed_kph", "serve_speed_kph"]);
+const SERVER: Column = Column(&["server", "server_id"]);
+const SIDE: Column = Column(&["court_side"]);
 
 /// A point's three columns, by accepted names.
 struct PointColumns([Column; 3]);
@@ -78,6 +80,8 @@ struct Layout {
     match_id: Option<usize>,
     point: Option<usize>,
     serve_number: Option<usize>,
+    server: Option<usize>,
+    side: Option<usize>,
     speed_kmh: usize,
     impact: [usize; 3],
     net: Option<[usize; 3]>,
@@ -112,6 +116,8 @@ impl Layout {
             match_id: find(header, &MATCH),
             point: find(header, &POINT),
             serve_number: find(header, &SERVE_NUMBER),
+            server: find(header, &SERVER),
+            side: find(header, &SIDE),
             speed_kmh: required(header, &SPEED_KMH)?,
             impact,
             net: find_point(header, &NET),
@@ -201,10 +207,17 @@ fn serve_of(
         .and_then(|i| record.get(i))
         .and_then(|s| s.trim().parse::<u8>().ok())
         .filter(|n| (1..=2).contains(n));
+    let text_of = |at: Option<usize>| {
+        at.and_then(|i| record.get(i))
+            .map(str::trim)
+            .filter(|t| !t.is_empty() && !t.eq_ignore_ascii_case("na"))
+    };
     Ok(TrackedServe {
         id: id.to_owned(),
         court: CourtKind::of_event(match_id).or_else(|| CourtKind::of_event(source)),
         serve_number,
+        server: text_of(layout.server).map(str::to_owned),
+        side: text_of(layout.side).and_then(CourtSide::of_courtvision),
         speed_mps: speed_kmh / 3.6,
         impact_m: frame.world_from_hawkeye(impact),
         net_m: optional(layout.net, "net")?,

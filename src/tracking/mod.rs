@@ -61,26 +61,117 @@ impl CourtKind {
     }
 }
 
+/// The half of the court a serve is struck from and into (the server's right is the deuce
+/// court).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[derive(strum::IntoStaticStr, strum::EnumString, strum::VariantNames, strum::EnumIter)]
+#[strum(serialize_all = "lowercase")]
+pub enum CourtSide {
+    /// The deuce court (CourtVision's `DeuceCourt`).
+    Deuce,
+    /// The advantage court (`AdCourt`).
+    Ad,
+}
+
+impl CourtSide {
+    /// The lowercase name, as files and flags write it.
+    pub fn name(self) -> &'static str {
+        self.into()
+    }
+
+    /// The side a CourtVision `court_side` value names (`DeuceCourt`, `AdCourt`, or the short
+    /// names).
+    pub fn of_courtvision(text: &str) -> Option<Self> {
+        let t = text.trim().to_ascii_lowercase();
+        match t.strip_suffix("court").unwrap_or(&t) {
+            "deuce" => Some(CourtSide::Deuce),
+            "ad" => Some(CourtSide::Ad),
+            _ => None,
+        }
+    }
+}
+
 /// One tracked serve, in the project's world frame (docs/physics.md §1): ball-centre
-/// positions in m, +y from the server toward the net.
+/// positions in m, +y from the server toward the net. A serve set keeps it as the serve's
+/// `[serve.tracked]` table, with these keys.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TrackedServe {
     /// Where it comes from: the match id and the source's point id (`match/point`).
     pub id: String,
     /// The court, where the source names the event.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub court: Option<CourtKind>,
     /// 1 for a first serve, 2 for a second.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub serve_number: Option<u8>,
+    /// The server's id in the source (CourtVision's `server_id`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub server: Option<String>,
+    /// The half of the court served from and into.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub side: Option<CourtSide>,
     /// Radar speed (m/s): the launch speed.
     pub speed_mps: f64,
     /// Ball centre at the racket's impact.
     pub impact_m: DVec3,
     /// Ball centre as it crossed the net plane.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub net_m: Option<DVec3>,
     /// Ball centre at the first bounce.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bounce_m: Option<DVec3>,
     /// Ball centre at the returner's contact (none for an ace or a serve not reached).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub return_m: Option<DVec3>,
+}
+
+/// Where a tracked point may be (m, our frame, per axis x, y, z): the court and well beyond
+/// it (a return struck 10 m behind the baseline, a lob), never below the ground.
+pub const POINT_RANGES_M: [(f64, f64); 3] = [(-20.0, 20.0), (-10.0, 45.0), (0.0, 10.0)];
+/// Where a serve may be struck from (m, our frame): where a serve file's contact may be.
+pub const IMPACT_RANGES_M: [(f64, f64); 3] = crate::physics::accepted::POSITION_M;
+
+/// Why a value is outside `ranges`, naming it as `name` and its axis; `None` if inside.
+pub fn point_out_of_range(name: &str, p: [f64; 3], ranges: [(f64, f64); 3]) -> Option<String> {
+    p.iter()
+        .zip(ranges)
+        .zip(["x", "y", "z"])
+        .find(|((v, (lo, hi)), _)| !v.is_finite() || **v < *lo || **v > *hi)
+        .map(|((v, (lo, hi)), axis)| {
+            format!("{name} {axis}: {v} is out of range; accepted {lo} to {hi} m")
+        })
+}
+
+impl TrackedServe {
+    /// Refuses a serve whose values no tracking system records: the speed, the points and the
+    /// serve number within their ranges; the message names the value and its range.
+    pub fn check(&self) -> Result<(), String> {
+        let (lo, hi) = crate::physics::accepted::SPEED_KMH;
+        if !(lo..=hi).contains(&(self.speed_mps * 3.6)) {
+            return Err(format!(
+                "speed_mps: {} m/s ({:.1} km/h) is out of range; accepted {lo} to {hi} km/h",
+                self.speed_mps,
+                self.speed_mps * 3.6
+            ));
+        }
+        if let Some(n) = self.serve_number.filter(|n| !(1..=2).contains(n)) {
+            return Err(format!("serve_number: {n}; accepted 1 or 2"));
+        }
+        let points = [
+            ("impact_m", Some(self.impact_m), IMPACT_RANGES_M),
+            ("net_m", self.net_m, POINT_RANGES_M),
+            ("bounce_m", self.bounce_m, POINT_RANGES_M),
+            ("return_m", self.return_m, POINT_RANGES_M),
+        ];
+        for (name, point, ranges) in points {
+            if let Some(why) = point.and_then(|p| point_out_of_range(name, p.to_array(), ranges)) {
+                return Err(why);
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Hawk-Eye's frame → ours: Hawk-Eye has x along the court (net at x = 0), y across it and z

@@ -62,6 +62,9 @@ pub struct ServeEdit {
     /// The file this serve was loaded from, if any: its fields are written back on save
     /// (changed only where the editor changed them) and it is simulated from them.
     pub origin: Option<Box<LoadedServe>>,
+    /// What a tracking system recorded of this serve, if it is a real one: drawn as markers
+    /// beside the path and compared with it in the readouts.
+    pub tracked: Option<crate::tracking::TrackedServe>,
 }
 
 /// A value back from a unit conversion to twelve significant digits: a preset's 2800 rpm
@@ -107,6 +110,7 @@ impl ServeEdit {
             colour_srgb: palette::trail_colour_srgb(0),
             visible: true,
             origin: None,
+            tracked: None,
         }
     }
 
@@ -146,6 +150,7 @@ impl ServeEdit {
             colour_srgb: palette::trail_colour_srgb(0),
             visible: true,
             origin: None,
+            tracked: None,
         }
     }
 
@@ -185,6 +190,7 @@ impl ServeEdit {
         }
         edit.colour_srgb = serve.colour_srgb;
         edit.visible = serve.visible;
+        edit.tracked = serve.tracked.clone();
         edit.origin = Some(Box::new(LoadedServe {
             layer: serve.layer.clone(),
             as_loaded: edit.clone(),
@@ -203,6 +209,7 @@ impl ServeEdit {
             },
             colour_srgb: self.colour_srgb,
             visible: self.visible,
+            tracked: self.tracked.clone(),
         }
     }
 

@@ -45,6 +45,19 @@ pub fn every_field_set() -> ServeSet {
         },
         colour_srgb: 0xE69F00,
         visible: true,
+        // A real serve's points (Hawk-Eye's, in our frame), every key of [serve.tracked] set.
+        tracked: Some(spinlab::tracking::TrackedServe {
+            id: "atp_australian_open_2020MS101_pbp/1_1_1_2".into(),
+            court: Some(spinlab::tracking::CourtKind::Hard),
+            serve_number: Some(2),
+            server: Some("ATPN409".into()),
+            side: Some(spinlab::tracking::CourtSide::Deuce),
+            speed_mps: 157.0 / 3.6,
+            impact_m: glam::DVec3::new(0.617, 0.266, 2.956),
+            net_m: Some(glam::DVec3::new(-0.589, 11.885, 1.108)),
+            bounce_m: Some(glam::DVec3::new(-0.824, 16.354, 0.035)),
+            return_m: Some(glam::DVec3::new(-1.01, 23.813, 1.508)),
+        }),
     };
     let vectors = SetServe {
         layer: ServeLayer {
@@ -67,6 +80,7 @@ pub fn every_field_set() -> ServeSet {
         },
         colour_srgb: 0x56B4E9,
         visible: false,
+        tracked: None,
     };
     let other_speeds = SetServe {
         layer: ServeLayer {
@@ -81,6 +95,7 @@ pub fn every_field_set() -> ServeSet {
         },
         colour_srgb: 0x0072B2,
         visible: true,
+        tracked: None,
     };
     let metres_per_second = SetServe {
         layer: ServeLayer {
@@ -89,6 +104,7 @@ pub fn every_field_set() -> ServeSet {
         },
         colour_srgb: 0xCC79A7,
         visible: true,
+        tracked: None,
     };
     ServeSet {
         serves: vec![angles, vectors, other_speeds, metres_per_second],
