@@ -253,6 +253,12 @@ fn time_at_y(trajectory: &Trajectory, y_m: f64) -> Option<f64> {
 }
 
 /// The residuals of one simulated path.
+/// How far `trajectory` passes from each point tracked of `serve` (simulated minus tracked):
+/// what the window's readouts compare.
+pub fn residuals_at(serve: &TrackedServe, trajectory: &Trajectory) -> Residuals {
+    residuals_of(&FitTarget::of(serve), trajectory)
+}
+
 fn residuals_of(target: &FitTarget, trajectory: &Trajectory) -> Residuals {
     let end = trajectory.end.position_m;
     let bounce = trajectory.first_bounce().map(|b| b.position_m);

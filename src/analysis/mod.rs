@@ -7,6 +7,7 @@ pub mod calibrate;
 pub mod fit;
 pub mod fit_many;
 mod parallel;
+pub mod placement;
 pub mod watch;
 pub mod window;
 

@@ -1,9 +1,11 @@
-//! Pictures drawn on the CPU without a GPU or a font file: the service-window heatmap.
+//! Pictures drawn on the CPU without a GPU or a font file: the service-window heatmap and the
+//! placement chart.
 //!
 //! Depends on `analysis` (what it draws) and nothing of the renderer or the UI, so the
 //! headless commands can draw it anywhere.
 
 pub mod pixel_font;
+pub mod placement;
 pub mod window_map;
 
 /// An sRGB RGBA picture, rows top first.

@@ -22,6 +22,7 @@ mod calibrate;
 mod cpr;
 mod fit;
 mod import;
+mod placement;
 mod progress;
 mod serve_args;
 mod service_window;

@@ -1,12 +1,13 @@
 //! `spinlab snapshot`: draws serves (presets, a serve file or a serve set) offscreen to a
 //! PNG, or a replay to an image sequence (CLI glue; the work is in `spinlab::snapshot`).
 
+use spinlab::serve_set::ColouredServe;
 use std::path::PathBuf;
 
 use clap::Args;
 
 use spinlab::render::ViewName;
-use spinlab::serve_file::{resolve, NamedServe};
+use spinlab::serve_file::resolve;
 use spinlab::snapshot::{
     simulate_coloured, snapshot_frames, write_png_atomic, Layout, SnapshotError, SnapshotOptions,
     Snapshotter, ViewChoice, MAX_SPLIT_PANES,
@@ -87,6 +88,8 @@ pub struct SnapshotArgs {
     #[arg(long)]
     pub ui: bool,
     #[command(flatten)]
+    pub placement: super::placement::PlacementArgs,
+    #[command(flatten)]
     pub serve: ServeArgs,
 }
 
@@ -117,6 +120,9 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         ))
     })?;
     super::require_png(args.out.as_deref())?;
+    if let (true, Some(set), Some(out)) = (args.placement.placement, &args.set, &args.out) {
+        return super::placement::run(&args.placement, set, out);
+    }
     if let Some(frames) = &args.frames {
         super::require_folder_of("--frames", frames)?;
         if frames.exists() && !frames.is_dir() {
@@ -216,7 +222,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
 }
 
 fn picture_to_file(
-    serves: &[(NamedServe, u32)],
+    serves: &[ColouredServe],
     options: &SnapshotOptions,
     out: &std::path::Path,
 ) -> Result<(), SnapshotError> {
@@ -250,7 +256,7 @@ fn ms_since(start: std::time::Instant) -> f64 {
 
 /// The serves to draw with their colours: the set's visible serves (flags on top of each),
 /// or the presets / serve file in the palette's order.
-fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>> {
+fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<ColouredServe>> {
     let Some(path) = &args.set else {
         // One trail colour each, never two serves alike.
         let colours = spinlab::render::palette::TRAIL_COLOURS_SRGB.len();
@@ -266,13 +272,17 @@ fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>
         return Ok(serves
             .into_iter()
             .enumerate()
-            .map(|(i, s)| (s, spinlab::render::palette::trail_colour_srgb(i)))
+            .map(|(i, s)| ColouredServe {
+                serve: s,
+                colour_srgb: spinlab::render::palette::trail_colour_srgb(i),
+                tracked: None,
+            })
             .collect());
     };
     // A set file that cannot be read (missing, a directory, not UTF-8) is input too.
     let set = spinlab::serve_set::load(path).map_err(|e| usage(format!("--set {e}")))?;
     let flags = args.serve.flag_layer()?;
-    let serves: Vec<(NamedServe, u32)> = set
+    let serves: Vec<ColouredServe> = set
         .serves
         .iter()
         .enumerate()
@@ -287,7 +297,11 @@ fn coloured_serves(args: &SnapshotArgs) -> anyhow::Result<Vec<(NamedServe, u32)>
                     i + 1
                 ))
             })?;
-            Ok((serve, s.colour_srgb))
+            Ok(ColouredServe {
+                serve,
+                colour_srgb: s.colour_srgb,
+                tracked: s.tracked.clone(),
+            })
         })
         .collect::<anyhow::Result<_>>()?;
     if serves.is_empty() {

@@ -2,7 +2,8 @@
 //! sits under the ball at its drawn size) and, Hawk-Eye style, a footprint ellipse at its
 //! true size at each bounce: the first from the line call's [`crate::physics::Footprint`],
 //! later ones from the same model ([`Footprint::of_bounce`]), fainter; and the service
-//! window's landing cloud, a small dot per launch coloured by its outcome.
+//! window's landing cloud, a small dot per launch coloured by its outcome; and a tracked
+//! serve's markers, where Hawk-Eye saw the ball (impact, net, bounce, return contact).
 
 use glam::{Vec2, Vec3};
 
@@ -27,6 +28,15 @@ pub const CLOUD_DOT_RADIUS_M: f32 = 0.07;
 pub const CLOUD_LIFT_M: f32 = 0.006;
 /// Opacity of a landing-cloud dot.
 pub const CLOUD_ALPHA: f32 = 0.8;
+
+/// Radius of a tracked point's marker (m): as large as the drawn ball, so that it reads from
+/// the broadcast view; a white ring round a core in the serve's colour sets it apart from the
+/// trail that passes through or near it.
+pub const TRACKED_MARK_RADIUS_M: f32 = 0.10;
+/// Radius of the marker's core in the serve's colour (m).
+pub const TRACKED_CORE_RADIUS_M: f32 = 0.065;
+/// Opacity of a tracked point's marker.
+pub const TRACKED_MARK_ALPHA: f32 = 0.95;
 
 /// Opacity of the marks of later bounces.
 pub const LATER_MARK_ALPHA: f32 = 0.55;
@@ -75,6 +85,24 @@ pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
             Vec3::Y * CLOUD_DOT_RADIUS_M,
             linear_rgba(dot.colour_srgb, CLOUD_ALPHA),
         );
+    }
+    for serve in &scene.serves {
+        for p in serve.tracked_m.iter().flatten() {
+            // Three discs across each other, so the marker reads as a round spot from any
+            // side (a disc seen edge-on would vanish); the rings first, then the cores, so no
+            // ring covers a core (the marks write no depth).
+            let planes = [(Vec3::X, Vec3::Y), (Vec3::X, Vec3::Z), (Vec3::Y, Vec3::Z)];
+            let layers = [
+                (TRACKED_MARK_RADIUS_M, 0xFFFFFF),
+                (TRACKED_CORE_RADIUS_M, serve.colour_srgb),
+            ];
+            for (r, srgb) in layers {
+                let colour = linear_rgba(srgb, TRACKED_MARK_ALPHA);
+                for (a, b) in planes {
+                    push_ellipse(&mut mesh, *p, a * r, b * r, colour);
+                }
+            }
+        }
     }
     for serve in &scene.serves {
         let trajectory = serve.trajectory;

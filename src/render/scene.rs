@@ -37,6 +37,10 @@ impl SurfaceLook {
     }
 }
 
+/// The tracked points of a serve (m), in the order impact, net crossing, bounce, return
+/// contact; a point not recorded is `None`.
+pub type TrackedMarks = [Option<Vec3>; 4];
+
 /// One serve in the picture.
 #[derive(Clone, Copy, Debug)]
 pub struct SceneServe<'a> {
@@ -46,6 +50,10 @@ pub struct SceneServe<'a> {
     pub colour_srgb: u32,
     /// The ball's true radius (m).
     pub ball_radius_m: f32,
+    /// Where a tracking system saw this serve (m): the impact, net crossing, bounce and return
+    /// contact, each drawn as a marker in its colour beside the path, Hawk-Eye style; none for
+    /// a serve made by hand.
+    pub tracked_m: TrackedMarks,
 }
 
 /// A landing point of the service window's cloud: where one launch of the map touches the

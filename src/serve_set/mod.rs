@@ -61,6 +61,17 @@ impl SetServe {
     }
 }
 
+/// A serve to draw: resolved, in its colour, with what was tracked of it (if anything).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ColouredServe {
+    /// The serve and its model.
+    pub serve: NamedServe,
+    /// Trail colour (sRGB 0xRRGGBB).
+    pub colour_srgb: u32,
+    /// The tracked points drawn beside its path.
+    pub tracked: Option<crate::tracking::TrackedServe>,
+}
+
 /// An ordered list of serves.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ServeSet {
@@ -70,11 +81,17 @@ pub struct ServeSet {
 
 impl ServeSet {
     /// The visible serves, resolved, with their colours, in list order.
-    pub fn visible_resolved(&self) -> Result<Vec<(NamedServe, u32)>, ServeFileError> {
+    pub fn visible_resolved(&self) -> Result<Vec<ColouredServe>, ServeFileError> {
         self.serves
             .iter()
             .filter(|s| s.visible)
-            .map(|s| Ok((s.resolve()?, s.colour_srgb)))
+            .map(|s| {
+                Ok(ColouredServe {
+                    serve: s.resolve()?,
+                    colour_srgb: s.colour_srgb,
+                    tracked: s.tracked.clone(),
+                })
+            })
             .collect()
     }
 }

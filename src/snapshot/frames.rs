@@ -10,7 +10,6 @@ use super::{
     check_picture_size, replay_end_s, simulate_coloured, write_png_atomic, SnapshotError,
     SnapshotOptions, Snapshotter,
 };
-use crate::serve_file::NamedServe;
 
 /// Frames per second an image sequence may have.
 pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=240;
@@ -26,7 +25,7 @@ pub const FRAMES_MANIFEST: &str = ".spinlab-frames";
 /// says whether to go on (a progress bar, Ctrl+C): `false` stops with
 /// [`SnapshotError::Interrupted`] and `DIR` as it was. Returns the frame count.
 pub fn snapshot_frames(
-    serves: &[(NamedServe, u32)],
+    serves: &[crate::serve_set::ColouredServe],
     options: &SnapshotOptions,
     directory: &Path,
     fps: u32,

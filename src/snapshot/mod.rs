@@ -17,6 +17,7 @@ mod window_scene;
 mod window_shot;
 pub mod window_ui;
 
+use crate::serve_set::ColouredServe;
 use glam::Vec3;
 
 use crate::physics::surface::SurfacePreset;
@@ -119,6 +120,9 @@ pub struct SimulatedServe {
     pub court: SurfacePreset,
     /// The model in a few words for legends ("validated model", "seed model").
     pub model_name: String,
+    /// The tracked points (impact, net crossing, bounce, return contact) drawn beside the
+    /// path as markers (m): none for a serve made by hand.
+    pub tracked_m: crate::render::TrackedMarks,
 }
 
 impl SimulatedServe {
@@ -128,6 +132,7 @@ impl SimulatedServe {
             trajectory: &self.trajectory,
             colour_srgb: self.colour_srgb,
             ball_radius_m: self.ball_radius_m as f32,
+            tracked_m: self.tracked_m,
         }
     }
 }
@@ -147,21 +152,24 @@ pub fn scene_of<'a>(
 
 /// Simulates each serve under its own model, giving each the next trail colour.
 pub fn simulate_serves(serves: &[NamedServe]) -> Result<Vec<SimulatedServe>, SnapshotError> {
-    let coloured: Vec<(NamedServe, u32)> = serves
+    let coloured: Vec<ColouredServe> = serves
         .iter()
         .enumerate()
-        .map(|(i, s)| (s.clone(), palette::trail_colour_srgb(i)))
+        .map(|(i, s)| ColouredServe {
+            serve: s.clone(),
+            colour_srgb: palette::trail_colour_srgb(i),
+            tracked: None,
+        })
         .collect();
     simulate_coloured(&coloured)
 }
 
 /// Simulates each serve under its own model, in the colour given with it (a serve set's).
-pub fn simulate_coloured(
-    serves: &[(NamedServe, u32)],
-) -> Result<Vec<SimulatedServe>, SnapshotError> {
+pub fn simulate_coloured(serves: &[ColouredServe]) -> Result<Vec<SimulatedServe>, SnapshotError> {
     serves
         .iter()
-        .map(|(serve, colour_srgb)| {
+        .map(|coloured| {
+            let serve = &coloured.serve;
             let trajectory = physics::simulate(&serve.spec, &serve.model).map_err(|source| {
                 SnapshotError::Simulation {
                     name: serve.name.clone(),
@@ -171,7 +179,7 @@ pub fn simulate_coloured(
             Ok(SimulatedServe {
                 name: serve.name.clone(),
                 trajectory,
-                colour_srgb: *colour_srgb,
+                colour_srgb: coloured.colour_srgb,
                 ball_radius_m: serve.model.ball.radius_m,
                 surface_name: surface_label(
                     serve.model.surface.name != serve.court.name(),
@@ -179,9 +187,26 @@ pub fn simulate_coloured(
                 ),
                 court: serve.court,
                 model_name: model_name(&serve.model),
+                tracked_m: coloured
+                    .tracked
+                    .as_ref()
+                    .map(tracked_points_m)
+                    .unwrap_or_default(),
             })
         })
         .collect()
+}
+
+/// A tracked serve's points as markers are drawn (m): the impact, the net crossing, the
+/// bounce and the return contact, those recorded.
+pub fn tracked_points_m(tracked: &crate::tracking::TrackedServe) -> crate::render::TrackedMarks {
+    [
+        Some(tracked.impact_m),
+        tracked.net_m,
+        tracked.bounce_m,
+        tracked.return_m,
+    ]
+    .map(|p| p.map(|p| p.as_vec3()))
 }
 
 /// A serve's surface as a legend names it: its court's preset, or `custom (clay)` for a

@@ -22,6 +22,7 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
                 .as_ref()
                 .and_then(|r| r.serves.get(i))
                 .map_or(0.0335, |s| s.ball_radius_m as f32),
+            tracked_m: tracked_marks(ui, i),
         })
         .collect();
     let surface = ui
@@ -40,6 +41,15 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
         }
     }
     scene
+}
+
+/// The tracked points of window serve `index`, as markers.
+pub fn tracked_marks(ui: &SpinLabUi, index: usize) -> crate::render::TrackedMarks {
+    ui.state
+        .serves
+        .get(index)
+        .and_then(|s| s.tracked.as_ref())
+        .map_or([None; 4], super::tracked_points_m)
 }
 
 /// The most landing-cloud dots drawn (every k-th launch of the map beyond that).

@@ -63,6 +63,7 @@ pub fn render_view(
                 edit.conditions.surface,
             ),
             court: edit.conditions.surface,
+            tracked_m: super::window_scene::tracked_marks(ui, i),
             model_name: if edit.seed_stepping {
                 "seed model".into()
             } else {

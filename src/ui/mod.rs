@@ -15,6 +15,7 @@ pub mod editor;
 pub mod export_panel;
 pub mod loaded_serve;
 pub mod notice;
+pub mod placement_panel;
 pub mod plots;
 pub mod readouts;
 pub mod serve_edit;
@@ -393,6 +394,8 @@ impl SpinLabUi {
         }
         self.analysis
             .window_ui(&ctx, &mut self.state, &mut self.shown, &mut commands);
+        let results = self.shown.results.clone();
+        placement_panel::placement_window(&ctx, &mut self.state, results.as_deref());
         self.apply(commands.take());
         self.notice.overlay(&ctx, view_rect);
         // Where the camera is heading, if it moves: a named view saved mid-move would come

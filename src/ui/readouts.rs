@@ -42,6 +42,55 @@ pub fn call_text(trajectory: &Trajectory) -> String {
     text
 }
 
+/// The rows comparing a path with what was tracked of its serve: each tracked point, the
+/// model's value beside the tracked one ("model 1.02 m, tracked 1.14 m").
+pub fn tracked_rows(
+    trajectory: &Trajectory,
+    tracked: &crate::tracking::TrackedServe,
+) -> Vec<(&'static str, String)> {
+    let r = crate::analysis::fit::residuals_at(tracked, trajectory);
+    let mut rows = Vec::new();
+    if let (Some(d), Some(t)) = (r.net_m, tracked.net_m) {
+        rows.push((
+            "Net crossing",
+            format!(
+                "height: model {:.2} m, tracked {:.2} m; across {:+.0} mm",
+                t.z + d.y,
+                t.z,
+                d.x * 1e3
+            ),
+        ));
+    }
+    if let (Some(d), Some(t)) = (r.bounce_m, tracked.bounce_m) {
+        rows.push((
+            "Bounce",
+            format!(
+                "model ({:.2}, {:.2}) m, tracked ({:.2}, {:.2}) m: {:.0} mm apart",
+                t.x + d.x,
+                t.y + d.y,
+                t.x,
+                t.y,
+                d.length() * 1e3
+            ),
+        ));
+    }
+    if let (Some(d), Some(t)) = (r.return_m, tracked.return_m) {
+        rows.push((
+            "Return contact",
+            format!(
+                "height: model {:.2} m, tracked {:.2} m; across: model {:.2} m, tracked {:.2} m",
+                t.z + d.y,
+                t.z,
+                t.x + d.x,
+                t.x
+            ),
+        ));
+    } else if tracked.return_m.is_none() {
+        rows.push(("Return contact", "not returned (none tracked)".into()));
+    }
+    rows
+}
+
 /// The rows of readouts for one trajectory: (label, value).
 pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static str, String)> {
     let mut rows = Vec::new();
@@ -171,6 +220,26 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>) {
                         ui.end_row();
                     }
                 });
+            let tracked = seen
+                .state
+                .serves
+                .get(selected)
+                .and_then(|s| s.tracked.as_ref());
+            if let Some(tracked) = tracked {
+                ui.add_space(6.0);
+                ui.label(RichText::new("Tracked (Hawk-Eye) against the model").strong())
+                    .on_hover_text(tracked.id.as_str());
+                egui::Grid::new("tracked readouts")
+                    .num_columns(2)
+                    .striped(true)
+                    .show(ui, |ui| {
+                        for (label, value) in tracked_rows(trajectory, tracked) {
+                            ui.add(egui::Label::new(RichText::new(label).weak()).extend());
+                            ui.add(egui::Label::new(value).wrap());
+                            ui.end_row();
+                        }
+                    });
+            }
             ui.add_space(6.0);
             ui.label(
                 RichText::new(format!(

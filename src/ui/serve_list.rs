@@ -73,6 +73,36 @@ pub fn move_selected(state: &mut UiState, undo: &mut UndoStack, by: isize) {
     state.selected = to;
 }
 
+/// The most height the rows take (points) before they scroll: about twelve serves.
+const LIST_MAX_HEIGHT: f32 = 280.0;
+
+/// One serve's row: colour, visibility, number and name (click to select).
+fn serve_row(ui: &mut Ui, state: &mut UiState, i: usize) {
+    ui.horizontal(|ui| {
+        let serve = &mut state.serves[i];
+        let mut rgb = palette::srgb_bytes(serve.colour_srgb);
+        if ui
+            .color_edit_button_srgb(&mut rgb)
+            .on_hover_text("Colour")
+            .changed()
+        {
+            serve.colour_srgb =
+                (u32::from(rgb[0]) << 16) | (u32::from(rgb[1]) << 8) | u32::from(rgb[2]);
+        }
+        ui.checkbox(&mut serve.visible, "")
+            .on_hover_text("Show in the view, plots and comparison");
+        let label = format!("{}. {}", i + 1, serve.name);
+        let text = if serve.visible {
+            RichText::new(label)
+        } else {
+            RichText::new(label).weak()
+        };
+        if ui.selectable_label(state.selected == i, text).clicked() {
+            state.selected = i;
+        }
+    });
+}
+
 /// Draws the list, its actions and the set file row.
 pub fn serve_list_ui(
     ui: &mut Ui,
@@ -92,31 +122,35 @@ pub fn serve_list_ui(
             commands.push(Command::Undo);
         }
     });
-    for i in 0..state.serves.len() {
-        ui.horizontal(|ui| {
-            let serve = &mut state.serves[i];
-            let mut rgb = palette::srgb_bytes(serve.colour_srgb);
-            if ui
-                .color_edit_button_srgb(&mut rgb)
-                .on_hover_text("Colour")
-                .changed()
-            {
-                serve.colour_srgb =
-                    (u32::from(rgb[0]) << 16) | (u32::from(rgb[1]) << 8) | u32::from(rgb[2]);
-            }
-            ui.checkbox(&mut serve.visible, "")
-                .on_hover_text("Show in the view, plots and comparison");
-            let label = format!("{}. {}", i + 1, serve.name);
-            let text = if serve.visible {
-                RichText::new(label)
-            } else {
-                RichText::new(label).weak()
-            };
-            if ui.selectable_label(state.selected == i, text).clicked() {
-                state.selected = i;
+    // A tracked match fills the list: choose by server, serve and side (the placement panel
+    // shows the same choice), and scroll.
+    let tracked = state.serves.iter().any(|s| s.tracked.is_some());
+    if tracked {
+        let servers = super::placement_panel::servers(state);
+        super::placement_panel::filter_row(ui, &mut state.filter, &servers);
+    }
+    let shown: Vec<usize> = (0..state.serves.len())
+        .filter(|&i| state.filter.admits(state.serves[i].tracked.as_ref()))
+        .collect();
+    if shown.len() < state.serves.len() {
+        ui.label(
+            RichText::new(format!(
+                "{} of {} serves (filtered)",
+                shown.len(),
+                state.serves.len()
+            ))
+            .weak(),
+        );
+    }
+    egui::ScrollArea::vertical()
+        .id_salt("serve rows")
+        .max_height(LIST_MAX_HEIGHT)
+        .auto_shrink([false, true])
+        .show(ui, |ui| {
+            for &i in &shown {
+                serve_row(ui, state, i);
             }
         });
-    }
     let count = state.serves.len();
     ui.horizontal_wrapped(|ui| {
         if ui

@@ -28,14 +28,24 @@ impl SpinLabUi {
         let Some(pending) = &mut self.loading else {
             return;
         };
-        let set = match pending.look() {
-            set_loading::LoadState::Reading => return,
-            set_loading::LoadState::Done(set) => set,
+        let loaded = match pending.look() {
+            set_loading::LoadState::Reading => {
+                let (done, total) = pending.progress();
+                if total > 0 {
+                    let path = pending.path().display().to_string();
+                    self.notice.say(format!(
+                        "importing {path}: {done} of {total} serves fitted…"
+                    ));
+                }
+                return;
+            }
+            set_loading::LoadState::Done(loaded) => loaded,
         };
         let path = pending.path().to_path_buf();
         self.loading = None;
-        let said = match set.and_then(|set| self.take_set(&path, &set)) {
-            Ok(n) => format!("loaded {n} serves from {}", path.display()),
+        let said = match loaded.and_then(|l| Ok((self.take_set(&path, &l.set)?, l.note))) {
+            Ok((n, None)) => format!("loaded {n} serves from {}", path.display()),
+            Ok((n, Some(note))) => format!("loaded {n} serves from {}; {note}", path.display()),
             Err(e) => format!("not loaded, the list is unchanged: {e}"),
         };
         self.notice.say(said);

@@ -2,12 +2,77 @@
 //! so a file system that does not answer (a stalled network share) never freezes the window;
 //! its serves replace the list when they come. A file that answers at once (every local
 //! file) is taken in the same frame: the first look waits up to [`FIRST_WAIT`] for it.
+//!
+//! A CourtVision CSV (a tracked match) is imported instead ([`crate::import`]): its serves
+//! are fitted on the same thread, and [`PendingLoad::progress`] says how far it has come.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::sync::Arc;
 use std::time::Duration;
 
 use crate::serve_set::ServeSet;
+
+/// A set read for Load, and what to say of it beyond its count (an import's serves left out).
+pub struct Loaded {
+    /// The serves.
+    pub set: ServeSet,
+    /// A note for the user, if any.
+    pub note: Option<String>,
+}
+
+/// Serves fitted so far, of how many (an import's; zero of zero for a set file).
+#[derive(Debug, Default)]
+struct Fitted {
+    done: AtomicU64,
+    total: AtomicU64,
+}
+
+impl crate::analysis::watch::Watch for Fitted {
+    fn expect(&self, launches: u64) {
+        self.total.fetch_add(launches, Ordering::Relaxed);
+    }
+    fn advance(&self, launches: u64) {
+        self.done.fetch_add(launches, Ordering::Relaxed);
+    }
+}
+
+/// Reads `path`: a serve set, or a tracked match (`.csv`) imported whole.
+fn read(path: &Path, fitted: &Fitted) -> Result<Loaded, String> {
+    let is_csv = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    if !is_csv {
+        let set = crate::serve_set::load(path).map_err(|e| e.to_string())?;
+        return Ok(Loaded { set, note: None });
+    }
+    let text = crate::bounded_read::read_text(path, crate::bounded_read::TRACKING_FILE_MAX_BYTES)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let source = path
+        .file_stem()
+        .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let choice = crate::import::Choice::default();
+    let imported = crate::import::import(&text, &source, &choice, fitted)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    if imported.set.serves.is_empty() {
+        return Err(format!(
+            "{}: none of its {} serves could be fitted",
+            path.display(),
+            imported.chosen
+        ));
+    }
+    let note = (!imported.left.is_empty()).then(|| {
+        format!(
+            "{} rows or serves not imported (faults, missing points; `spinlab import courtvision` lists them)",
+            imported.left.len()
+        )
+    });
+    Ok(Loaded {
+        set: imported.set,
+        note,
+    })
+}
 
 /// How long the frame that asked for a Load waits for it before leaving it to later frames.
 pub const FIRST_WAIT: Duration = Duration::from_millis(50);
@@ -15,8 +80,9 @@ pub const FIRST_WAIT: Duration = Duration::from_millis(50);
 /// A Load in progress.
 pub struct PendingLoad {
     path: PathBuf,
-    result: Receiver<Result<ServeSet, String>>,
+    result: Receiver<Result<Loaded, String>>,
     looked: bool,
+    fitted: Arc<Fitted>,
 }
 
 /// What a look at a pending Load found.
@@ -24,7 +90,7 @@ pub enum LoadState {
     /// Still reading.
     Reading,
     /// Read (or refused, with the file, line and field).
-    Done(Result<ServeSet, String>),
+    Done(Result<Loaded, String>),
 }
 
 impl PendingLoad {
@@ -32,10 +98,12 @@ impl PendingLoad {
     pub fn start(path: PathBuf) -> Self {
         let (send, result) = std::sync::mpsc::channel();
         let reading = path.clone();
+        let fitted = Arc::new(Fitted::default());
+        let counting = Arc::clone(&fitted);
         let spawned = std::thread::Builder::new()
             .name("spinlab-load".into())
             .spawn(move || {
-                let set = crate::serve_set::load(&reading).map_err(|e| e.to_string());
+                let set = read(&reading, &counting);
                 // The window may have closed meanwhile: nobody left to tell.
                 let _ = send.send(set);
             });
@@ -49,13 +117,24 @@ impl PendingLoad {
                 path,
                 result: failed,
                 looked: false,
+                fitted,
             };
         }
         Self {
             path,
             result,
             looked: false,
+            fitted,
         }
+    }
+
+    /// An import's serves fitted so far and in all (zero of zero until it knows, and for a
+    /// set file).
+    pub fn progress(&self) -> (u64, u64) {
+        (
+            self.fitted.done.load(Ordering::Relaxed),
+            self.fitted.total.load(Ordering::Relaxed),
+        )
     }
 
     /// The file being read.
@@ -97,6 +176,7 @@ mod tests {
             path: PathBuf::from("stalled/serves.toml"),
             result,
             looked: false,
+            fitted: Arc::default(),
         };
         let first = Instant::now();
         assert!(matches!(pending.look(), LoadState::Reading));
@@ -124,7 +204,7 @@ mod tests {
         );
         let mut pending = PendingLoad::start(PathBuf::from(set));
         match pending.look() {
-            LoadState::Done(Ok(set)) => assert_eq!(set.serves.len(), 4),
+            LoadState::Done(Ok(loaded)) => assert_eq!(loaded.set.serves.len(), 4),
             LoadState::Done(Err(e)) => panic!("{e}"),
             LoadState::Reading => panic!("not read within {FIRST_WAIT:?}"),
         }

@@ -9,7 +9,7 @@ use super::command::{Command, Commands};
 use super::UiState;
 
 /// Every shortcut and what it does, as the help window lists them.
-pub const SHORTCUTS: [(&str, &str); 17] = [
+pub const SHORTCUTS: [(&str, &str); 18] = [
     ("Space", "play / pause"),
     ("R", "restart"),
     ("Left / Right arrow", "one frame back / on"),
@@ -22,6 +22,7 @@ pub const SHORTCUTS: [(&str, &str); 17] = [
     ("Click a number", "type a value (Enter to apply)"),
     ("S", "screenshot (size and panels in Export…)"),
     ("W", "service window panel"),
+    ("P", "placement panel (where the serves bounced)"),
     ("Ctrl + click the court", "aim the selected serve there"),
     ("Ctrl + Z", "undo the last change to the serve list"),
     ("F1 or ?", "this help"),
@@ -54,6 +55,9 @@ pub fn handle(
     }
     if pressed(Key::W) {
         state.window_panel.open = !state.window_panel.open;
+    }
+    if pressed(Key::P) {
+        state.placement.open = !state.placement.open;
     }
     if pressed(Key::S) {
         commands.push(Command::Screenshot);

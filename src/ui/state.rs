@@ -92,6 +92,10 @@ pub struct UiState {
     pub playback: Playback,
     /// The service-window panel.
     pub window_panel: window_panel::WindowPanelState,
+    /// Which serves the serve list and the placement panel show (server, number, side).
+    pub filter: crate::analysis::placement::ServeFilter,
+    /// The placement panel.
+    pub placement: super::placement_panel::PlacementState,
 }
 
 impl Default for UiState {
@@ -108,6 +112,8 @@ impl Default for UiState {
             layout: PanelLayout::default(),
             playback: Playback::default(),
             window_panel: window_panel::WindowPanelState::default(),
+            filter: Default::default(),
+            placement: Default::default(),
         }
     }
 }

@@ -64,6 +64,8 @@ pub fn top_bar(
             }
             ui.toggle_value(&mut state.window_panel.open, "Window")
                 .on_hover_text("The service window: launch angles that land in the box (W)");
+            ui.toggle_value(&mut state.placement.open, "Placement")
+                .on_hover_text("Where the list's serves bounced, on the service boxes (P)");
             if ui
                 .button("Export…")
                 .on_hover_text("Screenshot (S), CSV, JSON")
