@@ -190,3 +190,29 @@ pub fn fit_serves_per_second(threads: usize, budget: Duration) -> (f64, usize) {
     }
     (best, serves.len())
 }
+
+/// Importing a tracked match of `serves` serves (`spinlab import courtvision`'s work: the
+/// file read, every serve fitted to its net crossing and bounce and made a set serve), on
+/// every core: the median of as many runs as fit in `budget` (at least three), ms. The match
+/// is the first `serves` serves of the validation sample (AO 2020, hard court).
+pub fn import_match_ms(serves: usize, budget: Duration) -> Result<f64, crate::import::ImportError> {
+    use crate::analysis::watch::Unwatched;
+    let sample = crate::validation::tracked::SAMPLE;
+    let mut lines = sample.lines();
+    let header = lines.next().unwrap_or_default();
+    let rows: Vec<&str> = lines.take(serves).collect();
+    let text = std::iter::once(header)
+        .chain(rows)
+        .collect::<Vec<_>>()
+        .join("\n");
+    let choice = crate::import::Choice::default();
+    let started = Instant::now();
+    let mut runs = Vec::new();
+    while runs.len() < 3 || started.elapsed() < budget {
+        let t = Instant::now();
+        std::hint::black_box(crate::import::import(&text, "match", &choice, &Unwatched)?);
+        runs.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    runs.sort_by(f64::total_cmp);
+    Ok(runs[runs.len() / 2])
+}

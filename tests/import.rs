@@ -246,3 +246,93 @@ fn bad_input_is_refused_in_one_line_and_nothing_is_written() {
         "only other.csv"
     );
 }
+
+#[test]
+fn the_placement_chart_puts_each_serves_dot_on_its_tracked_bounce() {
+    let dir = scratch_dir("placement");
+    let set_path = dir.join("match.toml");
+    let png = dir.join("map.png");
+    let set = imported(&Choice::default()).set;
+    spinlab::serve_set::save(&set_path, &set).unwrap();
+    let run = spinlab(&[
+        "snapshot",
+        "--set",
+        set_path.to_str().unwrap(),
+        "--placement",
+        "--colour-by",
+        "serve-number",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    // Every serve of the set, visible or not.
+    assert!(
+        stdout.starts_with(&format!("placement of {} serves", set.serves.len())),
+        "{stdout}"
+    );
+    let picture = image::open(&png).unwrap().to_rgb8();
+    for serve in &set.serves {
+        let t = serve.tracked.as_ref().unwrap();
+        let at = spinlab::charts::placement::picture_px(t.bounce_m.unwrap().truncate());
+        // A first or a second serve's dot there (another's, or its outline, where dots
+        // overlap: so within a pixel of the centre), never court.
+        let dots = [
+            spinlab::charts::placement::FIRST_SERVE,
+            spinlab::charts::placement::SECOND_SERVE,
+        ];
+        let (x, y) = (at.x as u32, at.y as u32);
+        let near: Vec<[u8; 3]> = (x - 1..=x + 1)
+            .flat_map(|x| (y - 1..=y + 1).map(move |y| (x, y)))
+            .map(|(x, y)| picture.get_pixel(x, y).0)
+            .collect();
+        assert!(
+            near.iter().any(|rgb| dots.contains(rgb)),
+            "{}: {near:?} at {at}",
+            serve.name()
+        );
+    }
+    // The filters choose; a filter that leaves nothing is refused.
+    let run = spinlab(&[
+        "snapshot",
+        "--set",
+        set_path.to_str().unwrap(),
+        "--placement",
+        "--serve-number",
+        "2",
+        "--side",
+        "ad",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    let seconds_ad = set
+        .serves
+        .iter()
+        .filter(|s| {
+            let t = s.tracked.as_ref().unwrap();
+            t.serve_number == Some(2) && t.side == Some(CourtSide::Ad)
+        })
+        .count();
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        stdout.starts_with(&format!("placement of {seconds_ad} serves")),
+        "{stdout}"
+    );
+    cli_support::refused(
+        &[
+            "snapshot",
+            "--set",
+            set_path.to_str().unwrap(),
+            "--placement",
+            "--server",
+            "nobody",
+            "--out",
+            png.to_str().unwrap(),
+        ],
+        "no serve passes the filters",
+    );
+}

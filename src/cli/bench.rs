@@ -65,6 +65,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         budget,
     )?;
     let (fit_per_s, fit_serves) = spinlab::bench::fit_serves_per_second(default_threads(), budget);
+    const MATCH_SERVES: usize = 200;
+    let import_ms = spinlab::bench::import_match_ms(MATCH_SERVES, budget)
+        .map_err(|e| anyhow::anyhow!("import benchmark: {e}"))?;
     let machine = machine_description();
     let render = args
         .render
@@ -91,6 +94,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "fit_serves_per_s": fit_per_s,
             "fit_serves": fit_serves,
             "fit_threads": default_threads(),
+            "import_match_ms": import_ms,
+            "import_match_serves": MATCH_SERVES,
         });
         if let Some(r) = &render {
             object["render_frame_ms_median"] = r.render_frame_ms_median.into();
@@ -122,6 +127,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         )?;
         say!(
             "fit: {fit_per_s:.0} tracked serves/s (launch fitted to net and bounce; {fit_serves} serves of the validation sample, {} threads)",
+            default_threads()
+        )?;
+        say!(
+            "import: {import_ms:.0} ms for a {MATCH_SERVES}-serve match (read, every serve fitted, a set made; {} threads)",
             default_threads()
         )?;
         if let Some(r) = &render {

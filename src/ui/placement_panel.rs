@@ -118,6 +118,7 @@ pub fn placement_ui(ui: &mut egui::Ui, state: &mut UiState, results: Option<&Sim
     let width = ui.available_width().clamp(200.0, 600.0);
     let aspect = ((CHART_Y_M.1 - CHART_Y_M.0) / (CHART_X_M.1 - CHART_X_M.0)) as f32;
     let (rect, response) = ui.allocate_exact_size(Vec2::new(width, width * aspect), Sense::click());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "placement chart"));
     let to_screen = |p: DVec2| dot_position(rect, p);
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::from_rgb(58, 95, 138));

@@ -14,7 +14,7 @@ use crate::physics::{
 use crate::tracking::{courtvision, CourtKind, TrackedServe};
 
 /// The sample, embedded so that `spinlab validate` runs anywhere.
-const SAMPLE: &str = include_str!("../../tests/data/hawkeye/serves_2020_sample.csv");
+pub const SAMPLE: &str = include_str!("../../tests/data/hawkeye/serves_2020_sample.csv");
 
 const TRACKED: &str = "Hawk-Eye, AO and RG 2020 serves (tests/data/hawkeye; docs/physics.md §6.9)";
 const HAWKEYE_FIT: &str = "Hawk-Eye fits of AO and RG serves (docs/physics.md §6.4)";
