@@ -50,13 +50,40 @@ impl SimResult {
     /// Simulates `serves` on the calling thread (what the thread does for each request; also
     /// used by headless callers and tests that want the same answer without a thread).
     pub fn compute(generation: u64, serves: &[NamedServe]) -> Self {
+        Self::compute_reusing(generation, serves, None)
+    }
+
+    /// [`Self::compute`], taking each serve that is the same as one of `earlier`'s (the serves
+    /// sent and the result they gave) from that result instead of flying it again: a slider
+    /// dragged on one serve of an imported match flies that one serve, not all 150. The paths
+    /// are the same bits either way (the simulation is deterministic).
+    pub fn compute_reusing(
+        generation: u64,
+        serves: &[NamedServe],
+        earlier: Option<(&[NamedServe], &SimResult)>,
+    ) -> Self {
         let start = Instant::now();
+        let reused = |i: usize, serve: &NamedServe| -> Option<ServeResult> {
+            let (sent, result) = earlier?;
+            let at = if sent.get(i) == Some(serve) {
+                i
+            } else {
+                sent.iter().position(|s| s == serve)?
+            };
+            let mut again = result.serves.get(at)?.clone();
+            again.name.clone_from(&serve.name);
+            Some(again)
+        };
         let serves = serves
             .iter()
-            .map(|serve| ServeResult {
-                name: serve.name.clone(),
-                trajectory: physics::simulate(&serve.spec, &serve.model).map_err(|e| e.to_string()),
-                ball_radius_m: serve.model.ball.radius_m,
+            .enumerate()
+            .map(|(i, serve)| {
+                reused(i, serve).unwrap_or_else(|| ServeResult {
+                    name: serve.name.clone(),
+                    trajectory: physics::simulate(&serve.spec, &serve.model)
+                        .map_err(|e| e.to_string()),
+                    ball_radius_m: serve.model.ball.radius_m,
+                })
             })
             .collect();
         Self {
@@ -82,14 +109,23 @@ impl SimThread {
     /// Starts the thread; `notify` runs on it after each result is published (the window
     /// passes a hook that wakes its event loop).
     pub fn spawn(notify: impl Fn() + Send + 'static) -> Result<Self, SpawnError> {
+        // The serves last simulated and their result, for the next request to reuse.
+        let mut last: Option<(Vec<NamedServe>, Arc<SimResult>)> = None;
         let worker = Worker::spawn(
             THREAD_NAME,
             "simulation",
             notify,
-            |batch: Vec<Job>, publish| {
+            move |batch: Vec<Job>, publish| {
                 // Latest wins: whatever queued up behind the newest is dropped.
                 if let Some(job) = batch.into_iter().last() {
-                    publish(Arc::new(SimResult::compute(job.generation, &job.serves)));
+                    let earlier = last.as_ref().map(|(s, r)| (s.as_slice(), r.as_ref()));
+                    let result = Arc::new(SimResult::compute_reusing(
+                        job.generation,
+                        &job.serves,
+                        earlier,
+                    ));
+                    publish(Arc::clone(&result));
+                    last = Some((job.serves, result));
                 }
             },
         )?;
@@ -130,6 +166,24 @@ impl SimThread {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_result_reused_from_the_last_request_is_the_same_as_one_flown_again() {
+        let flat = crate::serve_file::presets::serve("flat").unwrap();
+        let kick = crate::serve_file::presets::serve("kick").unwrap();
+        let slice = crate::serve_file::presets::serve("slice").unwrap();
+        let first = vec![flat.clone(), kick.clone()];
+        let earlier = SimResult::compute(1, &first);
+        // The kick moved to the front, the flat serve replaced by the slice.
+        let second = vec![kick, slice];
+        let reused = SimResult::compute_reusing(2, &second, Some((&first, &earlier)));
+        let fresh = SimResult::compute(2, &second);
+        for (a, b) in reused.serves.iter().zip(&fresh.serves) {
+            assert_eq!(a.name, b.name);
+            assert_eq!(a.trajectory, b.trajectory);
+        }
+        assert_eq!(reused.serves[0].trajectory, earlier.serves[1].trajectory);
+    }
 
     #[test]
     fn quit_ends_the_thread_on_drop() {

@@ -50,7 +50,7 @@ pub fn editor_ui(
     ui: &mut Ui,
     state: &mut UiState,
     undo: &mut UndoStack,
-    loading: bool,
+    loading: Option<(u64, u64)>,
     commands: &mut Commands,
 ) {
     ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);

@@ -343,7 +343,10 @@ impl SpinLabUi {
         }
 
         top_bar::top_bar(ui, &mut self.state, &mut self.shown, &mut commands);
-        let loading = self.loading.is_some();
+        let loading = self
+            .loading
+            .as_ref()
+            .map(set_loading::PendingLoad::progress);
         let editor = egui::Panel::left("serve editor")
             .resizable(true)
             .default_size(self.state.layout.editor_width)

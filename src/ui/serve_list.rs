@@ -108,7 +108,7 @@ pub fn serve_list_ui(
     ui: &mut Ui,
     state: &mut UiState,
     undo: &mut UndoStack,
-    loading: bool,
+    loading: Option<(u64, u64)>,
     commands: &mut Commands,
 ) {
     ui.horizontal(|ui| {
@@ -225,7 +225,14 @@ pub fn serve_list_ui(
     set_file_row(ui, state, loading, commands);
 }
 
-fn set_file_row(ui: &mut Ui, state: &mut UiState, loading: bool, commands: &mut Commands) {
+/// The set file's name, Load and Save; `loading`: a Load under way, with an import's serves
+/// fitted so far and in all (shown as a bar).
+fn set_file_row(
+    ui: &mut Ui,
+    state: &mut UiState,
+    loading: Option<(u64, u64)>,
+    commands: &mut Commands,
+) {
     ui.horizontal(|ui| {
         ui.label("Set file");
         ui.add(
@@ -236,7 +243,7 @@ fn set_file_row(ui: &mut Ui, state: &mut UiState, loading: bool, commands: &mut 
         .on_hover_text("A serve-set TOML file (see the README)");
         let path = std::path::PathBuf::from(state.export.set_path.trim());
         let has_path = !state.export.set_path.trim().is_empty();
-        let idle = !loading;
+        let idle = loading.is_none();
         if ui
             .add_enabled(has_path && idle, egui::Button::new("Load"))
             .clicked()
@@ -253,6 +260,12 @@ fn set_file_row(ui: &mut Ui, state: &mut UiState, loading: bool, commands: &mut 
             });
         }
     });
+    if let Some((done, total)) = loading.filter(|(_, total)| *total > 0) {
+        ui.add(
+            egui::ProgressBar::new(done as f32 / total as f32)
+                .text(format!("fitting the match: {done} of {total} serves")),
+        );
+    }
 }
 
 /// Saves the list as a serve set in `path` (a temporary file, then a rename).

@@ -18,16 +18,18 @@ pub fn top_bar(
         // a narrow window (at 1280 px everything fits on one row).
         ui.horizontal_wrapped(|ui| {
             ui.strong("SpinLab");
-            ui.separator();
+            ui.add_space(6.0);
             // The units alone (no "Speed in" label): Split's boxes must fit on the row.
             for unit in SpeedUnit::ALL {
                 ui.selectable_value(&mut state.units, unit, unit.symbol())
                     .on_hover_text(format!("Speeds shown and typed in {}", unit.symbol()));
             }
             ui.separator();
-            ui.checkbox(&mut state.layout.show_plots, "Plots");
-            ui.checkbox(&mut state.compare.show_table, "Compare");
-            ui.separator();
+            // Toggles rather than boxes: narrower, so that the bar keeps one row in Split at
+            // 1280 px with every panel's switch on it.
+            ui.toggle_value(&mut state.layout.show_plots, "Plots");
+            ui.toggle_value(&mut state.compare.show_table, "Compare");
+            ui.add_space(6.0);
             ui.selectable_value(&mut state.compare.layout, Layout::Overlay, "Overlay")
                 .on_hover_text("Every visible serve in one view");
             ui.selectable_value(&mut state.compare.layout, Layout::Split, "Split")
@@ -49,10 +51,9 @@ pub fn top_bar(
                     shown.pane_rigs.clear();
                 }
             }
-            ui.checkbox(&mut state.layout.dark_theme, "Dark")
+            ui.toggle_value(&mut state.layout.dark_theme, "Dark")
                 .on_hover_text("Dark theme");
             ui.separator();
-            ui.label("View:");
             for (i, view) in crate::render::ViewName::ALL.into_iter().enumerate() {
                 let selected = shown.rig.view == Some(view);
                 let button = ui
