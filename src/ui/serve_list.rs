@@ -76,8 +76,9 @@ pub fn move_selected(state: &mut UiState, undo: &mut UndoStack, by: isize) {
 /// The most height the rows take (points) before they scroll: about twelve serves.
 const LIST_MAX_HEIGHT: f32 = 280.0;
 
-/// One serve's row: colour, visibility, number and name (click to select).
-fn serve_row(ui: &mut Ui, state: &mut UiState, i: usize) {
+/// One serve's row: colour, visibility, number and name (click to select); `scroll_to`: the
+/// selection changed elsewhere (a placement dot), so the selected row scrolls into view.
+fn serve_row(ui: &mut Ui, state: &mut UiState, i: usize, scroll_to: bool) {
     ui.horizontal(|ui| {
         let serve = &mut state.serves[i];
         let mut rgb = palette::srgb_bytes(serve.colour_srgb);
@@ -97,8 +98,12 @@ fn serve_row(ui: &mut Ui, state: &mut UiState, i: usize) {
         } else {
             RichText::new(label).weak()
         };
-        if ui.selectable_label(state.selected == i, text).clicked() {
+        let row = ui.selectable_label(state.selected == i, text);
+        if row.clicked() {
             state.selected = i;
+        }
+        if scroll_to && state.selected == i {
+            row.scroll_to_me(Some(egui::Align::Center));
         }
     });
 }
@@ -147,8 +152,17 @@ pub fn serve_list_ui(
         .max_height(LIST_MAX_HEIGHT)
         .auto_shrink([false, true])
         .show(ui, |ui| {
+            // The selection last drawn: when another panel changed it, its row is brought
+            // into view.
+            let id = ui.scope_id().with("selection drawn");
+            let selected = state.selected;
+            let moved = ui.data_mut(|d| {
+                let before = d.get_temp::<usize>(id);
+                d.insert_temp(id, selected);
+                before != Some(selected)
+            });
             for &i in &shown {
-                serve_row(ui, state, i);
+                serve_row(ui, state, i, moved);
             }
         });
     let count = state.serves.len();
