@@ -157,16 +157,20 @@ pub enum ViewName {
     Receiver,
     /// From just behind the server's contact point, down the court.
     Server,
+    /// The call close-up: down at a serve's first bounce, its true-size mark against the
+    /// nearest line's edge ([`super::CallFocus`]); without a bounce to show, the top view.
+    Call,
 }
 
 impl ViewName {
     /// Every view, in the order the help lists them.
-    pub const ALL: [ViewName; 5] = [
+    pub const ALL: [ViewName; 6] = [
         ViewName::Broadcast,
         ViewName::Side,
         ViewName::Top,
         ViewName::Receiver,
         ViewName::Server,
+        ViewName::Call,
     ];
 
     /// Lower-case name, as on the command line.
@@ -177,6 +181,20 @@ impl ViewName {
     /// The view of a name, if there is one.
     pub fn parse(name: &str) -> Option<Self> {
         name.parse().ok()
+    }
+
+    /// [`Self::camera`], the call close-up framed on `focus` (the pane's serve's first
+    /// bounce) when there is one.
+    pub fn camera_for(
+        self,
+        path_points_m: &[Vec3],
+        focus: Option<&super::CallFocus>,
+        size_px: [u32; 2],
+    ) -> Camera {
+        match (self, focus) {
+            (ViewName::Call, Some(focus)) => focus.camera(size_px),
+            _ => self.camera(path_points_m, size_px),
+        }
     }
 
     /// The camera of this view for an image of `size_px`, framing the court and every point
@@ -255,6 +273,7 @@ impl ViewName {
                 near_m: 0.5,
                 far_m: 400.0,
             },
+            ViewName::Call => ViewName::Top.camera(path_points_m, size_px),
             ViewName::Server => {
                 // Behind and above the contact point of the first serve, looking down the
                 // path (from nearer, the first metres of trail fill the picture end-on).

@@ -11,6 +11,7 @@
 //! sRGB by the `Rgba8UnormSrgb` target.
 
 pub mod ball;
+pub mod call_view;
 pub mod camera;
 pub mod court;
 pub mod court_cache;
@@ -30,6 +31,7 @@ pub mod renderer;
 pub mod scene;
 pub mod trail;
 
+pub use call_view::CallFocus;
 pub use camera::{Camera, OrbitCamera, ViewName};
 
 /// The largest picture (px), from the window or the command line: its pixel count is the cap

@@ -37,11 +37,7 @@ impl ServeRow {
             .first()
             .map_or(0.0, |s| s.velocity_mps.length());
         let call = &trajectory.call;
-        let verdict = match call.result {
-            CallResult::In => "IN",
-            CallResult::Out => "OUT",
-            CallResult::Net => "NET",
-        };
+        let verdict = crate::compose::verdict(call.result).0;
         Self {
             name: serve.name.clone(),
             colour_srgb: serve.colour_srgb,
@@ -66,12 +62,25 @@ pub struct Legend {
     pub keep_clear_px: Vec<[f32; 2]>,
 }
 
+/// The call close-up's verdict over a pane: "IN +404 mm", large, in its top right corner.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Headline {
+    /// The pane (x, y, width, height, px).
+    pub rect_px: [u32; 4],
+    /// In, out or net.
+    pub result: CallResult,
+    /// The margin (mm; positive in).
+    pub margin_mm: f64,
+}
+
 /// What the egui pass draws.
 pub struct OverlayContent<'a> {
     /// The left serve panel (`--ui`), if any.
     pub panel: Option<&'a [ServeRow]>,
     /// Legends over the panes.
     pub legends: &'a [Legend],
+    /// Call close-up verdicts over the panes.
+    pub headlines: &'a [Headline],
 }
 
 /// Width of the serve panel (points).
@@ -133,6 +142,9 @@ impl Overlay {
                 }
                 for (i, legend) in content.legends.iter().enumerate() {
                     legend_box(ui, i, legend, pixels_per_point);
+                }
+                for (i, headline) in content.headlines.iter().enumerate() {
+                    headline_box(ui, i, headline, pixels_per_point);
                 }
             });
             textures.append(std::mem::take(&mut full.textures_delta));
@@ -290,6 +302,38 @@ fn legend_corner(
             !keep_clear.iter().any(|p| covered.contains(*p))
         })
         .unwrap_or(top_left)
+}
+
+/// The call close-up's verdict, large, in the top right corner of its pane.
+fn headline_box(ui: &mut egui::Ui, index: usize, headline: &Headline, pixels_per_point: f32) {
+    // Top right: the legend has the top left, the mark the middle.
+    let [x, y, w, _] = headline.rect_px;
+    let margin_px = 12.0 * pixels_per_point;
+    let top_right =
+        egui::pos2(x as f32 + w as f32 - margin_px, y as f32 + margin_px) / pixels_per_point;
+    let (_, [r, g, b]) = crate::compose::verdict(headline.result);
+    egui::Area::new(egui::Id::unique(("headline", index)))
+        .pivot(egui::Align2::RIGHT_TOP)
+        .fixed_pos(top_right)
+        .interactable(false)
+        .fade_in(false)
+        .show(ui.ctx(), |ui| {
+            egui::Frame::new()
+                .fill(Color32::from_rgb(r, g, b))
+                .corner_radius(6.0)
+                .inner_margin(egui::Margin::symmetric(16, 6))
+                .show(ui, |ui| {
+                    ui.label(
+                        RichText::new(crate::compose::verdict_line(
+                            headline.result,
+                            headline.margin_mm,
+                        ))
+                        .size(34.0)
+                        .strong()
+                        .color(Color32::WHITE),
+                    );
+                });
+        });
 }
 
 /// A legend in a corner of its pane (top left unless that covers a ball or a bounce): a

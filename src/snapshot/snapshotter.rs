@@ -10,8 +10,8 @@ use super::{
 };
 use crate::render::readback::{read_rgba, OffscreenTarget};
 use crate::render::{
-    pane_rects_px, Camera, Gpu, Pane, RenderError, Renderer, Scene, SceneServe, SurfaceLook,
-    ViewName,
+    pane_rects_px, CallFocus, Camera, Gpu, Pane, RenderError, Renderer, Scene, SceneServe,
+    SurfaceLook, ViewName,
 };
 
 /// A device and renderer kept for several snapshots (tests and benchmarks reuse one).
@@ -93,9 +93,22 @@ impl Snapshotter {
             [0, 0, size_px[0], size_px[1]]
         };
         let rects = pane_rects_px(area_px, plans.len().max(1));
-        let scenes: Vec<Scene<'_>> = plans
+        // The call close-up: each pane's serve (its court's, else its first) at its first
+        // bounce, the ball resting on the mark unless a time is given.
+        let close_up = options.view == ViewChoice::Named(ViewName::Call);
+        let focuses: Vec<Option<CallFocus>> = plans
             .iter()
             .map(|plan| {
+                let serve = plan.court_serve.or(plan.serves.first().copied())?;
+                close_up
+                    .then(|| CallFocus::of(&serves.get(serve)?.trajectory))
+                    .flatten()
+            })
+            .collect();
+        let scenes: Vec<Scene<'_>> = plans
+            .iter()
+            .zip(&focuses)
+            .map(|(plan, focus)| {
                 let chosen: Vec<SceneServe<'_>> = plan
                     .serves
                     .iter()
@@ -106,7 +119,13 @@ impl Snapshotter {
                     .court_serve
                     .and_then(|i| serves.get(i))
                     .map_or(SurfaceLook::Hard, |s| SurfaceLook::of_preset(s.court));
-                Scene::new(surface, chosen, options.time_s)
+                let time_s = options.time_s.or(focus.map(|f| f.bounce_t_s));
+                let mut scene = Scene::new(surface, chosen, time_s);
+                if close_up {
+                    // The close-up is about true sizes: the ball as large as its mark.
+                    scene.ball_visual_scale = 1.0;
+                }
+                scene
             })
             .collect();
         // Named views frame every serve shown, the same in every pane, so split panes compare
@@ -125,7 +144,11 @@ impl Snapshotter {
                 |(i, rect)| match (plans.get(i).and_then(|p| p.camera), options.view) {
                     (Some(camera), _) => camera,
                     (None, ViewChoice::Camera(camera)) => camera,
-                    (None, ViewChoice::Named(view)) => view.camera(&all_points, [rect[2], rect[3]]),
+                    (None, ViewChoice::Named(view)) => view.camera_for(
+                        &all_points,
+                        focuses.get(i).and_then(Option::as_ref),
+                        [rect[2], rect[3]],
+                    ),
                 },
             )
             .collect();
@@ -162,7 +185,18 @@ impl Snapshotter {
         self.renderer
             .encode_panes(&self.gpu, &mut encoder, &target.view, size_px, &panes);
         let mut extra = Vec::new();
-        if options.ui || options.legend {
+        let headlines: Vec<overlay::Headline> = rects
+            .iter()
+            .zip(&focuses)
+            .filter_map(|(rect, focus)| {
+                focus.map(|f| overlay::Headline {
+                    rect_px: *rect,
+                    result: f.result,
+                    margin_mm: f.margin_mm,
+                })
+            })
+            .collect();
+        if options.ui || options.legend || !headlines.is_empty() {
             let rows: Vec<ServeRow> = serves
                 .iter()
                 .map(|s| ServeRow::of_serve(s, options.speed_unit))
@@ -190,6 +224,7 @@ impl Snapshotter {
             let content = overlay::OverlayContent {
                 panel: options.ui.then_some(rows.as_slice()),
                 legends: &legends,
+                headlines: &headlines,
             };
             let overlay = self
                 .overlay

@@ -31,6 +31,10 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
         .and_then(|i| ui.state.surface_look(i))
         .unwrap_or(SurfaceLook::Hard);
     let mut scene = Scene::new(surface, serves, Some(time_s));
+    if ui.shown.rig.view == Some(crate::render::ViewName::Call) {
+        // The close-up is about true sizes: the ball as large as its mark.
+        scene.ball_visual_scale = 1.0;
+    }
     // The service window's landing cloud, in the panes that show the selected serve.
     if ui.state.window_panel.open
         && ui.state.window_panel.show_cloud

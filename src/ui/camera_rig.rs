@@ -129,7 +129,18 @@ impl CameraRig {
     /// Starts a smooth move to the named view, framed for `path_points_m` in a picture of
     /// `size_px`.
     pub fn go_to(&mut self, view: ViewName, path_points_m: &[Vec3], size_px: [u32; 2]) {
-        let mut goal = OrbitPose::of_camera(&view.camera(path_points_m, size_px));
+        self.go_to_focused(view, path_points_m, None, size_px);
+    }
+
+    /// [`Self::go_to`], the call close-up framed on `focus` (its serve's first bounce).
+    pub fn go_to_focused(
+        &mut self,
+        view: ViewName,
+        path_points_m: &[Vec3],
+        focus: Option<&crate::render::CallFocus>,
+        size_px: [u32; 2],
+    ) {
+        let mut goal = OrbitPose::of_camera(&view.camera_for(path_points_m, focus, size_px));
         // Keep the yaw continuous so the move goes the short way round.
         let tau = std::f32::consts::TAU;
         let turns = ((self.pose.yaw_rad - goal.yaw_rad) / tau).round();

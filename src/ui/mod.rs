@@ -273,9 +273,38 @@ impl SpinLabUi {
                 .first()
                 .map_or(v.size_px, |p| [p.viewport_px[2], p.viewport_px[3]])
         });
-        self.shown.rig.go_to(view, &points, size);
-        for rig in &mut self.shown.pane_rigs {
-            rig.go_to(view, &points, size);
+        // The close-up frames a serve's bounce: the selected serve's for the shared camera,
+        // each pane's own serve for a free pane's camera; the ball is shown resting there.
+        let focus_of = |serve: Option<usize>| -> Option<crate::render::CallFocus> {
+            crate::render::CallFocus::of(self.trajectory(serve?)?)
+        };
+        let groups = self.state.pane_groups();
+        let pane_serve = |pane: usize| -> Option<usize> {
+            let group = groups.get(pane)?;
+            self.state.court_serve(group)
+        };
+        let shared = focus_of(Some(self.state.selected));
+        let panes: Vec<Option<crate::render::CallFocus>> = (0..groups.len())
+            .map(|pane| focus_of(pane_serve(pane)))
+            .collect();
+        // Free split cameras each get their pane's close-up (made here if not yet moved).
+        let compare = self.state.compare.clone();
+        if view == crate::render::ViewName::Call {
+            for pane in 0..groups.len() {
+                let _ = self.shown.rig_of_pane(&compare, pane);
+            }
+        }
+        if view == crate::render::ViewName::Call {
+            if let Some(focus) = &shared {
+                self.state.playback.playing = false;
+                self.state.playback.time_s = focus.bounce_t_s;
+            }
+        }
+        self.shown
+            .rig
+            .go_to_focused(view, &points, shared.as_ref(), size);
+        for (rig, focus) in self.shown.pane_rigs.iter_mut().zip(&panes) {
+            rig.go_to_focused(view, &points, focus.as_ref(), size);
         }
     }
 
@@ -359,7 +388,13 @@ impl SpinLabUi {
             .resizable(true)
             .default_size(self.state.layout.readouts_width)
             .size_range(state::READOUTS_WIDTH.0..=state::READOUTS_WIDTH.1)
-            .show(ui, |ui| readouts::readouts_ui(ui, self.seen()));
+            .show(ui, |ui| {
+                let seen = view_state::Seen {
+                    state: &self.state,
+                    shown: &self.shown,
+                };
+                readouts::readouts_ui(ui, seen, &mut commands)
+            });
         self.state.layout.readouts_width = readouts.response.rect.width();
         egui::Panel::bottom("timeline")
             .resizable(false)

@@ -12,20 +12,14 @@ use super::SpeedUnit;
 
 /// The call as a replay graphic writes it: "IN", "OUT" or "NET".
 pub fn verdict_text(result: CallResult) -> &'static str {
-    match result {
-        CallResult::In => "IN",
-        CallResult::Out => "OUT",
-        CallResult::Net => "NET",
-    }
+    crate::compose::verdict(result).0
 }
 
 /// Colour of a verdict: green in, red out or net (the Hawk-Eye convention, with the
 /// Okabe–Ito bluish green and vermillion so colour-blind viewers tell them apart).
 pub fn verdict_colour(result: CallResult) -> Color32 {
-    match result {
-        CallResult::In => Color32::from_rgb(0x00, 0x9E, 0x73),
-        CallResult::Out | CallResult::Net => Color32::from_rgb(0xD5, 0x5E, 0x00),
-    }
+    let [r, g, b] = crate::compose::verdict(result).1;
+    Color32::from_rgb(r, g, b)
 }
 
 /// The call line: "out (long), deuce box, −123 mm".
@@ -163,7 +157,8 @@ fn spin_text(spin_rad_s: DVec3, velocity_mps: DVec3) -> String {
 }
 
 /// Draws the readouts of the selected serve.
-pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>) {
+/// The readouts of the selected serve; its "close-up" button asks for the call view.
+pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::Commands) {
     // Wrap rather than widen: a panel that grows with its text would shrink the view while
     // a slider is dragged.
     ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
@@ -204,6 +199,16 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>) {
         );
         if let Some(margin) = call.margin_mm {
             ui.label(RichText::new(format!("{margin:+.0} mm")).size(20.0));
+        }
+        if call.footprint.is_some()
+            && ui
+                .small_button("close-up")
+                .on_hover_text("The call close-up: the mark against the line (key 6)")
+                .clicked()
+        {
+            commands.push(super::command::Command::GoToView(
+                crate::render::ViewName::Call,
+            ));
         }
     });
     ui.separator();

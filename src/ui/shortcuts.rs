@@ -14,7 +14,10 @@ pub const SHORTCUTS: [(&str, &str); 18] = [
     ("R", "restart"),
     ("Left / Right arrow", "one frame back / on"),
     ("Shift + Left / Right", "0.1 s back / on"),
-    ("1 to 5", "broadcast, side, top, receiver, server view"),
+    (
+        "1 to 6",
+        "broadcast, side, top, receiver, server view, call close-up",
+    ),
     ("Left drag", "orbit"),
     ("Right drag, Shift + drag", "pan"),
     ("Wheel", "zoom"),
@@ -90,7 +93,14 @@ pub fn handle(
     if dialog_open && pressed(Key::Escape) {
         commands.push(Command::CloseDialog);
     }
-    let views = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
+    let views = [
+        Key::Num1,
+        Key::Num2,
+        Key::Num3,
+        Key::Num4,
+        Key::Num5,
+        Key::Num6,
+    ];
     for (key, view) in views.into_iter().zip(ViewName::ALL) {
         if pressed(key) {
             commands.push(Command::GoToView(view));

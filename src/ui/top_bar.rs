@@ -54,7 +54,11 @@ pub fn top_bar(
             ui.toggle_value(&mut state.layout.dark_theme, "Dark")
                 .on_hover_text("Dark theme");
             ui.separator();
-            for (i, view) in crate::render::ViewName::ALL.into_iter().enumerate() {
+            // The call close-up has its button by the call readout (and key 6).
+            let views = crate::render::ViewName::ALL
+                .into_iter()
+                .filter(|v| *v != crate::render::ViewName::Call);
+            for (i, view) in views.enumerate() {
                 let selected = shown.rig.view == Some(view);
                 let button = ui
                     .selectable_label(selected, view.name())

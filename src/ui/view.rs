@@ -102,16 +102,22 @@ pub fn view_ui(
         let mut taken: Vec<Rect> = legend(&pane_painter, seen, area, group)
             .into_iter()
             .collect();
-        call_labels(
-            &pane_painter,
-            seen,
-            &to_screen,
-            &camera,
-            &labelled,
-            &mut taken,
-        );
-        if group.contains(&state.selected) {
-            spin_arrow(&pane_painter, seen, &to_screen, time_s, &taken);
+        if shown.pane_view(&state.compare, index) == Some(ViewName::Call) {
+            // The close-up's own verdict; the small label and the spin arrow (0.6 m long)
+            // would cover the mark it is about.
+            close_up_headline(&pane_painter, seen, area, group);
+        } else {
+            call_labels(
+                &pane_painter,
+                seen,
+                &to_screen,
+                &camera,
+                &labelled,
+                &mut taken,
+            );
+            if group.contains(&state.selected) {
+                spin_arrow(&pane_painter, seen, &to_screen, time_s, &taken);
+            }
         }
         panes.push(PaneRequest {
             viewport_px: *r,
@@ -302,6 +308,28 @@ fn camera_input(
             }
         }
     }
+}
+
+/// The call close-up's verdict for the pane's serve (its court's), large, in the pane's top
+/// right corner, as the snapshot draws it.
+fn close_up_headline(painter: &egui::Painter, seen: Seen<'_>, area: Rect, group: &[usize]) {
+    let Some(focus) = seen
+        .state
+        .court_serve(group)
+        .and_then(|i| seen.trajectory(i))
+        .and_then(crate::render::CallFocus::of)
+    else {
+        return;
+    };
+    let text = crate::compose::verdict_line(focus.result, focus.margin_mm);
+    let galley = painter.layout_no_wrap(text, FontId::proportional(32.0), Color32::WHITE);
+    let size = galley.size() + egui::vec2(32.0, 12.0);
+    let rect = Rect::from_min_size(
+        Pos2::new(area.max.x - 12.0 - size.x, area.min.y + 12.0),
+        size,
+    );
+    painter.rect_filled(rect, 6.0, verdict_colour(focus.result));
+    painter.galley(rect.min + egui::vec2(16.0, 6.0), galley, Color32::WHITE);
 }
 
 /// "IN +35 mm" above each of `serves`' first bounce, outlined in its trail colour.

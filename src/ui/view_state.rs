@@ -9,7 +9,7 @@ use glam::Vec3;
 
 use super::{egui_colour, CameraRig, CompareSettings, UiState};
 use crate::physics::Trajectory;
-use crate::render::{Camera, Layout};
+use crate::render::{Camera, Layout, ViewName};
 use crate::serve_file::NamedServe;
 use crate::sim::analysis::WindowResult;
 use crate::sim::SimResult;
@@ -74,6 +74,14 @@ impl ViewState {
         match self.pane_rigs.get(pane) {
             Some(rig) if free_cameras(compare) => rig.camera(),
             _ => self.rig.camera(),
+        }
+    }
+
+    /// The named view pane `pane`'s camera is at (or moving to), if any.
+    pub fn pane_view(&self, compare: &CompareSettings, pane: usize) -> Option<ViewName> {
+        match self.pane_rigs.get(pane) {
+            Some(rig) if free_cameras(compare) => rig.view,
+            _ => self.rig.view,
         }
     }
 
