@@ -54,6 +54,23 @@ pub fn court_note<L: PartialEq>(
         .then(|| format!("court drawn: {surface}, {owner}'s (each serve bounces on its own)"))
 }
 
+/// The call as a line-calling replay writes it ("IN", "OUT", "NET") and its colour (sRGB):
+/// green in, vermillion out or net (the Hawk-Eye convention, with the Okabe–Ito colours, so
+/// colour-blind viewers tell them apart). One rule for the window and the pictures.
+pub fn verdict(result: crate::physics::CallResult) -> (&'static str, [u8; 3]) {
+    use crate::physics::CallResult;
+    match result {
+        CallResult::In => ("IN", [0x00, 0x9E, 0x73]),
+        CallResult::Out => ("OUT", [0xD5, 0x5E, 0x00]),
+        CallResult::Net => ("NET", [0xD5, 0x5E, 0x00]),
+    }
+}
+
+/// The call close-up's headline: "IN +404 mm".
+pub fn verdict_line(result: crate::physics::CallResult, margin_mm: f64) -> String {
+    format!("{} {margin_mm:+.0} mm", verdict(result).0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -86,21 +103,4 @@ mod tests {
             vec![vec![1, 4]]
         );
     }
-}
-
-/// The call as a line-calling replay writes it ("IN", "OUT", "NET") and its colour (sRGB):
-/// green in, vermillion out or net (the Hawk-Eye convention, with the Okabe–Ito colours, so
-/// colour-blind viewers tell them apart). One rule for the window and the pictures.
-pub fn verdict(result: crate::physics::CallResult) -> (&'static str, [u8; 3]) {
-    use crate::physics::CallResult;
-    match result {
-        CallResult::In => ("IN", [0x00, 0x9E, 0x73]),
-        CallResult::Out => ("OUT", [0xD5, 0x5E, 0x00]),
-        CallResult::Net => ("NET", [0xD5, 0x5E, 0x00]),
-    }
-}
-
-/// The call close-up's headline: "IN +404 mm".
-pub fn verdict_line(result: crate::physics::CallResult, margin_mm: f64) -> String {
-    format!("{} {margin_mm:+.0} mm", verdict(result).0)
 }
