@@ -48,8 +48,13 @@ fn every_enum_name_round_trips_and_agrees_with_serde() {
     assert_eq!(check::<PaceCategory>("pace", PaceCategory::name, true), 5);
     assert_eq!(check::<Outcome>("outcome", Outcome::name, true), 4);
     assert_eq!(check::<Param>("param", Param::key, true), 7);
-    assert_eq!(check::<ViewName>("view", ViewName::name, true), 5);
+    // Broadcast, side, top, receiver, server and the call close-up.
+    assert_eq!(check::<ViewName>("view", ViewName::name, true), 6);
     assert_eq!(check::<CourtKind>("court", CourtKind::name, true), 3);
+    assert_eq!(
+        check::<spinlab::tracking::CourtSide>("side", spinlab::tracking::CourtSide::name, true),
+        2
+    );
     use spinlab::physics::surface::SurfacePreset;
     assert_eq!(
         check::<SurfacePreset>("surface", SurfacePreset::name, true),
