@@ -447,3 +447,37 @@ fn sky_and_ground_cover_every_pixel_from_any_camera() {
         }
     }
 }
+
+#[test]
+fn mid_replay_the_path_to_come_is_drawn_faint_and_the_flown_part_bright() {
+    // Issue 19: a replay shows the whole path from its first frame, the flown part in the
+    // serve's full colour (flat: #E69F00), the rest thinner and dimmed toward grey.
+    let mut snapshotter = snapshotter();
+    let options = SnapshotOptions {
+        size_px: [1280, 720],
+        view: ViewChoice::Named(ViewName::Side),
+        time_s: Some(0.2),
+        legend: false,
+        ..Default::default()
+    };
+    let (picture, simulated) = picture(&mut snapshotter, &serves(&["flat"]), &options);
+    let trajectory = &simulated[0].trajectory;
+    let at = |t: f64| trajectory.state_at(t).unwrap().position_m.as_vec3();
+    let bright = |c: [u8; 3]| c[0] > 200 && c[0] as i32 > c[2] as i32 + 120;
+    // Dimmed: warmer than anything behind it (court blue, surround green, dark stands),
+    // never as bright as the flown part.
+    let faint = |c: [u8; 3]| c[0] as i32 > c[2] as i32 + 30 && c[0] < 200 && c[0] > 90;
+    assert!(any_near(&picture, at(0.1), 2, bright), "flown part");
+    assert!(
+        any_near(&picture, at(0.3), 2, faint),
+        "the path to come, before the bounce"
+    );
+    assert!(
+        !any_near(&picture, at(0.3), 2, bright),
+        "the path to come drawn bright"
+    );
+    assert!(
+        any_near(&picture, at(0.7), 2, faint),
+        "the path to come, after the bounce"
+    );
+}
