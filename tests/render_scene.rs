@@ -481,3 +481,54 @@ fn mid_replay_the_path_to_come_is_drawn_faint_and_the_flown_part_bright() {
         "the path to come, after the bounce"
     );
 }
+
+#[test]
+fn the_trail_runs_unbroken_into_the_bounce() {
+    // Issue 19: the ribbon used to stop where the ball's centre came within its half width
+    // and the ball's radius of the court (6.35 cm), the last few centimetres of height before
+    // and after each bounce (the issue measured a 25 px gap in the window). It now narrows
+    // and runs on into the mark.
+    let mut snapshotter = snapshotter();
+    let flat = serves(&["flat"]);
+    let simulated = spinlab::snapshot::simulate_serves(&flat).unwrap();
+    let trajectory = &simulated[0].trajectory;
+    let bounce = trajectory.first_bounce().unwrap();
+    let bounce_t = bounce.t_s;
+    // From the side, 3 m away, where the old gap spans dozens of pixels.
+    let at = bounce.position_m.as_vec3();
+    let camera = Camera {
+        eye_m: at + Vec3::new(3.0, -0.5, 0.5),
+        target_m: at,
+        up: Vec3::Z,
+        fov_y_rad: 30f32.to_radians(),
+        near_m: 0.05,
+        far_m: 200.0,
+    };
+    let options = SnapshotOptions {
+        size_px: [1280, 720],
+        view: ViewChoice::Camera(camera),
+        legend: false,
+        ..Default::default()
+    };
+    let picture = snapshotter.render(&simulated, &options).unwrap();
+    let orange = |c: [u8; 3]| c[0] > 180 && c[0] as i32 > c[2] as i32 + 100;
+    let mark = trajectory.call.footprint.unwrap();
+    for before_s in [0.002, 0.003] {
+        let p = trajectory.state_at(bounce_t - before_s).unwrap().position_m;
+        assert!(
+            p.z < 0.0635,
+            "{before_s} s before: z {} (inside the old gap)",
+            p.z
+        );
+        // Clear of the mark (the same colour), so only the trail can be orange here.
+        let off_mark = (p.truncate() - mark.centre_m).length() - mark.half_length_m;
+        assert!(
+            off_mark > 0.02,
+            "{before_s} s before: {off_mark} m off the mark"
+        );
+        assert!(
+            any_near(&picture, p.as_vec3(), 1, orange),
+            "no trail {before_s} s before the bounce"
+        );
+    }
+}

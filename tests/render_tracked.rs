@@ -80,9 +80,15 @@ fn each_tracked_marker_is_drawn_where_its_point_projects() {
         }
     }
     assert!(changed > 0, "no marker drawn");
+    // Every point has its marker: a changed pixel within its radius (the trail, which runs
+    // through the bounce, may cross the centre pixel itself).
     for (point, c) in points.iter().zip(&projected) {
-        let (x, y) = (c.x as u32, c.y as u32);
-        let (p, q) = (a.rgb_at(x, y).unwrap(), b.rgb_at(x, y).unwrap());
-        assert_ne!(p, q, "no marker at {point} (pixel {c})");
+        let marked = (-2i32..=2).any(|dy| {
+            (-2i32..=2).any(|dx| {
+                let (x, y) = ((c.x as i32 + dx) as u32, (c.y as i32 + dy) as u32);
+                a.rgb_at(x, y) != b.rgb_at(x, y)
+            })
+        });
+        assert!(marked, "no marker at {point} (pixel {c})");
     }
 }

@@ -80,6 +80,9 @@ pub struct Scene<'a> {
     pub ball_visual_scale: f32,
     /// The landing points of the service window, drawn as small dots under the marks.
     pub landing_cloud: Vec<CloudDot>,
+    /// At a playback time, also draw the path still to come, faint (the call close-up does
+    /// not: after the bounce it would pass over the mark it is about).
+    pub path_to_come: bool,
 }
 
 impl<'a> Scene<'a> {
@@ -91,6 +94,7 @@ impl<'a> Scene<'a> {
             time_s,
             ball_visual_scale: BALL_VISUAL_SCALE,
             landing_cloud: Vec::new(),
+            path_to_come: true,
         }
     }
 

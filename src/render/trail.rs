@@ -4,10 +4,10 @@
 //! dimmed toward grey, so the whole path shows from the first frame, after a Restart or an
 //! aim, and the flown part stands out bright.
 //!
-//! The ribbon follows the ball's true centre. Where the centre is closer to the court than
-//! the ribbon's half width plus the ball's radius (the few centimetres either side of a
-//! bounce) the ribbon is left open, so it never cuts into the court and the bounce mark
-//! under it stays visible; it also stops at the surface of the (enlarged) ball.
+//! The ribbon follows the ball's true centre. Near the court it narrows to the gap between
+//! the ball and the court, so it never cuts into the court, and runs on thin into and out of
+//! each bounce (the path is unbroken and the bounce mark under it stays visible); it stops at
+//! the surface of the (enlarged) ball.
 
 use glam::Vec3;
 
@@ -20,6 +20,9 @@ use super::scene::Scene;
 
 /// Half the trail's width (m): a 6 cm tube, thinner than the drawn ball.
 pub const TRAIL_HALF_WIDTH_M: f32 = 0.03;
+/// The narrowest the ribbon gets at a bounce (m); the shader keeps it at least two pixels
+/// wide on screen.
+const MIN_HALF_WIDTH_M: f32 = 0.003;
 /// Half the width of the path still to come (m): thinner than the flown part.
 pub const FUTURE_HALF_WIDTH_M: f32 = 0.012;
 /// How much of the serve's colour the path still to come keeps (the rest grey).
@@ -73,7 +76,7 @@ pub fn trails_mesh(scene: &Scene<'_>) -> Mesh<TrailVertex> {
             drawn_radius,
             &flown,
         );
-        if let Some(state) = now {
+        if let Some(state) = now.filter(|_| scene.path_to_come) {
             let future: Vec<Sample> = std::iter::once(state)
                 .chain(trajectory.samples.iter().copied().filter(|s| s.t_s > end_t))
                 .collect();
@@ -108,8 +111,9 @@ fn faint(colour: [f32; 4]) -> [f32; 4] {
     [mix(colour[0]), mix(colour[1]), mix(colour[2]), colour[3]]
 }
 
-/// The ribbon through `samples`, open near the court (within its half width and the ball's
-/// radius, the few centimetres either side of a bounce) and inside the drawn ball.
+/// The ribbon through `samples`, open inside the drawn ball. Near the court it narrows to
+/// the gap between the ball and the court (never cutting into it) and runs on, thin, into
+/// and out of each bounce, so the path is unbroken there and the mark under it shows.
 fn push_path(
     mesh: &mut Mesh<TrailVertex>,
     samples: &[Sample],
@@ -118,34 +122,40 @@ fn push_path(
     drawn_radius: f32,
     ribbon: &Ribbon,
 ) {
-    let floor = ball_radius_m + ribbon.half_width_m;
-    let mut run: Vec<(Vec3, f32)> = Vec::new();
-    for s in samples {
+    let mut run: Vec<(Vec3, f32, f32)> = Vec::new();
+    for (i, s) in samples.iter().enumerate() {
         let p = s.position_m.as_vec3();
         let in_ball = ball_centre.is_some_and(|c| c.distance(p) < drawn_radius);
-        if p.z < floor || in_ball {
+        if in_ball {
             push_run(mesh, &run, ribbon);
             run.clear();
             continue;
         }
-        if run
-            .last()
-            .is_some_and(|(last, _)| last.distance(p) < MIN_SPACING_M)
+        let half_width_m = (p.z - ball_radius_m).clamp(MIN_HALF_WIDTH_M, ribbon.half_width_m);
+        // Points are thinned out, except where the ribbon narrows (a bounce: its contact
+        // and the steps either side) and the last, so the ribbon reaches the mark.
+        let narrowing = half_width_m < ribbon.half_width_m;
+        let last = i + 1 == samples.len();
+        if !narrowing
+            && !last
+            && run
+                .last()
+                .is_some_and(|(at, _, _)| at.distance(p) < MIN_SPACING_M)
         {
             continue;
         }
-        run.push((p, s.velocity_mps.length() as f32));
+        run.push((p, s.velocity_mps.length() as f32, half_width_m));
     }
     push_run(mesh, &run, ribbon);
 }
 
-/// One unbroken stretch of ribbon through `points` (position, speed).
-fn push_run(mesh: &mut Mesh<TrailVertex>, points: &[(Vec3, f32)], ribbon: &Ribbon) {
+/// One unbroken stretch of ribbon through `points` (position, speed, half width).
+fn push_run(mesh: &mut Mesh<TrailVertex>, points: &[(Vec3, f32, f32)], ribbon: &Ribbon) {
     if points.len() < 2 {
         return;
     }
     let base = mesh.vertices.len() as u32;
-    for (i, &(p, speed)) in points.iter().enumerate() {
+    for (i, &(p, speed, half_width_m)) in points.iter().enumerate() {
         let prev = points[i.saturating_sub(1)].0;
         let next = points[(i + 1).min(points.len() - 1)].0;
         let tangent = (next - prev).normalize_or_zero();
@@ -154,7 +164,7 @@ fn push_run(mesh: &mut Mesh<TrailVertex>, points: &[(Vec3, f32)], ribbon: &Ribbo
         for across in [-1.0f32, 1.0] {
             mesh.vertices.push(TrailVertex {
                 centre_m: p.to_array(),
-                half_width_m: ribbon.half_width_m,
+                half_width_m,
                 tangent: tangent.to_array(),
                 across,
                 colour: scaled(ribbon.colour, shade),

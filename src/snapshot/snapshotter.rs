@@ -124,6 +124,7 @@ impl Snapshotter {
                 if close_up {
                     // The close-up is about true sizes: the ball as large as its mark.
                     scene.ball_visual_scale = 1.0;
+                    scene.path_to_come = false;
                 }
                 scene
             })

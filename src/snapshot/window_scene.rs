@@ -34,6 +34,7 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
     if ui.shown.rig.view == Some(crate::render::ViewName::Call) {
         // The close-up is about true sizes: the ball as large as its mark.
         scene.ball_visual_scale = 1.0;
+        scene.path_to_come = false;
     }
     // The service window's landing cloud, in the panes that show the selected serve.
     if ui.state.window_panel.open
