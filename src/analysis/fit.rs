@@ -14,11 +14,14 @@
 use glam::{DVec2, DVec3};
 use serde::Serialize;
 
-use crate::physics::integrate::hermite;
 use crate::physics::{
     simulate_batch, Launch, LaunchAngles, Model, ServeSpec, SimError, SimOptions, Trajectory,
 };
 use crate::tracking::TrackedServe;
+
+mod residuals;
+use residuals::residuals_of;
+pub use residuals::{after_bounce_at_y, residuals_at, Residuals};
 
 /// What a fit needs: the impact, the radar speed, and the tracked points it is to pass through.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -61,58 +64,6 @@ impl FitTarget {
             .iter()
             .filter(|p| p.is_some())
             .count()
-    }
-}
-
-/// Residuals of a fitted path at each tracked point (simulated minus tracked, m).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct Residuals {
-    /// At the net plane: lateral (x) and height (z).
-    pub net_m: Option<DVec2>,
-    /// At the bounce: lateral (x) and down the court (y).
-    pub bounce_m: Option<DVec2>,
-    /// At the returner's contact distance: lateral (x) and height (z).
-    pub return_m: Option<DVec2>,
-}
-
-impl Residuals {
-    fn vector(&self) -> Vec<f64> {
-        [self.net_m, self.bounce_m, self.return_m]
-            .iter()
-            .flatten()
-            .flat_map(|r| [r.x, r.y])
-            .collect()
-    }
-
-    /// The residuals in units of each point's tracking uncertainty ([`NET_SIGMA_M`],
-    /// [`BOUNCE_SIGMA_M`], [`RETURN_SIGMA_M`]): what the fit minimises, so that where the
-    /// points cannot all be met (more equations than unknowns) the millimetre-exact bounce
-    /// weighs more than the centimetre-uncertain points in flight.
-    fn weighted(&self) -> Vec<f64> {
-        [
-            (self.net_m, NET_SIGMA_M),
-            (self.bounce_m, BOUNCE_SIGMA_M),
-            (self.return_m, RETURN_SIGMA_M),
-        ]
-        .iter()
-        .filter_map(|(r, sigma)| r.map(|r| (r, *sigma)))
-        .flat_map(|(r, sigma)| [r.x / sigma, r.y / sigma])
-        .collect()
-    }
-
-    /// The largest residual at any point (m).
-    pub fn worst_m(&self) -> f64 {
-        self.vector().iter().map(|x| x.abs()).fold(0.0, f64::max)
-    }
-
-    /// The largest residual at the net and the bounce (m): under 5 mm, the fit has found the
-    /// tracked flight.
-    pub fn worst_before_bounce_m(&self) -> f64 {
-        [self.net_m, self.bounce_m]
-            .iter()
-            .flatten()
-            .map(|r| r.x.abs().max(r.y.abs()))
-            .fold(0.0, f64::max)
     }
 }
 
@@ -204,41 +155,6 @@ fn spec_of(target: &FitTarget, p: &[f64]) -> ServeSpec {
     }
 }
 
-/// The ball centre where the path after the first bounce reaches `y_m` down the court (the
-/// last state of that phase if it never does).
-pub fn after_bounce_at_y(trajectory: &Trajectory, y_m: f64) -> Option<DVec3> {
-    let phase2: Vec<_> = trajectory.samples.iter().filter(|s| s.phase == 2).collect();
-    for pair in phase2.windows(2) {
-        let (a, b) = (pair[0], pair[1]);
-        let h = b.t_s - a.t_s;
-        if h <= 0.0 || a.position_m.y > y_m || b.position_m.y < y_m {
-            continue;
-        }
-        let at = |s: f64| {
-            hermite(
-                a.position_m,
-                a.velocity_mps,
-                b.position_m,
-                b.velocity_mps,
-                h,
-                s,
-            )
-            .0
-        };
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..50 {
-            let mid = 0.5 * (lo + hi);
-            if at(mid).y < y_m {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        return Some(at(0.5 * (lo + hi)));
-    }
-    phase2.last().map(|s| s.position_m)
-}
-
 /// How long after the start's path reaches the returner the fit's flights stop (s; some 4 m
 /// of flight after the bounce).
 const CAP_MARGIN_S: f64 = 0.15;
@@ -250,37 +166,6 @@ fn time_at_y(trajectory: &Trajectory, y_m: f64) -> Option<f64> {
         .iter()
         .find(|s| s.phase == 2 && s.position_m.y >= y_m)
         .map(|s| s.t_s)
-}
-
-/// The residuals of one simulated path.
-/// How far `trajectory` passes from each point tracked of `serve` (simulated minus tracked):
-/// what the window's readouts compare.
-pub fn residuals_at(serve: &TrackedServe, trajectory: &Trajectory) -> Residuals {
-    residuals_of(&FitTarget::of(serve), trajectory)
-}
-
-fn residuals_of(target: &FitTarget, trajectory: &Trajectory) -> Residuals {
-    let end = trajectory.end.position_m;
-    let bounce = trajectory.first_bounce().map(|b| b.position_m);
-    Residuals {
-        net_m: target.net_m.map(|n| {
-            // A ball that never reached the net plane (it bounced short) is as low as it ends.
-            let (x, z) = trajectory.net.map_or(
-                (end.x, end.z - (crate::physics::court::NET_Y_M - end.y)),
-                |c| (c.x_m, c.z_m),
-            );
-            DVec2::new(x - n.x, z - n.z)
-        }),
-        bounce_m: target.bounce_m.map(|b| {
-            // Stopped by the net: the ball "lands" where it stopped, short of the bounce.
-            let at = bounce.unwrap_or(end);
-            DVec2::new(at.x - b.x, at.y - b.y)
-        }),
-        return_m: target.return_m.map(|r| {
-            let at = after_bounce_at_y(trajectory, r.y).unwrap_or(end);
-            DVec2::new(at.x - r.x, at.z - r.z)
-        }),
-    }
 }
 
 fn options(target: &FitTarget) -> SimOptions {
