@@ -97,11 +97,12 @@ pub fn view_ui(
                 .filter(|&i| i == state.selected)
                 .collect()
         };
-        // The legend first; each label then takes a place clear of what is already there,
-        // inside the pane.
+        // The legend first; each label then takes a place clear of what is already there
+        // (the legend, the balls and the bounce marks, the labels before it), inside the pane.
         let mut taken: Vec<Rect> = legend(&pane_painter, seen, area, group)
             .into_iter()
             .collect();
+        taken.extend(balls_and_marks(seen, group, &to_screen, time_s));
         if shown.pane_view(&state.compare, index) == Some(ViewName::Call) {
             // The close-up's own verdict; the small label and the spin arrow (0.6 m long)
             // would cover the mark it is about.
@@ -224,6 +225,37 @@ fn court_note(state: &super::UiState, group: &[usize]) -> Option<String> {
         owner.conditions.surface.name(),
         &owner.name,
     )
+}
+
+/// Half the side of the square a label keeps clear around a ball or a bounce mark (points):
+/// the drawn ball at broadcast zoom is some 6 points across, its mark smaller.
+const KEEP_CLEAR_PT: f32 = 7.0;
+
+/// Squares around the balls of `group` at `time_s` and their first bounces' marks once made,
+/// which no label may cover.
+fn balls_and_marks(
+    seen: Seen<'_>,
+    group: &[usize],
+    to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
+    time_s: f64,
+) -> Vec<Rect> {
+    let mut points = Vec::new();
+    for &i in group {
+        let Some(trajectory) = seen.trajectory(i) else {
+            continue;
+        };
+        if let Some(state) = trajectory.state_at(time_s) {
+            points.push(state.position_m.as_vec3());
+        }
+        if let Some(bounce) = trajectory.first_bounce().filter(|b| b.t_s <= time_s) {
+            points.push(bounce.position_m.as_vec3());
+        }
+    }
+    points
+        .into_iter()
+        .filter_map(|p| to_screen(p))
+        .map(|c| Rect::from_center_size(c, egui::Vec2::splat(2.0 * KEEP_CLEAR_PT)))
+        .collect()
 }
 
 /// Where a label of `rect` goes: inside `clip`, clear of every one of `taken` (the legend, the
