@@ -253,7 +253,7 @@ fn balls_and_marks(
     }
     points
         .into_iter()
-        .filter_map(|p| to_screen(p))
+        .filter_map(to_screen)
         .map(|c| Rect::from_center_size(c, egui::Vec2::splat(2.0 * KEEP_CLEAR_PT)))
         .collect()
 }
