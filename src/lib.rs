@@ -34,6 +34,7 @@ pub mod render;
 pub mod serve_file;
 pub mod serve_set;
 pub mod settings;
+pub mod side_scale;
 pub mod sim;
 pub mod snapshot;
 pub mod tracking;

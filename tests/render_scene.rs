@@ -532,3 +532,32 @@ fn the_trail_runs_unbroken_into_the_bounce() {
         );
     }
 }
+
+#[test]
+fn the_side_view_stands_a_height_scale_by_the_net_crossing() {
+    // Issue 19: from the side, a scale in metres stands 1.5 m before the net, as far from the
+    // camera as the serve crosses, so the clearance reads in metres.
+    let mut snapshotter = snapshotter();
+    let options = SnapshotOptions {
+        size_px: [1280, 720],
+        view: ViewChoice::Named(ViewName::Side),
+        legend: false,
+        ..Default::default()
+    };
+    let (side, simulated) = picture(&mut snapshotter, &serves(&["flat"]), &options);
+    let net = simulated[0].trajectory.serve_net().unwrap();
+    let y = (court::NET_Y_M - spinlab::side_scale::SCALE_BEFORE_NET_M as f64) as f32;
+    let yellow = |c: [u8; 3]| c[0] > 190 && c[1] > 180 && c[2] < 140;
+    for z in [0.5, 1.5, 2.5] {
+        let on_scale = Vec3::new(net.x_m as f32, y, z);
+        assert!(any_near(&side, on_scale, 1, yellow), "no scale at {z} m");
+    }
+    // Not in other views.
+    let (broadcast_picture, _) = picture(
+        &mut snapshotter,
+        &serves(&["flat"]),
+        &broadcast([1280, 720]),
+    );
+    let on_scale = Vec3::new(net.x_m as f32, y, 1.5);
+    assert!(!any_near(&broadcast_picture, on_scale, 1, yellow));
+}

@@ -73,6 +73,17 @@ pub struct Headline {
     pub margin_mm: f64,
 }
 
+/// The side view's height scale and net crossings over a pane ([`crate::side_scale`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SideScale {
+    /// The pane (x, y, width, height, px).
+    pub rect_px: [u32; 4],
+    /// The pane's camera.
+    pub camera: crate::render::Camera,
+    /// Its serves' net crossings.
+    pub crossings: Vec<crate::side_scale::CrossingMark>,
+}
+
 /// What the egui pass draws.
 pub struct OverlayContent<'a> {
     /// The left serve panel (`--ui`), if any.
@@ -81,6 +92,8 @@ pub struct OverlayContent<'a> {
     pub legends: &'a [Legend],
     /// Call close-up verdicts over the panes.
     pub headlines: &'a [Headline],
+    /// Side-view scales over the panes.
+    pub side_scales: &'a [SideScale],
 }
 
 /// Width of the serve panel (points).
@@ -145,6 +158,9 @@ impl Overlay {
                 }
                 for (i, headline) in content.headlines.iter().enumerate() {
                     headline_box(ui, i, headline, pixels_per_point);
+                }
+                for (i, scale) in content.side_scales.iter().enumerate() {
+                    side_scale(ui, i, scale, pixels_per_point);
                 }
             });
             textures.append(std::mem::take(&mut full.textures_delta));
@@ -302,6 +318,25 @@ fn legend_corner(
             !keep_clear.iter().any(|p| covered.contains(*p))
         })
         .unwrap_or(top_left)
+}
+
+/// The side view's scale and net crossings over its pane.
+fn side_scale(ui: &mut egui::Ui, index: usize, scale: &SideScale, pixels_per_point: f32) {
+    let [x, y, w, h] = scale.rect_px;
+    let pane = egui::Rect::from_min_size(
+        egui::pos2(x as f32, y as f32) / pixels_per_point,
+        egui::vec2(w as f32, h as f32) / pixels_per_point,
+    );
+    let layer = egui::LayerId::new(
+        egui::Order::Foreground,
+        egui::Id::unique(("side scale", index)),
+    );
+    let painter = ui.ctx().layer_painter(layer).with_clip_rect(pane);
+    let to_screen = |world_m: glam::Vec3| {
+        let p = scale.camera.pixel_of(world_m, [w, h])?;
+        Some(pane.min + egui::vec2(p.x, p.y) / pixels_per_point)
+    };
+    crate::side_scale::paint(&painter, &to_screen, &scale.crossings);
 }
 
 /// The call close-up's verdict, large, in the top right corner of its pane.

@@ -197,7 +197,29 @@ impl Snapshotter {
                 })
             })
             .collect();
-        if options.ui || options.legend || !headlines.is_empty() {
+        let side_scales: Vec<overlay::SideScale> =
+            if options.view == ViewChoice::Named(ViewName::Side) {
+                plans
+                    .iter()
+                    .zip(&rects)
+                    .zip(&pane_cameras)
+                    .map(|((plan, rect), camera)| overlay::SideScale {
+                        rect_px: *rect,
+                        camera: *camera,
+                        crossings: plan
+                            .serves
+                            .iter()
+                            .filter_map(|&i| serves.get(i))
+                            .filter_map(|s| {
+                                crate::side_scale::CrossingMark::of(&s.trajectory, s.colour_srgb)
+                            })
+                            .collect(),
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+        if options.ui || options.legend || !headlines.is_empty() || !side_scales.is_empty() {
             let rows: Vec<ServeRow> = serves
                 .iter()
                 .map(|s| ServeRow::of_serve(s, options.speed_unit))
@@ -226,6 +248,7 @@ impl Snapshotter {
                 panel: options.ui.then_some(rows.as_slice()),
                 legends: &legends,
                 headlines: &headlines,
+                side_scales: &side_scales,
             };
             let overlay = self
                 .overlay

@@ -103,6 +103,16 @@ pub fn view_ui(
             .into_iter()
             .collect();
         taken.extend(balls_and_marks(seen, group, &to_screen, time_s));
+        if shown.pane_view(&state.compare, index) == Some(ViewName::Side) {
+            let marks: Vec<crate::side_scale::CrossingMark> = group
+                .iter()
+                .filter_map(|&i| {
+                    let colour = seen.state.serves.get(i)?.colour_srgb;
+                    crate::side_scale::CrossingMark::of(seen.trajectory(i)?, colour)
+                })
+                .collect();
+            crate::side_scale::paint(&pane_painter, &to_screen, &marks);
+        }
         if shown.pane_view(&state.compare, index) == Some(ViewName::Call) {
             // The close-up's own verdict; the small label and the spin arrow (0.6 m long)
             // would cover the mark it is about.
