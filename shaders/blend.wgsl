@@ -7,7 +7,12 @@ struct VertexIn {
     @location(1) pattern: f32,
     @location(2) uv: vec2<f32>,
     @location(3) colour: vec4<f32>,
+    @location(4) offset_m: vec2<f32>,
 };
+
+// A bounce mark is at least this many pixels from its centre to a corner on screen (about
+// 8 px across): at a full-court zoom its true-size footprint is 3–4 px, a gap in the trail.
+const MIN_MARK_HALF_PX: f32 = 7.0;
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
@@ -19,7 +24,22 @@ struct VertexOut {
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     var out: VertexOut;
-    out.clip = frame.clip_from_world * vec4<f32>(in.position_m, 1.0);
+    var world = in.position_m;
+    if (in.pattern > 2.5) {
+        // A mark: position is its centre, offset_m the way to this corner on the ground.
+        let offset = vec3<f32>(in.offset_m, 0.0);
+        let centre = frame.clip_from_world * vec4<f32>(in.position_m, 1.0);
+        let corner = frame.clip_from_world * vec4<f32>(in.position_m + offset, 1.0);
+        var scale = 1.0;
+        if (centre.w > 1e-4 && corner.w > 1e-4) {
+            let half_px = length(to_pixels(corner) - to_pixels(centre));
+            if (half_px < MIN_MARK_HALF_PX) {
+                scale = min(MIN_MARK_HALF_PX / max(half_px, 1e-4), 64.0);
+            }
+        }
+        world = in.position_m + offset * scale;
+    }
+    out.clip = frame.clip_from_world * vec4<f32>(world, 1.0);
     out.uv = in.uv;
     out.colour = in.colour;
     out.pattern = in.pattern;

@@ -561,3 +561,39 @@ fn the_side_view_stands_a_height_scale_by_the_net_crossing() {
     let on_scale = Vec3::new(net.x_m as f32, y, 1.5);
     assert!(!any_near(&broadcast_picture, on_scale, 1, yellow));
 }
+
+#[test]
+fn at_full_court_zoom_the_bounce_mark_is_drawn_at_least_eight_pixels_across() {
+    // Issue 19: the flat serve's true-size footprint (about 7 × 5 cm) is 3–4 px from the
+    // broadcast camera at 1280×720, narrower than a gap in the trail; it is now widened to at
+    // least 11 px on screen (the close-up keeps its true size).
+    let mut snapshotter = snapshotter();
+    let (picture, simulated) = picture(
+        &mut snapshotter,
+        &serves(&["flat"]),
+        &broadcast([1280, 720]),
+    );
+    let bounce = simulated[0].trajectory.first_bounce().unwrap().position_m;
+    let c = picture
+        .pixel_of(bounce.as_vec3() * Vec3::new(1.0, 1.0, 0.0))
+        .unwrap();
+    let orange = |x: i32| {
+        picture
+            .rgb_at(x as u32, c.y as u32)
+            .is_some_and(|p| p[0] > 150 && p[0] as i32 > p[2] as i32 + 60)
+    };
+    // The path runs up the picture here: across it, the mark's run of its colour.
+    let (x0, mut left, mut right) = (c.x as i32, c.x as i32, c.x as i32);
+    assert!(orange(x0), "no mark at the bounce");
+    while orange(left - 1) {
+        left -= 1;
+    }
+    while orange(right + 1) {
+        right += 1;
+    }
+    assert!(
+        right - left + 1 >= 8,
+        "the mark is {} px across",
+        right - left + 1
+    );
+}

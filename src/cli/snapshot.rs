@@ -12,6 +12,7 @@ use spinlab::snapshot::{
     simulate_coloured, snapshot_frames, write_png_atomic, Layout, SnapshotError, SnapshotOptions,
     Snapshotter, ViewChoice, MAX_SPLIT_PANES,
 };
+use strum::VariantNames;
 
 use super::{usage, ServeArgs};
 
@@ -72,8 +73,13 @@ pub struct SnapshotArgs {
         allow_hyphen_values = true
     )]
     pub size: String,
-    /// Camera: broadcast, side, top, receiver or server.
-    #[arg(long, value_name = "NAME", default_value = "broadcast")]
+    /// Camera: one of the named views.
+    #[arg(
+        long,
+        value_name = "NAME",
+        default_value = "broadcast",
+        value_parser = clap::builder::PossibleValuesParser::new(ViewName::VARIANTS)
+    )]
     pub view: String,
     /// Playback time in seconds since contact (trails up to it, balls at it); without it the
     /// whole paths, with each ball at its last position.

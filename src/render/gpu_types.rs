@@ -99,7 +99,8 @@ pub struct BlendVertex {
     pub pattern: f32,
     /// Pattern coordinates: metres on the net, −1..1 across a disc.
     pub uv: [f32; 2],
-    /// Unused; keeps `colour` 16-byte aligned.
+    /// For [`PATTERN_MARK`]: the corner's offset from the mark's centre on the ground (m);
+    /// otherwise unused (it keeps `colour` 16-byte aligned).
     pub padding: [f32; 2],
     /// Linear RGBA.
     pub colour: [f32; 4],
@@ -112,6 +113,11 @@ pub const PATTERN_FLAT: f32 = 0.0;
 pub const PATTERN_NET: f32 = 1.0;
 /// Blend pattern: a filled ellipse with a soft rim, `uv` in −1..1.
 pub const PATTERN_DISC: f32 = 2.0;
+/// Blend pattern: a bounce mark, a [`PATTERN_DISC`] on the ground whose `position_m` is its
+/// centre and `padding` the corner's offset; the vertex shader widens it to at least
+/// `MIN_MARK_HALF_PX` on screen (`shaders/blend.wgsl`), so a true-size footprint of 3–4 px at
+/// a full-court zoom still reads as a mark, while close up it keeps its true size.
+pub const PATTERN_MARK: f32 = 3.0;
 
 /// The sky's colours (`Sky` in `shaders/sky.wgsl`), linear RGBA.
 #[repr(C)]

@@ -10,7 +10,7 @@ use glam::{Vec2, Vec3};
 use crate::physics::{Ball, Footprint};
 
 use super::ball::ball_states;
-use super::gpu_types::{BlendVertex, PATTERN_DISC};
+use super::gpu_types::{BlendVertex, PATTERN_DISC, PATTERN_MARK};
 use super::mesh::Mesh;
 use super::palette::linear_rgba;
 use super::scene::Scene;
@@ -55,6 +55,28 @@ pub fn push_ellipse(
         uv: [sa, sb],
         padding: [0.0; 2],
         colour,
+    };
+    mesh.push_quad(v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0));
+}
+
+/// A bounce mark: an ellipse on the ground at `centre` whose corners the vertex shader may push
+/// out so that it is never smaller than a few pixels ([`PATTERN_MARK`]).
+fn push_mark(
+    mesh: &mut Mesh<BlendVertex>,
+    centre: Vec3,
+    half_axis_a: Vec3,
+    half_axis_b: Vec3,
+    colour: [f32; 4],
+) {
+    let v = |sa: f32, sb: f32| {
+        let offset = half_axis_a * sa + half_axis_b * sb;
+        BlendVertex {
+            position_m: centre.to_array(),
+            pattern: PATTERN_MARK,
+            uv: [sa, sb],
+            padding: [offset.x, offset.y],
+            colour,
+        }
     };
     mesh.push_quad(v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0));
 }
@@ -123,7 +145,7 @@ pub fn marks_mesh(scene: &Scene<'_>) -> Mesh<BlendVertex> {
             let heading = footprint.heading.as_vec2();
             let across = Vec2::new(-heading.y, heading.x);
             let c = footprint.centre_m.as_vec2();
-            push_ellipse(
+            push_mark(
                 &mut mesh,
                 Vec3::new(c.x, c.y, MARK_LIFT_M),
                 heading.extend(0.0) * footprint.half_length_m as f32,

@@ -49,8 +49,8 @@ const SPHERE_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0
 const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
     1 => Float32x4, 2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4
 ];
-// The blend vertex's padding (bytes 24..32) is skipped: colour sits at offset 32.
-const BLEND_ATTRIBUTES: [wgpu::VertexAttribute; 4] = [
+// The blend vertex's padding (bytes 24..32) is a mark's corner offset: colour sits at 32.
+const BLEND_ATTRIBUTES: [wgpu::VertexAttribute; 5] = [
     wgpu::VertexAttribute {
         format: wgpu::VertexFormat::Float32x3,
         offset: 0,
@@ -70,6 +70,11 @@ const BLEND_ATTRIBUTES: [wgpu::VertexAttribute; 4] = [
         format: wgpu::VertexFormat::Float32x4,
         offset: 32,
         shader_location: 3,
+    },
+    wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32x2,
+        offset: 24,
+        shader_location: 4,
     },
 ];
 
