@@ -3,9 +3,11 @@
 //!
 //! Lines sit 3 mm above the surface so depth testing keeps them on top. A 5 cm line far
 //! down the court at a grazing angle covers well under a pixel, and MSAA alone would let it
-//! flicker away; the strip shader therefore widens every strip to at least
-//! [`super::renderer::MIN_STRIP_WIDTH_PX`] on screen, in its own plane, so lines stay
-//! continuous at any distance while near lines keep their true width.
+//! break into dashes; the strip shader therefore widens every strip to at least
+//! [`super::renderer::MIN_STRIP_WIDTH_PX`] on screen, in its own plane, and blends each
+//! pixel by the share of it the strip covers (analytic anti-aliasing), so lines stay
+//! continuous and smooth-edged at any distance and angle while near lines keep their true
+//! width.
 
 use glam::{Vec2, Vec3};
 
@@ -300,7 +302,14 @@ pub fn lines_mesh() -> Mesh<StripVertex> {
     mesh
 }
 
-/// A straight strip on the court from `a` to `b` (its centre line) of `width_m`.
+/// The longest piece a court line is drawn in (m). The shader widens a far line by a factor
+/// that changes along it; within one quad the across coordinate is interpolated over a
+/// trapezoid and would wander off the line's centre (dim, dashed lines at grazing angles), so
+/// lines are chains of short pieces, each close to a rectangle.
+const LINE_PIECE_M: f32 = 0.5;
+
+/// A straight strip on the court from `a` to `b` (its centre line) of `width_m`: a chain of
+/// pieces whose two outer ends are free.
 fn push_ground_strip(
     mesh: &mut Mesh<StripVertex>,
     a: Vec2,
@@ -310,12 +319,13 @@ fn push_ground_strip(
 ) {
     let along = (b - a).normalize_or_zero();
     let side = Vec3::new(-along.y, along.x, 0.0) * (width_m * 0.5);
-    let v = |p: Vec2, s: Vec3| StripVertex {
-        centre_m: [p.x, p.y, LINE_LIFT_M],
-        side_m: s.to_array(),
-        colour,
-    };
-    mesh.push_quad(v(a, -side), v(b, -side), v(b, side), v(a, side));
+    let pieces = (((b - a).length() / LINE_PIECE_M).ceil() as usize).max(1);
+    let at = |i: usize| a.lerp(b, i as f32 / pieces as f32).extend(LINE_LIFT_M);
+    for i in 0..pieces {
+        let [p, q, r, t] =
+            StripVertex::quad(at(i), at(i + 1), side, [i == 0, i + 1 == pieces], colour);
+        mesh.push_quad(p, q, r, t);
+    }
 }
 
 #[cfg(test)]
@@ -330,7 +340,7 @@ mod tests {
         let mut max_y: f32 = 0.0;
         let mut min_y: f32 = 1.0;
         for v in &mesh.vertices {
-            let p = Vec3::from(v.centre_m) + Vec3::from(v.side_m);
+            let p = v.position_m();
             max_x = max_x.max(p.x.abs());
             max_y = max_y.max(p.y);
             min_y = min_y.min(p.y);

@@ -35,19 +35,61 @@ pub struct LitVertex {
 }
 const _: () = assert!(std::mem::size_of::<LitVertex>() == 40);
 
-/// A vertex of a thin strip (court line, net tape, centre strap): a point on the strip's
-/// centre line and the offset to its edge, which the shader widens to a minimum on screen.
+/// A vertex of a strip (court line, net tape, centre strap): its strip's centre line, the
+/// offset to its edges and which corner it is; `shaders/strip.wgsl` widens the strip to a
+/// minimum on screen and computes how much of each pixel it covers (analytic anti-aliasing).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct StripVertex {
-    /// Point on the centre line (m, world).
-    pub centre_m: [f32; 3],
-    /// Offset from the centre line to this vertex's edge (m, world): half the width.
+    /// The start of the strip's centre line (m, world).
+    pub start_m: [f32; 3],
+    /// The end of the strip's centre line (m, world).
+    pub end_m: [f32; 3],
+    /// Offset from the centre line to an edge (m, world): half the width.
     pub side_m: [f32; 3],
+    /// x: 0 at the start, 1 at the end; y: −1 or +1 across; z, w: 1 where the start or the
+    /// end is free (its edge fades), 0 where it joins the next strip of a chain.
+    pub corner: [f32; 4],
     /// Linear RGBA.
     pub colour: [f32; 4],
 }
-const _: () = assert!(std::mem::size_of::<StripVertex>() == 40);
+const _: () = assert!(std::mem::size_of::<StripVertex>() == 68);
+
+impl StripVertex {
+    /// The four corners of the strip from `start_m` to `end_m`, `half_width_m` across
+    /// (`side_m`), in order around its edge; `free_ends` says which ends fade (start, end).
+    pub fn quad(
+        start_m: glam::Vec3,
+        end_m: glam::Vec3,
+        side_m: glam::Vec3,
+        free_ends: [bool; 2],
+        colour: [f32; 4],
+    ) -> [StripVertex; 4] {
+        let free = free_ends.map(|f| if f { 1.0 } else { 0.0 });
+        let v = |along: f32, across: f32| StripVertex {
+            start_m: start_m.to_array(),
+            end_m: end_m.to_array(),
+            side_m: side_m.to_array(),
+            corner: [along, across, free[0], free[1]],
+            colour,
+        };
+        [v(0.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(0.0, 1.0)]
+    }
+
+    /// The point on the centre line at this vertex's end (m).
+    pub fn centre_m(&self) -> glam::Vec3 {
+        glam::Vec3::from(if self.corner[0] < 0.5 {
+            self.start_m
+        } else {
+            self.end_m
+        })
+    }
+
+    /// This corner at the strip's true width (before the shader widens it; m).
+    pub fn position_m(&self) -> glam::Vec3 {
+        self.centre_m() + glam::Vec3::from(self.side_m) * self.corner[1]
+    }
+}
 
 /// A vertex of a trail: a camera-facing ribbon around the ball's path.
 #[repr(C)]

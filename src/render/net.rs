@@ -66,41 +66,31 @@ pub fn tape_mesh() -> Mesh<StripVertex> {
     let net_y = itf::NET_Y_M as f32;
     let half_depth = Vec3::new(0.0, 0.0, TAPE_DEPTH_M * 0.5);
     let xs: Vec<f32> = cord_xs().collect();
-    for pair in xs.windows(2) {
+    let last = xs.len().saturating_sub(2);
+    let mut push = |a: Vec3, b: Vec3, side: Vec3, free_ends: [bool; 2]| {
+        let [p, q, r, t] = StripVertex::quad(a, b, side, free_ends, white);
+        mesh.push_quad(p, q, r, t);
+    };
+    for (i, pair) in xs.windows(2).enumerate() {
+        // A chain along the cord: only its ends at the posts fade.
+        let free_ends = [i == 0, i == last];
         let centre = |x: f32| Vec3::new(x, net_y, cord_height_m(x) - TAPE_DEPTH_M * 0.5);
-        let v = |p: Vec3, s: Vec3| StripVertex {
-            centre_m: p.to_array(),
-            side_m: s.to_array(),
-            colour: white,
-        };
-        let (a, b) = (centre(pair[0]), centre(pair[1]));
-        mesh.push_quad(
-            v(a, -half_depth),
-            v(b, -half_depth),
-            v(b, half_depth),
-            v(a, half_depth),
-        );
+        push(centre(pair[0]), centre(pair[1]), half_depth, free_ends);
         // The top of the fold, level across the net: what a camera above the net sees of
         // the tape (the strips in the net plane are edge-on to it and would vanish).
         let top = |x: f32| Vec3::new(x, net_y, cord_height_m(x));
         let across = Vec3::new(0.0, TAPE_THICKNESS_M * 0.5, 0.0);
-        let (a, b) = (top(pair[0]), top(pair[1]));
-        mesh.push_quad(v(a, -across), v(b, -across), v(b, across), v(a, across));
+        push(top(pair[0]), top(pair[1]), across, free_ends);
     }
     // Centre strap, just on the server's side of the net plane so the blended mesh does not
     // draw over it from the broadcast view.
     let strap_top = cord_height_m(0.0) - TAPE_DEPTH_M;
     let side = Vec3::new(STRAP_WIDTH_M * 0.5, 0.0, 0.0);
-    let v = |z: f32, s: Vec3| StripVertex {
-        centre_m: [0.0, net_y - 0.004, z],
-        side_m: s.to_array(),
-        colour: white,
-    };
-    mesh.push_quad(
-        v(0.0, -side),
-        v(0.0, side),
-        v(strap_top, side),
-        v(strap_top, -side),
+    push(
+        Vec3::new(0.0, net_y - 0.004, 0.0),
+        Vec3::new(0.0, net_y - 0.004, strap_top),
+        side,
+        [true, true],
     );
     mesh
 }
@@ -140,10 +130,10 @@ mod tests {
         for v in mesh
             .vertices
             .iter()
-            .filter(|v| v.side_m[2] > 0.0 && v.side_m[0] == 0.0)
+            .filter(|v| v.side_m[2] > 0.0 && v.side_m[0] == 0.0 && v.corner[1] > 0.0)
         {
-            let top = v.centre_m[2] + v.side_m[2];
-            let x = v.centre_m[0];
+            let top = v.position_m().z;
+            let x = v.centre_m().x;
             let clamped = (x as f64).clamp(-itf::NET_POST_X_M, itf::NET_POST_X_M);
             let expected = itf::net_cord_height_m(clamped).unwrap() as f32;
             assert!((top - expected).abs() < 1e-5, "x {x}: {top} vs {expected}");
@@ -156,8 +146,9 @@ mod tests {
             .collect();
         assert_eq!(tops.len(), 4 * CORD_SEGMENTS);
         for v in tops {
-            let expected = cord_height_m(v.centre_m[0]);
-            assert!((v.centre_m[2] - expected).abs() < 1e-6, "{:?}", v.centre_m);
+            let centre = v.centre_m();
+            let expected = cord_height_m(centre.x);
+            assert!((centre.z - expected).abs() < 1e-6, "{centre:?}");
             assert!((v.side_m[1].abs() - TAPE_THICKNESS_M * 0.5).abs() < 1e-7);
         }
         // 0.914 m at the centre, 1.07 m at the sticks (ITF).

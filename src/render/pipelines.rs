@@ -40,8 +40,9 @@ fn source(name: &str) -> &'static str {
 
 const LIT_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
-const STRIP_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
+const STRIP_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x4, 4 => Float32x4
+];
 const TRAIL_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
     0 => Float32x3, 1 => Float32, 2 => Float32x3, 3 => Float32, 4 => Float32x4
 ];
@@ -158,7 +159,7 @@ impl Pipelines {
                 strip_attributes,
             ))],
             Depth::Write,
-            None,
+            Some(wgpu::BlendState::ALPHA_BLENDING),
         );
         let trail = build.pipeline(
             "trail",

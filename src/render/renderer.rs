@@ -31,9 +31,10 @@ use super::{DEPTH_FORMAT, TARGET_FORMAT};
 mod draw;
 use draw::pane_setup;
 
-/// The narrowest a strip (court line, net tape, centre strap) is drawn on screen (px). Lines are
-/// widened to this in their own plane when their true width would cover less, so they stay
-/// continuous under 4× MSAA at any distance.
+/// The thinnest a strip (court line, net tape, centre strap) is drawn on screen, across its
+/// direction (px). Lines are widened to this in their own plane when their true width would
+/// cover less, and anti-aliased in `shaders/strip.wgsl`, so they stay continuous at any
+/// distance and angle.
 pub const MIN_STRIP_WIDTH_PX: f32 = 1.25;
 
 /// The narrowest a trail is drawn on screen (px): wider than a line, so a far trail still

@@ -5,8 +5,8 @@ use crate::render::court::STAND_HALF_WIDTH_M;
 use crate::render::mesh::GpuMesh;
 
 impl Renderer {
-    /// What does not move while the camera stands still: posts, stands, ground, lines, tape
-    /// and the sky.
+    /// What does not move while the camera stands still: posts, stands, ground, the sky, lines
+    /// and tape.
     pub(super) fn draw_court(&self, pass: &mut wgpu::RenderPass<'_>, pane: &Pane<'_>) {
         let prepared = pane.prepared;
         // Occluders first, so that the ground hidden behind the stands and posts fails its
@@ -24,16 +24,18 @@ impl Renderer {
             ground.draw(pass);
         }
 
-        pass.set_pipeline(&self.pipelines.strip);
-        draw(pass, &self.lines);
-        draw(pass, &self.tape);
-
         // The sky after the opaque court, at the far plane (or within 1e-4 of it): only
         // pixels nothing covered run its fragment shader (a full-screen pass costs ~15 ms at
         // 1280×720 on llvmpipe), and only the part of the screen where a ray can miss the
         // ground is rasterized at all (see shaders/sky.wgsl; ~4 ms less a frame with 4× MSAA).
         pass.set_pipeline(&self.pipelines.sky);
         pass.draw(0..3, 0..1);
+
+        // Lines and tape after the sky: their anti-aliased edges blend over whatever lies
+        // behind them, the sky included.
+        pass.set_pipeline(&self.pipelines.strip);
+        draw(pass, &self.lines);
+        draw(pass, &self.tape);
     }
 
     /// The serves over the court: trails, balls, then the transparent marks and net (the
