@@ -597,3 +597,44 @@ fn at_full_court_zoom_the_bounce_mark_is_drawn_at_least_eight_pixels_across() {
         right - left + 1
     );
 }
+
+#[test]
+fn in_the_top_view_the_venue_floor_runs_under_the_whole_path() {
+    // The kick serve's path runs on past the far run-off (6.40 m behind the baseline); beside
+    // every point of it the picture shows the court or the venue's floor (the surround's
+    // green, or the floor beyond it a shade darker), not the grounds beyond the venue.
+    let mut snapshotter = snapshotter();
+    let options = SnapshotOptions {
+        view: ViewChoice::Named(ViewName::Top),
+        ..broadcast([640, 360])
+    };
+    let (picture, simulated) = picture(&mut snapshotter, &serves(&["kick"]), &options);
+    let far_runoff_y = court::FAR_BASELINE_Y_M as f32 + 6.40;
+    let samples = &simulated[0].trajectory.samples;
+    assert!(
+        samples
+            .iter()
+            .any(|s| s.position_m.y as f32 > far_runoff_y + 1.0),
+        "the path should end beyond the run-off"
+    );
+    // The surround 2 m outside the left doubles sideline, level with the net.
+    let surround = around(&picture, Vec3::new(-7.5, court::NET_Y_M as f32, 0.0), 0)[0].2;
+    for s in samples.iter().step_by(5) {
+        let ground = Vec3::new(s.position_m.x as f32, s.position_m.y as f32, 0.0);
+        let Some(p) = picture.pixel_of(ground) else {
+            continue;
+        };
+        // 8 px either side of the path, across the picture (the court's y runs left to right).
+        for dy in [-8.0f32, 8.0] {
+            let (x, y) = (p.x.floor() as i64, (p.y + dy).floor() as i64);
+            if x < 0 || y < 0 || x >= 640 || y >= 360 {
+                continue;
+            }
+            let c = picture.rgb_at(x as u32, y as u32).unwrap();
+            assert!(
+                is_court_blue(c) || c[1] as f32 >= 0.8 * surround[1] as f32,
+                "beside the path at {ground}: {c:?} (surround {surround:?})"
+            );
+        }
+    }
+}

@@ -69,3 +69,39 @@ fn view_names_round_trip_and_unknown_names_are_refused() {
     }
     assert_eq!(ViewName::parse("blimp"), None);
 }
+
+#[test]
+fn the_side_view_looks_across_the_net_from_level_with_it_in_every_pane_size() {
+    // A coach reads clearance in the side view: the camera looks across the court level with
+    // the net (at most 5° above level), and the cord where the path crosses it sits in the
+    // middle half of the picture, full size and in a 2×2 split pane.
+    let simulated = simulate_serves(&serves(&["flat", "kick", "second-serve"])).unwrap();
+    let scene = scene_of(&simulated, SurfaceLook::Hard, None);
+    let points = scene.path_points_m();
+    let net_y = court::NET_Y_M as f32;
+    for size in [SIZE, [640, 360]] {
+        let camera = ViewName::Side.camera(&points, size);
+        let forward = (camera.target_m - camera.eye_m).normalize();
+        let rise_deg = (-forward.z).asin().to_degrees();
+        assert!(
+            (0.0..=5.0).contains(&rise_deg),
+            "{size:?}: looks down {rise_deg:.1}°"
+        );
+        for serve in &simulated {
+            let x = serve.trajectory.serve_net().expect("crosses the net").x_m as f32;
+            let cord = Vec3::new(
+                x,
+                net_y,
+                court::net_cord_height_m(x as f64).unwrap_or(court::NET_CENTRE_HEIGHT_M) as f32,
+            );
+            let pixel = camera.pixel_of(cord, size).unwrap();
+            let h = size[1] as f32;
+            assert!(
+                (0.25 * h..=0.75 * h).contains(&pixel.y),
+                "{size:?} {}: the cord at {} px of {h}",
+                serve.name,
+                pixel.y
+            );
+        }
+    }
+}

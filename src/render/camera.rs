@@ -233,9 +233,13 @@ impl ViewName {
                     Vec3::new(0.0, far_y + 1.0, 0.0),
                     Vec3::new(0.0, net_y, court::NET_POST_HEIGHT_M as f32),
                 ];
-                let direction = Vec3::new(1.0, 0.0, 0.18).normalize();
+                // Level with the net, looking across the court from a little above it (4°):
+                // the cord at the path's crossing reads against the height scale, and the
+                // court is still a strip with its lines and the bounce on it.
+                let direction = Vec3::new(1.0, 0.0, SIDE_VIEW_RISE_DEG.to_radians().tan());
+                let centre = bounds_centre(&court_ends, path_points_m);
                 fit(
-                    bounds_centre(&court_ends, path_points_m),
+                    Vec3::new(centre.x, centre.y, court::NET_CENTRE_HEIGHT_M as f32),
                     direction,
                     Vec3::Z,
                     25f32.to_radians(),
@@ -293,6 +297,9 @@ impl ViewName {
         }
     }
 }
+
+/// How far above level the side view looks across the court (degrees).
+const SIDE_VIEW_RISE_DEG: f32 = 4.0;
 
 /// The centre of the box around all the points.
 fn bounds_centre(fixed_points_m: &[Vec3], path_points_m: &[Vec3]) -> Vec3 {

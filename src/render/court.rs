@@ -25,6 +25,11 @@ pub const LINE_LIFT_M: f32 = 0.003;
 pub const SIDE_RUNOFF_M: f32 = 3.66;
 /// Run-off behind each baseline (m; ITF recommends 6.40 m).
 pub const BACK_RUNOFF_M: f32 = 6.40;
+/// How far the venue's floor runs beyond the run-off on every side, in the surround's colour
+/// a shade darker (m): past where serves land or bounce a second time.
+pub const BEYOND_RUNOFF_M: f32 = 12.0;
+/// The shade of that floor against the surround.
+const BEYOND_SHADE: f32 = 0.88;
 /// Half the size of the stadium floor around the surround (m).
 pub const APRON_HALF_EXTENT_M: f32 = 80.0;
 
@@ -57,25 +62,31 @@ pub fn ground_mesh(look: SurfaceLook) -> Mesh<LitVertex> {
     );
     let ys = breaks(surround_min.y, surround_max.y, &[0.0, far], step_y_m);
 
-    // The apron: strips around the surround (never overlapping it, so there is nothing to
-    // z-fight at a distance), split wherever the surround's grid meets them so that every
-    // edge is shared whole: no T-junction leaves a sub-pixel crack for the clear colour to
-    // show through (the sky is not drawn under the ground).
+    // Around the run-off, the floor beyond it in the surround's colour a shade darker, so a
+    // path that lands or bounces a second time past the run-off is still over the venue's
+    // floor (the top view frames such paths); then the apron out to the horizon. Each is a
+    // ring of strips split wherever the grid inside meets it, so that every edge is shared
+    // whole: no T-junction leaves a sub-pixel crack for the clear colour to show through (the
+    // sky is not drawn under the ground), and no two pieces overlap to z-fight at a distance.
+    let far_off = APRON_CENTRE_M + Vec2::splat(APRON_HALF_EXTENT_M);
+    let beyond = palette::scaled(ground_colour(look, far_off, false, 0), BEYOND_SHADE);
+    let (xs_out, ys_out) = push_ring(
+        &mut mesh,
+        &xs,
+        &ys,
+        surround_min - Vec2::splat(BEYOND_RUNOFF_M),
+        surround_max + Vec2::splat(BEYOND_RUNOFF_M),
+        beyond,
+    );
     let apron = linear_rgba(palette::APRON_SRGB, 1.0);
-    let lo = APRON_CENTRE_M - Vec2::splat(APRON_HALF_EXTENT_M);
-    let hi = APRON_CENTRE_M + Vec2::splat(APRON_HALF_EXTENT_M);
-    let across: Vec<f32> = std::iter::once(lo.x)
-        .chain(xs.iter().copied())
-        .chain(std::iter::once(hi.x))
-        .collect();
-    for x in across.windows(2) {
-        mesh.push_ground_rect([x[0], lo.y], [x[1], surround_min.y], 0.0, apron);
-        mesh.push_ground_rect([x[0], surround_max.y], [x[1], hi.y], 0.0, apron);
-    }
-    for y in ys.windows(2) {
-        mesh.push_ground_rect([lo.x, y[0]], [surround_min.x, y[1]], 0.0, apron);
-        mesh.push_ground_rect([surround_max.x, y[0]], [hi.x, y[1]], 0.0, apron);
-    }
+    push_ring(
+        &mut mesh,
+        &xs_out,
+        &ys_out,
+        APRON_CENTRE_M - Vec2::splat(APRON_HALF_EXTENT_M),
+        APRON_CENTRE_M + Vec2::splat(APRON_HALF_EXTENT_M),
+        apron,
+    );
 
     for (j, y_pair) in ys.windows(2).enumerate() {
         for x_pair in xs.windows(2) {
@@ -123,12 +134,60 @@ pub fn stands_y_m(path_y_range_m: Option<(f32, f32)>) -> [f32; 2] {
 }
 
 /// A backdrop wall and a raked stand behind each end's run-off, as TV shows them behind the
-/// far baseline, at the y of [`stands_y_m`]. None along the sides: the side camera looks
-/// across them, and the renderer leaves these out for a camera that is outside their width
-/// (it would look into their open ends).
+/// far baseline, at the y of [`stands_y_m`]. The sides have their own ([`side_stand_mesh`]):
+/// the renderer leaves these out for a camera that is outside their width (it would look
+/// into their open ends).
 pub fn stands_mesh(look: SurfaceLook, stands_y_m: [f32; 2]) -> Mesh<LitVertex> {
     let [near_y, far_y] = stands_y_m;
     let mut mesh = Mesh::default();
+    let w = STAND_HALF_WIDTH_M;
+    for (y0, away) in [(near_y, -1.0f32), (far_y, 1.0f32)] {
+        // Along the wall: x; away from the court: y.
+        push_stand(
+            &mut mesh,
+            look,
+            |along, out, z| Vec3::new(along * w, y0 + away * out, z),
+            Vec3::new(0.0, away, 0.0),
+        );
+    }
+    mesh
+}
+
+/// How far the side stands stand from the middle of the court (m): at the edge of the floor
+/// beyond the side run-off.
+pub const SIDE_STAND_X_M: f32 = itf::DOUBLES_HALF_WIDTH_M as f32 + SIDE_RUNOFF_M + BEYOND_RUNOFF_M;
+
+/// How far a side stand runs on past each end's backdrop (m).
+const SIDE_STAND_OVERHANG_M: f32 = 40.0;
+
+/// The wall and raked stand along one side of the court (`side` −1: x < 0, +1: x > 0), from
+/// the near end's backdrop to the far one's ([`stands_y_m`]): what a camera looking across
+/// the court (the side view) sees behind it. The renderer draws it only for a camera on the
+/// court's side of it.
+pub fn side_stand_mesh(look: SurfaceLook, stands_y_m: [f32; 2], side: f32) -> Mesh<LitVertex> {
+    let [near_y, far_y] = stands_y_m;
+    let (mid, half) = (0.5 * (near_y + far_y), 0.5 * (far_y - near_y));
+    // Past both ends' stands, so no gap shows at its ends from across the court.
+    let half = half + SIDE_STAND_OVERHANG_M;
+    let mut mesh = Mesh::default();
+    push_stand(
+        &mut mesh,
+        look,
+        |along, out, z| Vec3::new(side * (SIDE_STAND_X_M + out), mid + along * half, z),
+        Vec3::new(side, 0.0, 0.0),
+    );
+    mesh
+}
+
+/// A wall and the stand rising away from its top, in tiers of seats; `at(along, out, z)`
+/// places a point `along` the wall (−1 to 1), `out` metres away from the court behind it,
+/// `z` up; `away` is the unit direction away from the court.
+fn push_stand(
+    mesh: &mut Mesh<LitVertex>,
+    look: SurfaceLook,
+    at: impl Fn(f32, f32, f32) -> Vec3,
+    away: Vec3,
+) {
     let backdrop = linear_rgba(
         match look {
             SurfaceLook::Hard => palette::BACKDROP_HARD_SRGB,
@@ -138,46 +197,71 @@ pub fn stands_mesh(look: SurfaceLook, stands_y_m: [f32; 2]) -> Mesh<LitVertex> {
     );
     let stand_low = linear_rgba(palette::STAND_LOW_SRGB, 1.0);
     let stand_high = linear_rgba(palette::STAND_HIGH_SRGB, 1.0);
-    let w = STAND_HALF_WIDTH_M;
     let rake = STAND_RAKE_DEG.to_radians();
-    for (y0, away) in [(near_y, -1.0f32), (far_y, 1.0f32)] {
-        let wall_normal = [0.0, -away, 0.0];
-        let v = |x: f32, y: f32, z: f32, normal: [f32; 3], colour: [f32; 4]| LitVertex {
-            position_m: [x, y, z],
-            normal,
-            colour,
-        };
-        let h = BACKDROP_HEIGHT_M;
-        mesh.push_quad(
-            v(-w, y0, 0.0, wall_normal, backdrop),
-            v(w, y0, 0.0, wall_normal, backdrop),
-            v(w, y0, h, wall_normal, backdrop),
-            v(-w, y0, h, wall_normal, backdrop),
+    let v = |p: Vec3, normal: Vec3, colour: [f32; 4]| LitVertex {
+        position_m: p.to_array(),
+        normal: normal.to_array(),
+        colour,
+    };
+    let wall_normal = -away;
+    let h = BACKDROP_HEIGHT_M;
+    let mut quad = |a, b, c, d| mesh.push_quad(a, b, c, d);
+    quad(
+        v(at(-1.0, 0.0, 0.0), wall_normal, backdrop),
+        v(at(1.0, 0.0, 0.0), wall_normal, backdrop),
+        v(at(1.0, 0.0, h), wall_normal, backdrop),
+        v(at(-1.0, 0.0, h), wall_normal, backdrop),
+    );
+    let stand_normal = (-away * rake.sin() + Vec3::Z * rake.cos()).normalize();
+    for tier in 0..STAND_TIERS {
+        let f0 = tier as f32 / STAND_TIERS as f32;
+        let f1 = (tier + 1) as f32 / STAND_TIERS as f32;
+        let shade = if tier % 2 == 0 { 1.0 } else { 0.88 };
+        let colour = palette::scaled(palette::mix(stand_low, stand_high, f0), shade);
+        let (out_a, z_a) = (STAND_DEPTH_M * f0, h + STAND_DEPTH_M * f0 * rake.tan());
+        let (out_b, z_b) = (STAND_DEPTH_M * f1, h + STAND_DEPTH_M * f1 * rake.tan());
+        quad(
+            v(at(-1.0, out_a, z_a), stand_normal, colour),
+            v(at(1.0, out_a, z_a), stand_normal, colour),
+            v(at(1.0, out_b, z_b), stand_normal, colour),
+            v(at(-1.0, out_b, z_b), stand_normal, colour),
         );
-        // The stand rises away from the court from the top of the wall, in tiers of seats.
-        let stand_normal = [0.0, -away * rake.sin(), rake.cos()];
-        for tier in 0..STAND_TIERS {
-            let f0 = tier as f32 / STAND_TIERS as f32;
-            let f1 = (tier + 1) as f32 / STAND_TIERS as f32;
-            let shade = if tier % 2 == 0 { 1.0 } else { 0.88 };
-            let colour = palette::scaled(palette::mix(stand_low, stand_high, f0), shade);
-            let (y_a, z_a) = (
-                y0 + away * STAND_DEPTH_M * f0,
-                h + STAND_DEPTH_M * f0 * rake.tan(),
-            );
-            let (y_b, z_b) = (
-                y0 + away * STAND_DEPTH_M * f1,
-                h + STAND_DEPTH_M * f1 * rake.tan(),
-            );
-            mesh.push_quad(
-                v(-w, y_a, z_a, stand_normal, colour),
-                v(w, y_a, z_a, stand_normal, colour),
-                v(w, y_b, z_b, stand_normal, colour),
-                v(-w, y_b, z_b, stand_normal, colour),
-            );
-        }
     }
-    mesh
+}
+
+/// A ring of ground strips from the rectangle whose grid lines are `xs` and `ys` (first and
+/// last: its edges) out to `lo`..`hi`, split at those grid lines; returns the grid lines of
+/// the ring's outer edge, for the next ring.
+fn push_ring(
+    mesh: &mut Mesh<LitVertex>,
+    xs: &[f32],
+    ys: &[f32],
+    lo: Vec2,
+    hi: Vec2,
+    colour: [f32; 4],
+) -> (Vec<f32>, Vec<f32>) {
+    let (Some(&x_min), Some(&x_max), Some(&y_min), Some(&y_max)) =
+        (xs.first(), xs.last(), ys.first(), ys.last())
+    else {
+        return (xs.to_vec(), ys.to_vec());
+    };
+    let across: Vec<f32> = std::iter::once(lo.x)
+        .chain(xs.iter().copied())
+        .chain(std::iter::once(hi.x))
+        .collect();
+    for x in across.windows(2) {
+        mesh.push_ground_rect([x[0], lo.y], [x[1], y_min], 0.0, colour);
+        mesh.push_ground_rect([x[0], y_max], [x[1], hi.y], 0.0, colour);
+    }
+    for y in ys.windows(2) {
+        mesh.push_ground_rect([lo.x, y[0]], [x_min, y[1]], 0.0, colour);
+        mesh.push_ground_rect([x_max, y[0]], [hi.x, y[1]], 0.0, colour);
+    }
+    let down: Vec<f32> = std::iter::once(lo.y)
+        .chain(ys.iter().copied())
+        .chain(std::iter::once(hi.y))
+        .collect();
+    (across, down)
 }
 
 /// Sorted grid coordinates from `lo` to `hi` at most `step` apart, including `must`.

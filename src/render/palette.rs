@@ -44,8 +44,9 @@ pub const SEAM_SRGB: u32 = 0xFFFFFF;
 pub const POST_SRGB: u32 = 0x1E4D2B;
 /// Net mesh cords.
 pub const NET_MESH_SRGB: u32 = 0x141A16;
-/// Ground beyond the court surround (stadium floor).
-pub const APRON_SRGB: u32 = 0x2E3842;
+/// The grounds beyond the venue's floor, out to the horizon: a dark, muted green, so that no
+/// view looks out over a void.
+pub const APRON_SRGB: u32 = 0x44593F;
 /// Backdrop boards behind a hard court's baselines (dark blue).
 pub const BACKDROP_HARD_SRGB: u32 = 0x1B3350;
 /// Backdrop boards behind clay and grass courts (dark green).

@@ -14,7 +14,8 @@ use wgpu::util::DeviceExt;
 use super::ball::{ball_instances, sphere_mesh};
 use super::camera::Camera;
 use super::court::{
-    ground_mesh, lines_mesh, stands_mesh, stands_y_m, APRON_CENTRE_M, APRON_HALF_EXTENT_M,
+    ground_mesh, lines_mesh, side_stand_mesh, stands_mesh, stands_y_m, APRON_CENTRE_M,
+    APRON_HALF_EXTENT_M,
 };
 use super::court_cache::{CourtCache, CourtKey, CourtLook, CourtPlan};
 use super::device::{create_texture_2d, Gpu, Texture2d};
@@ -57,6 +58,8 @@ pub struct PreparedScene {
     /// Its court's surface and stands (the court layer's key, and which ground to draw).
     court: CourtLook,
     stands: Option<GpuMesh>,
+    /// The stands along the sides, x < 0 and x > 0.
+    side_stands: [Option<GpuMesh>; 2],
     trails: Option<GpuMesh>,
     marks: Option<GpuMesh>,
     balls: Option<(wgpu::Buffer, u32)>,
@@ -184,6 +187,10 @@ impl Renderer {
                 stands_y_bits: stands_y.map(f32::to_bits),
             },
             stands: GpuMesh::upload(device, "stands", &stands_mesh(scene.surface, stands_y)),
+            side_stands: [-1.0, 1.0].map(|side| {
+                let mesh = side_stand_mesh(scene.surface, stands_y, side);
+                GpuMesh::upload(device, "side stand", &mesh)
+            }),
             trails: GpuMesh::upload(device, "trails", &trails_mesh(scene)),
             marks: GpuMesh::upload(device, "marks", &marks_mesh(scene)),
             balls,

@@ -1,7 +1,7 @@
 //! The draw calls of one pane: the court's meshes, then the serves' trails, marks and balls.
 
 use super::{Pane, Renderer};
-use crate::render::court::STAND_HALF_WIDTH_M;
+use crate::render::court::{SIDE_STAND_X_M, STAND_HALF_WIDTH_M};
 use crate::render::mesh::GpuMesh;
 
 impl Renderer {
@@ -13,8 +13,15 @@ impl Renderer {
         // depth test instead of being shaded and then covered.
         pass.set_pipeline(&self.pipelines.lit);
         draw(pass, &self.posts);
-        if pane.camera.eye_m.x.abs() < STAND_HALF_WIDTH_M {
+        let eye_x = pane.camera.eye_m.x;
+        if eye_x.abs() < STAND_HALF_WIDTH_M {
             draw(pass, &prepared.stands);
+        }
+        // A side stand only from the court's side of it (from behind, it would hide the court).
+        for (side, stand) in [-1.0f32, 1.0].iter().zip(&prepared.side_stands) {
+            if side * eye_x < SIDE_STAND_X_M {
+                draw(pass, stand);
+            }
         }
         if let Some((_, ground)) = self
             .ground
