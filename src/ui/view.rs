@@ -86,9 +86,10 @@ pub fn view_ui(
             Some(area.min + egui::vec2(p.x, p.y) / ppp)
         };
         let pane_painter = painter.with_clip_rect(area);
-        // In split each pane labels its own serve; in the overlay only the selected one's
-        // label is drawn (several would cover each other where serves land close).
-        let labelled: Vec<usize> = if groups.len() > 1 {
+        // In split each pane labels its own serve; the overlay labels each of its serves
+        // (placed clear of each other), or only the selected one when there are more than
+        // a few (a whole match would bury the court in labels).
+        let labelled: Vec<usize> = if groups.len() > 1 || group.len() <= MAX_OVERLAY_CALL_LABELS {
             group.clone()
         } else {
             group
@@ -374,7 +375,11 @@ fn close_up_headline(painter: &egui::Painter, seen: Seen<'_>, area: Rect, group:
     painter.galley(rect.min + egui::vec2(16.0, 6.0), galley, Color32::WHITE);
 }
 
-/// "IN +35 mm" above each of `serves`' first bounce, outlined in its trail colour.
+/// The most serves of an overlay that each get their call label.
+const MAX_OVERLAY_CALL_LABELS: usize = 8;
+
+/// "IN +35 mm" above each of `serves`' first bounce that is in the pane, outlined in its
+/// trail colour.
 fn call_labels(
     painter: &egui::Painter,
     seen: Seen<'_>,
@@ -398,7 +403,11 @@ fn call_labels(
         if (at - camera.eye_m).dot(camera.forward()) <= 0.0 {
             continue;
         }
-        let Some(pos) = to_screen(at) else { continue };
+        // A bounce outside the pane gets no label (pulled into the pane it would stand
+        // where its bounce is not).
+        let Some(pos) = to_screen(at).filter(|p| painter.clip_rect().contains(*p)) else {
+            continue;
+        };
         let call = &trajectory.call;
         let text = match call.margin_mm {
             Some(m) => format!("{} {m:+.0} mm", verdict_text(call.result)),
@@ -447,7 +456,9 @@ fn spin_arrow(
         },
     };
     let axis = spin.normalize_or_zero();
-    if axis == Vec3::ZERO {
+    // Nothing for a ball that has left the pane: its label would stand where the ball is not.
+    let in_pane = to_screen(centre).is_some_and(|p| painter.clip_rect().contains(p));
+    if axis == Vec3::ZERO || !in_pane {
         return;
     }
     let (Some(tail), Some(tip)) = (

@@ -1,0 +1,98 @@
+//! The labels the 3D view paints (call labels, the spin axis), read from the shapes egui
+//! painted: every serve of an overlay gets its call label, and no label stands where its
+//! ball or bounce is not.
+
+use std::time::Duration;
+
+use egui::epaint::Shape;
+use egui_kittest::Harness;
+
+use spinlab::sim::SimThread;
+use spinlab::ui::{ServeEdit, SpinLabUi};
+
+mod ui_support;
+use ui_support::{paused, window_harness};
+
+/// Every text egui painted in the last frame.
+fn painted_texts(harness: &Harness<'static, SpinLabUi>) -> Vec<String> {
+    fn collect(shape: &Shape, out: &mut Vec<String>) {
+        match shape {
+            Shape::Text(text) => out.push(text.galley.text().to_string()),
+            Shape::Vec(shapes) => shapes.iter().for_each(|s| collect(s, out)),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for clipped in &harness.output().shapes {
+        collect(&clipped.shape, &mut out);
+    }
+    out
+}
+
+fn simulate(harness: &mut Harness<'static, SpinLabUi>, sim: &mut SimThread) {
+    if let Some(serves) = harness.state_mut().take_changed_serves() {
+        let generation = sim.request(serves);
+        let result = sim
+            .wait_for(generation, Duration::from_secs(30))
+            .expect("simulation result within 30 s");
+        harness.state_mut().set_results(result);
+    }
+    harness.run_steps(2);
+}
+
+#[test]
+fn in_the_overlay_every_serve_gets_its_call_label() {
+    let mut state = paused();
+    state.serves = ["flat", "kick", "slice"]
+        .iter()
+        .map(|name| ServeEdit::from_preset(name).expect("shipped preset"))
+        .collect();
+    let mut harness = window_harness(state, [1280.0, 800.0]);
+    let mut sim = SimThread::spawn(|| {}).unwrap();
+    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
+    // After every first bounce (the calls are labelled from the bounce on).
+    harness.state_mut().state.playback.time_s = 1.2;
+    harness.run_steps(2);
+    let labels: Vec<String> = painted_texts(&harness)
+        .into_iter()
+        .filter(|t| t.starts_with("IN ") || t.starts_with("OUT"))
+        .collect();
+    // One over the court for each serve (the readouts' own call line is not an "IN +… mm"
+    // box; it is counted apart below).
+    let boxes = labels.iter().filter(|t| t.ends_with(" mm")).count();
+    assert!(
+        boxes >= 3,
+        "call labels: {labels:?} of {:?}",
+        painted_texts(&harness)
+    );
+}
+
+#[test]
+fn a_ball_that_has_left_the_view_has_no_spin_axis_label() {
+    // From the broadcast view the ball at 0.1 s is in the picture and its axis is labelled;
+    // from a camera turned away from the court there is neither the ball nor a label (it
+    // used to be pulled into a corner of the view).
+    let spin_labels = |away: bool| {
+        let mut state = paused();
+        state.playback.time_s = 0.1;
+        if away {
+            state.view = None;
+            state.camera.yaw_rad = std::f32::consts::PI;
+            state.camera.pitch_rad = 5f32.to_radians();
+            state.camera.distance_m = 4.0;
+            state.camera.target_m = [0.0, -8.0, 1.0];
+        }
+        let mut harness = window_harness(state, [1280.0, 800.0]);
+        let mut sim = SimThread::spawn(|| {}).unwrap();
+        harness.run_steps(2);
+        simulate(&mut harness, &mut sim);
+        let texts = painted_texts(&harness);
+        let count = texts.iter().filter(|t| t.starts_with("spin axis")).count();
+        (count, texts)
+    };
+    let (facing, texts) = spin_labels(false);
+    assert_eq!(facing, 1, "{texts:?}");
+    let (away, texts) = spin_labels(true);
+    assert_eq!(away, 0, "{texts:?}");
+}
