@@ -29,6 +29,7 @@ pub mod compose;
 pub mod export;
 pub mod import;
 pub mod interrupt;
+pub mod players;
 pub use spinlab_physics as physics;
 pub mod render;
 pub mod serve_file;

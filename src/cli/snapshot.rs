@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use spinlab::players::PlayerSettings;
 use spinlab::render::ViewName;
 use spinlab::serve_file::resolve;
 use spinlab::snapshot::{
@@ -93,6 +94,26 @@ pub struct SnapshotArgs {
     /// Also draw the egui panels (serve list with colour, speed, call, margin).
     #[arg(long)]
     pub ui: bool,
+    /// Draw figures for scale: a 1.85 m server reaching up to each pane's contact point and a
+    /// receiver (see --receiver-x-m, --receiver-behind-m).
+    #[arg(long)]
+    pub players: bool,
+    #[arg(
+        long,
+        value_name = "X",
+        requires = "players",
+        allow_hyphen_values = true,
+        help = spinlab::players::flag_help("receiver_x_m")
+    )]
+    pub receiver_x_m: Option<f64>,
+    #[arg(
+        long,
+        value_name = "M",
+        requires = "players",
+        allow_hyphen_values = true,
+        help = spinlab::players::flag_help("receiver_behind_m")
+    )]
+    pub receiver_behind_m: Option<f64>,
     #[command(flatten)]
     pub placement: super::placement::PlacementArgs,
     #[command(flatten)]
@@ -157,6 +178,15 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
             serves.len()
         )));
     }
+    let defaults = PlayerSettings::default();
+    let players = PlayerSettings {
+        shown: args.players,
+        receiver_x_m: args.receiver_x_m.unwrap_or(defaults.receiver_x_m),
+        receiver_behind_m: args.receiver_behind_m.unwrap_or(defaults.receiver_behind_m),
+    };
+    players
+        .check(|field| format!("--{}", field.replace('_', "-")))
+        .map_err(usage)?;
     let options = SnapshotOptions {
         size_px,
         view: ViewChoice::Named(view),
@@ -171,6 +201,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         // (`snapshot_frames` frames every frame for the whole paths itself.)
         frame_whole_paths: false,
         speed_unit: spinlab::ui::units::SpeedUnit::Kmh,
+        players,
     };
     let result = match (&args.frames, &args.out) {
         (Some(directory), _) => {

@@ -17,6 +17,7 @@ pub mod court;
 pub mod court_cache;
 pub mod device;
 pub mod error;
+pub mod figure;
 pub mod gpu_types;
 pub mod interactive;
 pub mod layout;
@@ -42,7 +43,7 @@ pub use device::Gpu;
 pub use error::RenderError;
 pub use layout::{pane_rects_px, Layout, MAX_SPLIT_PANES};
 pub use renderer::{Pane, PreparedScene, Renderer};
-pub use scene::{CloudDot, Scene, SceneServe, SurfaceLook, TrackedMarks};
+pub use scene::{CloudDot, Players, Scene, SceneServe, SurfaceLook, TrackedMarks};
 
 /// The colour format every SpinLab picture is drawn in: 8-bit sRGB, so lighting is computed
 /// in linear space and the stored bytes are what a PNG viewer expects.

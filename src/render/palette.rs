@@ -42,6 +42,10 @@ pub const BALL_SRGB: u32 = 0xCCFF00;
 pub const SEAM_SRGB: u32 = 0xFFFFFF;
 /// Net posts and singles sticks.
 pub const POST_SRGB: u32 = 0x1E4D2B;
+/// The figures drawn for scale: a muted slate, matte.
+pub const FIGURE_SRGB: u32 = 0x5B6674;
+/// Their rackets.
+pub const RACKET_SRGB: u32 = 0x202226;
 /// Net mesh cords.
 pub const NET_MESH_SRGB: u32 = 0x141A16;
 /// The grounds beyond the venue's floor, out to the horizon: a dark, muted green, so that no

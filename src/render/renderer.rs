@@ -60,6 +60,8 @@ pub struct PreparedScene {
     stands: Option<GpuMesh>,
     /// The stands along the sides, x < 0 and x > 0.
     side_stands: [Option<GpuMesh>; 2],
+    /// The figures for scale, when the scene has them.
+    players: Option<GpuMesh>,
     trails: Option<GpuMesh>,
     marks: Option<GpuMesh>,
     balls: Option<(wgpu::Buffer, u32)>,
@@ -190,6 +192,9 @@ impl Renderer {
             side_stands: [-1.0, 1.0].map(|side| {
                 let mesh = side_stand_mesh(scene.surface, stands_y, side);
                 GpuMesh::upload(device, "side stand", &mesh)
+            }),
+            players: scene.players.as_ref().and_then(|players| {
+                GpuMesh::upload(device, "players", &super::figure::players_mesh(players))
             }),
             trails: GpuMesh::upload(device, "trails", &trails_mesh(scene)),
             marks: GpuMesh::upload(device, "marks", &marks_mesh(scene)),

@@ -66,6 +66,15 @@ pub struct CloudDot {
     pub colour_srgb: u32,
 }
 
+/// The figures drawn for scale (`crate::players` says where they come from).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Players {
+    /// The ball at contact (m): the server reaches up to it.
+    pub server_contact_m: Vec3,
+    /// Where the receiver stands on the court (m), facing the server.
+    pub receiver_feet_m: glam::Vec2,
+}
+
 /// Everything one picture shows.
 #[derive(Clone, Debug)]
 pub struct Scene<'a> {
@@ -83,6 +92,8 @@ pub struct Scene<'a> {
     /// At a playback time, also draw the path still to come, faint (the call close-up does
     /// not: after the bounce it would pass over the mark it is about).
     pub path_to_come: bool,
+    /// A server and a receiver for scale, or none.
+    pub players: Option<Players>,
 }
 
 impl<'a> Scene<'a> {
@@ -95,6 +106,7 @@ impl<'a> Scene<'a> {
             ball_visual_scale: BALL_VISUAL_SCALE,
             landing_cloud: Vec::new(),
             path_to_come: true,
+            players: None,
         }
     }
 

@@ -257,6 +257,8 @@ pub struct SnapshotOptions {
     pub frame_whole_paths: bool,
     /// The unit of the speeds in legends and panels (the window's choice; km/h otherwise).
     pub speed_unit: crate::ui::units::SpeedUnit,
+    /// The figures for scale (not drawn unless asked: `--players`).
+    pub players: crate::players::PlayerSettings,
 }
 
 impl Default for SnapshotOptions {
@@ -270,6 +272,10 @@ impl Default for SnapshotOptions {
             legend: false,
             frame_whole_paths: false,
             speed_unit: crate::ui::units::SpeedUnit::Kmh,
+            players: crate::players::PlayerSettings {
+                shown: false,
+                ..Default::default()
+            },
         }
     }
 }

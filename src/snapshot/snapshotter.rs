@@ -125,6 +125,14 @@ impl Snapshotter {
                     // The close-up is about true sizes: the ball as large as its mark.
                     scene.ball_visual_scale = 1.0;
                     scene.path_to_come = false;
+                } else {
+                    // The server of the serve whose court the pane shows (the window's rule:
+                    // the selected serve where it is shown), else of its first serve.
+                    let server = plan
+                        .court_serve
+                        .or(plan.serves.first().copied())
+                        .and_then(|i| serves.get(i));
+                    scene.players = options.players.players_for(server.map(|s| &s.trajectory));
                 }
                 scene
             })

@@ -35,6 +35,13 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
         // The close-up is about true sizes: the ball as large as its mark.
         scene.ball_visual_scale = 1.0;
         scene.path_to_come = false;
+    } else {
+        // The server of the serve whose court is drawn: the selected one where it is shown.
+        let server = ui.state.court_serve(shown);
+        scene.players = ui
+            .state
+            .players
+            .players_for(server.and_then(|i| ui.trajectory(i)));
     }
     // The service window's landing cloud, in the panes that show the selected serve.
     if ui.state.window_panel.open

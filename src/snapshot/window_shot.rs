@@ -90,6 +90,7 @@ pub fn render_view(
         legend: true,
         frame_whole_paths: false,
         speed_unit: ui.state.units,
+        players: ui.state.players,
     };
     snapshotter.render_panes(&serves, &options, &plans)
 }

@@ -96,6 +96,9 @@ pub struct UiState {
     pub filter: crate::analysis::placement::ServeFilter,
     /// The placement panel.
     pub placement: super::placement_panel::PlacementState,
+    /// The figures for scale (the view's Players menu).
+    #[serde(default)]
+    pub players: crate::players::PlayerSettings,
 }
 
 impl Default for UiState {
@@ -114,6 +117,7 @@ impl Default for UiState {
             window_panel: window_panel::WindowPanelState::default(),
             filter: Default::default(),
             placement: Default::default(),
+            players: Default::default(),
         }
     }
 }
@@ -176,6 +180,7 @@ impl UiState {
             )?;
         }
         within("playback.rate", self.playback.rate, (0.01, 1.0))?;
+        self.players.check(|field| format!("players.{field}"))?;
         // Panel sizes are what egui measured, a fraction of a point either side of their
         // ranges at some scale factors: finite ones are brought into range ([`Self::sanitized`]),
         // others refused.

@@ -51,8 +51,7 @@ pub fn top_bar(
                     shown.pane_rigs.clear();
                 }
             }
-            ui.toggle_value(&mut state.layout.dark_theme, "Dark")
-                .on_hover_text("Dark theme");
+            view_menu(ui, state);
             ui.separator();
             // The call close-up has its button by the call readout (and key 6).
             let views = crate::render::ViewName::ALL
@@ -81,6 +80,50 @@ pub fn top_bar(
             if ui.button("?").on_hover_text("Shortcuts (F1)").clicked() {
                 commands.push(Command::ToggleHelp);
             }
+        });
+    });
+}
+
+/// The "View" menu: the theme, and the figures for scale on or off with where the receiver
+/// stands (ranges from `crate::players`).
+fn view_menu(ui: &mut egui::Ui, state: &mut UiState) {
+    use crate::players::{RECEIVER_BEHIND_RANGE_M, RECEIVER_X_RANGE_M};
+    // Open until a click outside it: the boxes and the two values are set together.
+    let config = egui::containers::menu::MenuConfig::new()
+        .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
+    let menu = egui::containers::menu::MenuButton::new("View").config(config);
+    menu.ui(ui, |ui| {
+        ui.checkbox(&mut state.layout.dark_theme, "Dark theme");
+        ui.separator();
+        let players = &mut state.players;
+        ui.checkbox(&mut players.shown, "Server and receiver, for scale")
+            .on_hover_text(
+                "A 1.85 m server at the contact point and a receiver: heights read against a body",
+            );
+        ui.add_enabled_ui(players.shown, |ui| {
+            let range = |(lo, hi): (f64, f64)| lo..=hi;
+            ui.horizontal(|ui| {
+                ui.label("Receiver across");
+                ui.add(
+                    egui::DragValue::new(&mut players.receiver_x_m)
+                        .range(range(RECEIVER_X_RANGE_M))
+                        .speed(0.05)
+                        .fixed_decimals(2)
+                        .suffix(" m"),
+                )
+                .on_hover_text("x on the court: 0 is the centre line, negative the deuce side of the far half");
+            });
+            ui.horizontal(|ui| {
+                ui.label("behind the baseline");
+                ui.add(
+                    egui::DragValue::new(&mut players.receiver_behind_m)
+                        .range(range(RECEIVER_BEHIND_RANGE_M))
+                        .speed(0.05)
+                        .fixed_decimals(2)
+                        .suffix(" m"),
+                )
+                .on_hover_text("How far behind the far baseline the receiver stands (negative: inside the court)");
+            });
         });
     });
 }

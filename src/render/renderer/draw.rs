@@ -45,10 +45,15 @@ impl Renderer {
         draw(pass, &self.tape);
     }
 
-    /// The serves over the court: trails, balls, then the transparent marks and net (the
+    /// The serves over the court: the figures, trails, balls, then the transparent marks and net (the
     /// net is drawn here, not with the court, so that it veils the trails behind it).
     pub(super) fn draw_serves(&self, pass: &mut wgpu::RenderPass<'_>, pane: &Pane<'_>) {
         let prepared = pane.prepared;
+        // The figures are opaque and change with the scene: first, so trails pass behind them.
+        if prepared.players.is_some() {
+            pass.set_pipeline(&self.pipelines.lit);
+            draw(pass, &prepared.players);
+        }
         pass.set_pipeline(&self.pipelines.trail);
         draw(pass, &prepared.trails);
 
