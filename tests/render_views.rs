@@ -17,7 +17,7 @@ fn inside(p: glam::Vec2) -> bool {
 }
 
 #[test]
-fn broadcast_side_and_top_keep_every_path_point_and_court_corner_in_the_picture() {
+fn broadcast_side_and_top_keep_every_path_point_and_court_corner_in_every_pane_size() {
     let simulated = simulate_serves(&serves(&[
         "flat",
         "kick",
@@ -39,11 +39,20 @@ fn broadcast_side_and_top_keep_every_path_point_and_court_corner_in_the_picture(
         Vec3::new(-half, far, 0.0),
         Vec3::new(half, far, 0.0),
     ];
-    for view in [ViewName::Broadcast, ViewName::Side, ViewName::Top] {
-        let camera = view.camera(&points, SIZE);
-        for &p in points.iter().chain(&corners) {
-            let pixel = camera.pixel_of(p, SIZE);
-            assert!(pixel.is_some_and(inside), "{view:?}: {p} at {pixel:?}");
+    // Full size, a 2×2 split pane of it, and a pane of a 640×360 split.
+    for size in [SIZE, [640, 360], [320, 180]] {
+        let inside = |p: glam::Vec2| {
+            (0.0..=size[0] as f32).contains(&p.x) && (0.0..=size[1] as f32).contains(&p.y)
+        };
+        for view in [ViewName::Broadcast, ViewName::Side, ViewName::Top] {
+            let camera = view.camera(&points, size);
+            for &p in points.iter().chain(&corners) {
+                let pixel = camera.pixel_of(p, size);
+                assert!(
+                    pixel.is_some_and(inside),
+                    "{view:?} {size:?}: {p} at {pixel:?}"
+                );
+            }
         }
     }
     // From behind the server and from behind the receiver, every first bounce is in sight.
