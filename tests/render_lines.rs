@@ -119,9 +119,14 @@ fn longest_gap_px(picture: &Picture, path_px: &[Vec2], a: Vec2, b: Vec2) -> (f32
     (longest, visible)
 }
 
-/// Draws the kick serve (hard court) from `view` and returns the picture and where its path
-/// projects.
-fn draw(view: ViewChoice, size_px: [u32; 2], layout: Layout) -> (Picture, Vec<Vec2>) {
+/// Draws the presets `names` (hard court) from `view` and returns the picture and where the
+/// first one's path projects.
+fn draw(
+    names: &[&str],
+    view: ViewChoice,
+    size_px: [u32; 2],
+    layout: Layout,
+) -> (Picture, Vec<Vec2>) {
     let mut snapshotter = snapshotter();
     let options = SnapshotOptions {
         size_px,
@@ -131,7 +136,7 @@ fn draw(view: ViewChoice, size_px: [u32; 2], layout: Layout) -> (Picture, Vec<Ve
         layout,
         ..Default::default()
     };
-    let (picture, simulated) = picture(&mut snapshotter, &serves(&["kick"]), &options);
+    let (picture, simulated) = picture(&mut snapshotter, &serves(names), &options);
     save_for_a_look(&picture);
     let path_px = simulated[0]
         .trajectory
@@ -206,7 +211,7 @@ fn every_line_is_unbroken_from_low_grazing_and_oblique_cameras() {
     ];
     let mut failures = Vec::new();
     for (view_name, view, size_px) in views {
-        let (picture, path_px) = draw(view, size_px, Layout::Overlay);
+        let (picture, path_px) = draw(&["kick"], view, size_px, Layout::Overlay);
         // Lines wholly behind the net or out of the picture are not probed, but every view
         // shows most of the court.
         let mut lines_seen = 0;
@@ -234,27 +239,13 @@ fn in_the_top_view_lines_meet_at_the_corners_in_full_size_and_in_split_panes() {
     let half_doubles = court::DOUBLES_HALF_WIDTH_M as f32;
     let far = court::FAR_BASELINE_Y_M as f32;
     for (size_px, layout) in [([640, 360], Layout::Overlay), ([640, 360], Layout::Split)] {
-        let mut snapshotter = snapshotter();
-        let options = SnapshotOptions {
-            size_px,
-            view: ViewChoice::Named(ViewName::Top),
-            time_s: None,
-            ui: false,
-            layout,
-            ..Default::default()
-        };
         // Four serves split into a 2×2 grid; the first pane is the one probed.
         let names: &[&str] = match layout {
             Layout::Split => &["kick", "flat", "slice", "topspin"],
             _ => &["kick"],
         };
-        let (picture, simulated) = picture(&mut snapshotter, &serves(names), &options);
-        let path_px: Vec<Vec2> = simulated[0]
-            .trajectory
-            .samples
-            .iter()
-            .filter_map(|s| picture.pixel_of(s.position_m.as_vec3()))
-            .collect();
+        let view = ViewChoice::Named(ViewName::Top);
+        let (picture, path_px) = draw(names, view, size_px, layout);
         let where_ = format!("{}x{} {layout:?}", size_px[0], size_px[1]);
         for (line, a, b) in court_lines() {
             let (gap_px, visible) = longest_gap_px(&picture, &path_px, a, b);

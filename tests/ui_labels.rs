@@ -2,8 +2,6 @@
 //! painted: every serve of an overlay gets its call label, and no label stands where its
 //! ball or bounce is not.
 
-use std::time::Duration;
-
 use egui::epaint::Shape;
 use egui_kittest::Harness;
 
@@ -11,7 +9,7 @@ use spinlab::sim::SimThread;
 use spinlab::ui::{ServeEdit, SpinLabUi};
 
 mod ui_support;
-use ui_support::{paused, window_harness};
+use ui_support::{paused, simulate, window_harness};
 
 /// Every text egui painted in the last frame.
 fn painted_texts(harness: &Harness<'static, SpinLabUi>) -> Vec<String> {
@@ -27,17 +25,6 @@ fn painted_texts(harness: &Harness<'static, SpinLabUi>) -> Vec<String> {
         collect(&clipped.shape, &mut out);
     }
     out
-}
-
-fn simulate(harness: &mut Harness<'static, SpinLabUi>, sim: &mut SimThread) {
-    if let Some(serves) = harness.state_mut().take_changed_serves() {
-        let generation = sim.request(serves);
-        let result = sim
-            .wait_for(generation, Duration::from_secs(30))
-            .expect("simulation result within 30 s");
-        harness.state_mut().set_results(result);
-    }
-    harness.run_steps(2);
 }
 
 #[test]

@@ -13,24 +13,11 @@ use spinlab::sim::SimThread;
 use spinlab::ui::SpinLabUi;
 
 mod ui_support;
-use ui_support::{paused, window_harness};
+use ui_support::{paused, simulate, window_harness};
 
 /// A harness around the whole window's UI, with playback paused so frames settle.
 fn harness() -> Harness<'static, SpinLabUi> {
     window_harness(paused(), [1280.0, 800.0])
-}
-
-/// What the app does between frames: send changed serves, take the result. The test waits
-/// for it (the window never does).
-fn simulate(harness: &mut Harness<'static, SpinLabUi>, sim: &mut SimThread) {
-    if let Some(serves) = harness.state_mut().take_changed_serves() {
-        let generation = sim.request(serves);
-        let result = sim
-            .wait_for(generation, Duration::from_secs(30))
-            .expect("simulation result within 30 s");
-        harness.state_mut().set_results(result);
-    }
-    harness.run_steps(2);
 }
 
 /// An empty folder of this test run's own, `spinlab-ui-NAME-<pid>` (an earlier run's is

@@ -2,8 +2,6 @@
 //! and on from the menu, in the window's scene accordingly, and a state file that puts the
 //! receiver out of range refused naming the key and the range.
 
-use std::time::Duration;
-
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
@@ -12,20 +10,13 @@ use spinlab::snapshot::window_scene;
 use spinlab::ui::SpinLabUi;
 
 mod ui_support;
-use ui_support::{paused, window_harness};
+use ui_support::{paused, simulate, window_harness};
 
 fn simulated_harness() -> Harness<'static, SpinLabUi> {
     let mut harness = window_harness(paused(), [1280.0, 800.0]);
     let mut sim = SimThread::spawn(|| {}).unwrap();
     harness.run_steps(2);
-    if let Some(serves) = harness.state_mut().take_changed_serves() {
-        let generation = sim.request(serves);
-        let result = sim
-            .wait_for(generation, Duration::from_secs(30))
-            .expect("simulation result within 30 s");
-        harness.state_mut().set_results(result);
-    }
-    harness.run_steps(2);
+    simulate(&mut harness, &mut sim);
     harness
 }
 

@@ -101,29 +101,41 @@ fn view_menu(ui: &mut egui::Ui, state: &mut UiState) {
                 "A 1.85 m server at the contact point and a receiver: heights read against a body",
             );
         ui.add_enabled_ui(players.shown, |ui| {
-            let range = |(lo, hi): (f64, f64)| lo..=hi;
-            ui.horizontal(|ui| {
-                ui.label("Receiver across");
-                ui.add(
-                    egui::DragValue::new(&mut players.receiver_x_m)
-                        .range(range(RECEIVER_X_RANGE_M))
-                        .speed(0.05)
-                        .fixed_decimals(2)
-                        .suffix(" m"),
-                )
-                .on_hover_text("x on the court: 0 is the centre line, negative the deuce side of the far half");
-            });
-            ui.horizontal(|ui| {
-                ui.label("behind the baseline");
-                ui.add(
-                    egui::DragValue::new(&mut players.receiver_behind_m)
-                        .range(range(RECEIVER_BEHIND_RANGE_M))
-                        .speed(0.05)
-                        .fixed_decimals(2)
-                        .suffix(" m"),
-                )
-                .on_hover_text("How far behind the far baseline the receiver stands (negative: inside the court)");
-            });
+            metres_field(
+                ui,
+                "Receiver across",
+                &mut players.receiver_x_m,
+                RECEIVER_X_RANGE_M,
+                "x on the court: 0 is the centre line, negative the deuce side of the far half",
+            );
+            metres_field(
+                ui,
+                "behind the baseline",
+                &mut players.receiver_behind_m,
+                RECEIVER_BEHIND_RANGE_M,
+                "How far behind the far baseline the receiver stands (negative: inside the court)",
+            );
         });
+    });
+}
+
+/// A labelled value in metres, dragged in centimetre steps and kept within `(lo, hi)`.
+fn metres_field(
+    ui: &mut egui::Ui,
+    label: &str,
+    value: &mut f64,
+    (lo, hi): (f64, f64),
+    hover: &str,
+) {
+    ui.horizontal(|ui| {
+        ui.label(label);
+        ui.add(
+            egui::DragValue::new(value)
+                .range(lo..=hi)
+                .speed(0.05)
+                .fixed_decimals(2)
+                .suffix(" m"),
+        )
+        .on_hover_text(hover);
     });
 }
