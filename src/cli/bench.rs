@@ -20,8 +20,8 @@ pub struct BenchArgs {
     /// Seconds to spend on each figure (the median of five windows).
     #[arg(long, default_value_t = 1.0, value_parser = seconds, allow_hyphen_values = true)]
     pub seconds: f64,
-    /// Also time the renderer: a 1280×720 frame with five trails and MSAA, and a whole
-    /// three-serve snapshot.
+    /// Also time the renderer: a 1280×720 frame with five trails, the figures for scale and
+    /// MSAA, and a whole three-serve snapshot.
     #[arg(long)]
     pub render: bool,
     /// With --render: MSAA samples of the timed frame, 1 or 4 (default 4 where the adapter

@@ -16,8 +16,11 @@ pub const FIGURE_HEIGHT_M: f32 = 1.85;
 pub const SHOULDER_HEIGHT_M: f32 = 1.52;
 /// How far the receiver's knees bend take off their height in the ready position (m).
 const READY_CROUCH_M: f32 = 0.08;
-/// Sides of a limb's cross-section and of an ellipsoid's rings.
-const SEGMENTS: usize = 10;
+/// Sides of a limb's cross-section and of an ellipsoid's rings (few: every small triangle
+/// costs a CPU rasterizer its set-up time).
+const SEGMENTS: usize = 8;
+/// Sides of the thin racket frame's cross-section.
+const RIM_SEGMENTS: usize = 5;
 
 /// Both figures of `players`.
 pub fn players_mesh(players: &Players) -> Mesh<LitVertex> {
@@ -165,23 +168,41 @@ fn push_racket(mesh: &mut Mesh<LitVertex>, hand_m: Vec3, face_m: Vec3, colour: [
         face_m + across * (half_across * angle.cos()) + along * (half_along * angle.sin())
     };
     for i in 0..RIM_PIECES {
-        push_limb(mesh, rim(i), rim(i + 1), 0.009, 0.009, colour);
+        push_tube(mesh, rim(i), rim(i + 1), 0.009, 0.009, RIM_SEGMENTS, colour);
     }
 }
 
 /// Straight pieces of a racket head's frame.
 const RIM_PIECES: usize = 16;
 
-/// A tapered round limb from `a` (radius `r_a`) to `b` (radius `r_b`), capped.
+/// A tapered round limb from `a` (radius `r_a`) to `b` (radius `r_b`), rounded at `b` (the
+/// joint it ends at; where it starts, the body or the limb before covers it).
 fn push_limb(mesh: &mut Mesh<LitVertex>, a: Vec3, b: Vec3, r_a: f32, r_b: f32, colour: [f32; 4]) {
+    if push_tube(mesh, a, b, r_a, r_b, SEGMENTS, colour) {
+        let axis = (b - a).normalize();
+        let u = axis.any_orthonormal_vector();
+        push_ellipsoid_axes(mesh, b, [u * r_b, axis.cross(u) * r_b, axis * r_b], colour);
+    }
+}
+
+/// The side of a tapered tube from `a` to `b`, `sides` around; false when `a` is `b`.
+fn push_tube(
+    mesh: &mut Mesh<LitVertex>,
+    a: Vec3,
+    b: Vec3,
+    r_a: f32,
+    r_b: f32,
+    sides: usize,
+    colour: [f32; 4],
+) -> bool {
     let axis = (b - a).normalize_or_zero();
     if axis == Vec3::ZERO {
-        return;
+        return false;
     }
     let u = axis.any_orthonormal_vector();
     let w = axis.cross(u);
     let ring = |i: usize| {
-        let angle = i as f32 / SEGMENTS as f32 * std::f32::consts::TAU;
+        let angle = i as f32 / sides as f32 * std::f32::consts::TAU;
         u * angle.cos() + w * angle.sin()
     };
     let v = |p: Vec3, n: Vec3| LitVertex {
@@ -189,7 +210,7 @@ fn push_limb(mesh: &mut Mesh<LitVertex>, a: Vec3, b: Vec3, r_a: f32, r_b: f32, c
         normal: n.normalize_or_zero().to_array(),
         colour,
     };
-    for i in 0..SEGMENTS {
+    for i in 0..sides {
         let (d0, d1) = (ring(i), ring(i + 1));
         mesh.push_quad(
             v(a + d0 * r_a, d0),
@@ -198,9 +219,7 @@ fn push_limb(mesh: &mut Mesh<LitVertex>, a: Vec3, b: Vec3, r_a: f32, r_b: f32, c
             v(b + d0 * r_b, d0),
         );
     }
-    // Round ends: a small ball at each joint hides the seams where limbs meet.
-    push_ellipsoid_axes(mesh, a, [u * r_a, w * r_a, axis * r_a], colour);
-    push_ellipsoid_axes(mesh, b, [u * r_b, w * r_b, axis * r_b], colour);
+    true
 }
 
 /// An ellipsoid at `centre_m` with semi-axes `radii` (right, forward, up) of frame `f`.
@@ -298,6 +317,18 @@ mod tests {
             (centre.x + 2.5).abs() < 0.5 && (centre.y - 24.57).abs() < 0.5,
             "{centre}"
         );
+    }
+
+    #[test]
+    fn the_two_figures_cost_a_few_thousand_triangles() {
+        // Every small triangle costs a CPU rasterizer its set-up time, and the window draws
+        // the figures in every frame: both together stay within 3,000.
+        let players = Players {
+            server_contact_m: Vec3::new(0.5, 0.3, 2.84),
+            receiver_feet_m: Vec2::new(-2.5, 24.57),
+        };
+        let triangles = players_mesh(&players).indices.len() / 3;
+        assert!(triangles <= 3000, "{triangles} triangles");
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 use std::time::Instant;
 
+use crate::players::PlayerSettings;
 use crate::render::readback::OffscreenTarget;
 use crate::render::{Camera, Gpu, RenderError, Renderer, SurfaceLook, ViewName};
 use crate::serve_file::presets;
@@ -82,7 +83,9 @@ pub fn render_benchmark(
         let start = Instant::now();
         // The replay's time advances every frame, from contact to the end of the longest path.
         let time_s = end_s * frame as f64 / (FRAMES + 1) as f64;
-        let scene = scene_of(&simulated, SurfaceLook::Hard, Some(time_s));
+        let mut scene = scene_of(&simulated, SurfaceLook::Hard, Some(time_s));
+        // As the window draws by default: with the figures for scale.
+        scene.players = PlayerSettings::default().players_for(Some(&simulated[0].trajectory));
         let prepared = renderer.prepare(gpu, &scene);
         let mut encoder = gpu
             .device
