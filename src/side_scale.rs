@@ -47,11 +47,14 @@ impl CrossingMark {
 /// Paints the height scale and the net crossings through `to_screen` (world to the painter's
 /// points). The scale stands as far from the camera as the crossings (at their mean x, the
 /// middle of the net without any), a little before the net, so that in perspective its
-/// metres are the crossings' metres.
+/// metres are the crossings' metres. Its clearance labels keep clear of `taken` (what the
+/// picture has placed already: legend, balls, marks), and the scale and those labels are
+/// added to it, so that labels placed later keep clear of them too.
 pub fn paint(
     painter: &egui::Painter,
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     crossings: &[CrossingMark],
+    taken: &mut Vec<egui::Rect>,
 ) {
     let scale_x = if crossings.is_empty() {
         0.0
@@ -67,6 +70,7 @@ pub fn paint(
     };
     painter.line_segment([foot, top], shadow);
     painter.line_segment([foot, top], Stroke::new(2.0, ink));
+
     let steps = (SCALE_TOP_M / SCALE_STEP_M * 5.0).round() as i32;
     // Labels at every major tick while they are 14 points apart; fewer when the scale is
     // small on screen (a far camera), so they never run into each other.
@@ -79,22 +83,21 @@ pub fn paint(
         let length = if major { 10.0 } else { 5.0 };
         if major || major_pt >= 20.0 {
             painter.line_segment(
-                [p, p + egui::vec2(length, 0.0)],
+                [p, p - egui::vec2(length, 0.0)],
                 Stroke::new(if major { 2.0 } else { 1.0 }, ink),
             );
         }
         if major && i > 0 && (i / 5) % label_every == 0 {
             painter.text(
-                p + egui::vec2(13.0, 0.0),
-                Align2::LEFT_CENTER,
+                p - egui::vec2(13.0, 0.0),
+                Align2::RIGHT_CENTER,
                 format!("{z:.1} m"),
                 FontId::proportional(12.0),
                 ink,
             );
         }
     }
-    // Each clearance's label clear of those before it (two serves cross close together).
-    let mut taken: Vec<egui::Rect> = Vec::new();
+    // Each clearance's label clear of what is placed (two serves cross close together).
     for mark in crossings {
         let cord = Vec3::new(mark.centre_m.x, mark.centre_m.y, mark.cord_m);
         let (Some(from), Some(to)) = (to_screen(cord), to_screen(mark.centre_m)) else {
@@ -111,11 +114,16 @@ pub fn paint(
             Color32::WHITE,
         );
         let mut rect = Align2::LEFT_BOTTOM.anchor_size(to + egui::vec2(6.0, -6.0), galley.size());
-        while let Some(over) = taken.iter().find(|t| t.intersects(rect)) {
-            rect = rect.translate(egui::vec2(0.0, over.min.y - 2.0 - rect.max.y));
+        // Upward past whatever it meets (the picture's top is the only limit: a label above
+        // the view is cut, never moved onto the path it names).
+        while let Some(over) = taken.iter().find(|t| t.intersects(rect.expand(2.0))) {
+            rect = rect.translate(egui::vec2(0.0, over.min.y - 4.0 - rect.max.y));
         }
-        taken.push(rect);
+        taken.push(rect.expand(2.0));
         painter.rect_filled(rect.expand(2.0), 3.0, Color32::from_black_alpha(150));
         painter.galley(rect.min, galley, Color32::WHITE);
     }
+    // The scale with its labels ("2.5 m", about 40 points left of the ticks, away from the
+    // crossings' labels on their right), for the labels placed after it.
+    taken.push(egui::Rect::from_two_pos(top - egui::vec2(55.0, 0.0), foot).expand(4.0));
 }

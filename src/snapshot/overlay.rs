@@ -336,7 +336,8 @@ fn side_scale(ui: &mut egui::Ui, index: usize, scale: &SideScale, pixels_per_poi
         let p = scale.camera.pixel_of(world_m, [w, h])?;
         Some(pane.min + egui::vec2(p.x, p.y) / pixels_per_point)
     };
-    crate::side_scale::paint(&painter, &to_screen, &scale.crossings);
+    // (A snapshot's legend has a corner of its own, chosen clear of the paths.)
+    crate::side_scale::paint(&painter, &to_screen, &scale.crossings, &mut Vec::new());
 }
 
 /// The call close-up's verdict, large, in the top right corner of its pane.
