@@ -390,7 +390,7 @@ pub fn lines_mesh() -> Mesh<StripVertex> {
 /// that changes along it; within one quad the across coordinate is interpolated over a
 /// trapezoid and would wander off the line's centre (dim, dashed lines at grazing angles), so
 /// lines are chains of short pieces, each close to a rectangle.
-const LINE_PIECE_M: f32 = 0.5;
+const LINE_PIECE_M: f32 = 1.0;
 
 /// A straight strip on the court from `a` to `b` (its centre line) of `width_m`: a chain of
 /// pieces whose two outer ends are free.

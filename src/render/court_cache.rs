@@ -20,14 +20,17 @@ use super::gpu_types::FrameUniform;
 use super::scene::SurfaceLook;
 use super::{DEPTH_FORMAT, TARGET_FORMAT};
 
-/// What one pane's court looks like, besides the camera: its surface and where its stands
-/// stand (their near and far y as bits, m).
+/// What one pane's court looks like, besides the camera: its surface, where its stands
+/// stand (their near and far y as bits, m) and where the figures for scale stand (they do
+/// not move during a replay, so they are drawn with the court).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct CourtLook {
     /// The court's colours.
     pub surface: SurfaceLook,
     /// The stands' near and far y ([`f32::to_bits`]).
     pub stands_y_bits: [u32; 2],
+    /// The server's contact point and the receiver's feet ([`f32::to_bits`]), if drawn.
+    pub players_bits: Option<[u32; 5]>,
 }
 
 /// What a pass's court pixels depend on.
@@ -165,6 +168,7 @@ mod tests {
         let court = CourtLook {
             surface: SurfaceLook::Hard,
             stands_y_bits: [(-6.4f32).to_bits(), 30.17f32.to_bits()],
+            players_bits: None,
         };
         CourtKey::new([1280, 720], &[([0, 0, 1280, 720], frame, court)])
     }

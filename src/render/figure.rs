@@ -18,7 +18,7 @@ pub const SHOULDER_HEIGHT_M: f32 = 1.52;
 const READY_CROUCH_M: f32 = 0.08;
 /// Sides of a limb's cross-section and of an ellipsoid's rings (few: every small triangle
 /// costs a CPU rasterizer its set-up time).
-const SEGMENTS: usize = 8;
+const SEGMENTS: usize = 6;
 /// Sides of the thin racket frame's cross-section.
 const RIM_SEGMENTS: usize = 5;
 

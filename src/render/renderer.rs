@@ -60,7 +60,7 @@ pub struct PreparedScene {
     stands: Option<GpuMesh>,
     /// The stands along the sides, x < 0 and x > 0.
     side_stands: [Option<GpuMesh>; 2],
-    /// The figures for scale, when the scene has them.
+    /// The figures for scale, when the scene has them (drawn with the court: they stand still).
     players: Option<GpuMesh>,
     trails: Option<GpuMesh>,
     marks: Option<GpuMesh>,
@@ -187,6 +187,10 @@ impl Renderer {
             court: CourtLook {
                 surface: scene.surface,
                 stands_y_bits: stands_y.map(f32::to_bits),
+                players_bits: scene.players.map(|p| {
+                    let (c, r) = (p.server_contact_m, p.receiver_feet_m);
+                    [c.x, c.y, c.z, r.x, r.y].map(f32::to_bits)
+                }),
             },
             stands: GpuMesh::upload(device, "stands", &stands_mesh(scene.surface, stands_y)),
             side_stands: [-1.0, 1.0].map(|side| {

@@ -5,14 +5,17 @@ use crate::render::court::{SIDE_STAND_X_M, STAND_HALF_WIDTH_M};
 use crate::render::mesh::GpuMesh;
 
 impl Renderer {
-    /// What does not move while the camera stands still: posts, stands, ground, the sky, lines
-    /// and tape.
+    /// What does not move while the camera stands still: posts, the figures for scale, stands,
+    /// ground, the sky, lines and tape.
     pub(super) fn draw_court(&self, pass: &mut wgpu::RenderPass<'_>, pane: &Pane<'_>) {
         let prepared = pane.prepared;
         // Occluders first, so that the ground hidden behind the stands and posts fails its
         // depth test instead of being shaded and then covered.
         pass.set_pipeline(&self.pipelines.lit);
         draw(pass, &self.posts);
+        // The figures for scale stand still through a replay (the court layer's key holds
+        // where), so they are drawn with the court, not in every frame.
+        draw(pass, &prepared.players);
         let eye_x = pane.camera.eye_m.x;
         if eye_x.abs() < STAND_HALF_WIDTH_M {
             draw(pass, &prepared.stands);
@@ -45,15 +48,10 @@ impl Renderer {
         draw(pass, &self.tape);
     }
 
-    /// The serves over the court: the figures, trails, balls, then the transparent marks and net (the
+    /// The serves over the court: trails, balls, then the transparent marks and net (the
     /// net is drawn here, not with the court, so that it veils the trails behind it).
     pub(super) fn draw_serves(&self, pass: &mut wgpu::RenderPass<'_>, pane: &Pane<'_>) {
         let prepared = pane.prepared;
-        // The figures are opaque and change with the scene: first, so trails pass behind them.
-        if prepared.players.is_some() {
-            pass.set_pipeline(&self.pipelines.lit);
-            draw(pass, &prepared.players);
-        }
         pass.set_pipeline(&self.pipelines.trail);
         draw(pass, &prepared.trails);
 
