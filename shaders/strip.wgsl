@@ -2,7 +2,7 @@
 // analytically. Each vertex carries its strip's centre line (start and end), the offset to
 // its edge and which corner it is. The vertex shader finds each end's width on screen,
 // widens a strip that would cover less than frame.viewport_px.z pixels to that width (in
-// its own plane, capped at 64 times) and pushes every edge a further AA_MARGIN_PX out, so
+// its own plane, capped at 256 times) and pushes every edge a further AA_MARGIN_PX out, so
 // each pixel the strip touches runs the fragment shader. The fragment shader then computes
 // how much of its pixel the strip covers, across and along, from the distance to the
 // strip's edges and their screen-space derivatives, and blends that share of the colour:

@@ -566,7 +566,7 @@ fn the_side_view_stands_a_height_scale_by_the_net_crossing() {
 fn at_full_court_zoom_the_bounce_mark_is_drawn_at_least_eight_pixels_across() {
     // Issue 19: the flat serve's true-size footprint (about 7 × 5 cm) is 3–4 px from the
     // broadcast camera at 1280×720, narrower than a gap in the trail; it is now widened to at
-    // least 11 px on screen (the close-up keeps its true size).
+    // least 8 px on screen (the close-up keeps its true size).
     let mut snapshotter = snapshotter();
     let (picture, simulated) = picture(
         &mut snapshotter,

@@ -1,6 +1,6 @@
-//! The View menu's figures for scale: the figures for scale on by default in the window, switched off
-//! and on from the menu, in the window's scene accordingly, and a state file that puts the
-//! receiver out of range refused naming the key and the range.
+//! The View menu's figures for scale: on by default in the window, switched off and on from
+//! the menu, in the window's scene accordingly; a state file that puts the receiver out of
+//! range is refused naming the key and the range, and one from before the figures loads.
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
@@ -64,4 +64,20 @@ fn a_state_file_with_the_receiver_out_of_range_is_refused_naming_the_key() {
     let back: spinlab::ui::UiState = toml::from_str(&text).unwrap();
     assert_eq!(back.players, state.players);
     assert!(back.check().is_ok());
+}
+
+#[test]
+fn a_state_file_from_before_the_figures_loads_with_them_shown_at_their_defaults() {
+    // A window.toml written before the [players] table existed.
+    let text = toml::to_string(&paused()).unwrap();
+    let start = text.find("[players]").expect("the table is written");
+    let rest = &text[start + "[players]".len()..];
+    let end = rest
+        .find("\n[")
+        .map_or(text.len(), |i| start + "[players]".len() + i + 1);
+    let older = format!("{}{}", &text[..start], &text[end..]);
+    assert!(!older.contains("players"), "{older}");
+    let state: spinlab::ui::UiState = toml::from_str(&older).unwrap();
+    assert_eq!(state.players, spinlab::players::PlayerSettings::default());
+    assert!(state.check().is_ok());
 }

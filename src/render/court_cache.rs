@@ -13,7 +13,8 @@
 //!
 //! The layer is keyed by what the court's pixels depend on ([`CourtKey`]): the target's
 //! size and, for each pane, its rectangle, its frame uniform (camera, sun, viewport) and its
-//! court (surface and stands). Anything else may change between passes.
+//! court (surface, stands and the figures for scale). Anything else may change between
+//! passes.
 
 use super::device::{create_texture_2d, Texture2d};
 use super::gpu_types::FrameUniform;

@@ -321,8 +321,8 @@ mod tests {
 
     #[test]
     fn the_two_figures_cost_a_few_thousand_triangles() {
-        // Every small triangle costs a CPU rasterizer its set-up time, and the window draws
-        // the figures in every frame: both together stay within 3,000.
+        // Every small triangle costs a CPU rasterizer its set-up time, and a turning camera
+        // redraws the figures with the court in every frame: both together stay within 3,000.
         let players = Players {
             server_contact_m: Vec3::new(0.5, 0.3, 2.84),
             receiver_feet_m: Vec2::new(-2.5, 24.57),

@@ -307,11 +307,11 @@ impl Renderer {
     /// its own rectangle with its own camera and scene. Encode one such picture per submit
     /// (the cameras go to the GPU through `queue.write_buffer`), and submit it.
     ///
-    /// With a court cache, a picture whose court (size, panes, cameras, surfaces, stands) is
-    /// the same as the picture before draws it into the court layer first, and later such
-    /// pictures copy it from there and draw only the serves; the picture is the same either
-    /// way. The layer counts as drawn from this call on: if the commands are not submitted,
-    /// or the submit fails, call [`Self::forget_court`].
+    /// With a court cache, a picture whose court (size, panes, cameras, surfaces, stands,
+    /// figures) is the same as the picture before draws it into the court layer first, and
+    /// later such pictures copy it from there and draw only the serves; the picture is the same
+    /// either way. The layer counts as drawn from this call on: if the commands are not
+    /// submitted, or the submit fails, call [`Self::forget_court`].
     pub fn encode_panes(
         &mut self,
         gpu: &Gpu,

@@ -96,7 +96,7 @@ pub struct UiState {
     pub filter: crate::analysis::placement::ServeFilter,
     /// The placement panel.
     pub placement: super::placement_panel::PlacementState,
-    /// The figures for scale (the view's Players menu).
+    /// The figures for scale (the top bar's View menu).
     #[serde(default)]
     pub players: crate::players::PlayerSettings,
 }
