@@ -91,7 +91,7 @@ pub fn import(
         .iter()
         .map(|s| Left {
             id: s.id.clone(),
-            reason: format!("line {}: {}", s.line, s.reason),
+            reason: s.why(),
         })
         .collect();
     let mut serves = read.serves;
@@ -113,14 +113,13 @@ pub fn import(
     if serves.is_empty() {
         return Err(ImportError::NothingChosen(describe(choice)));
     }
-    let (fittable, unfittable): (Vec<TrackedServe>, Vec<TrackedServe>) = serves
+    let (mut fittable, unfittable): (Vec<TrackedServe>, Vec<TrackedServe>) = serves
         .into_iter()
         .partition(|s| s.net_m.is_some() && s.bounce_m.is_some());
     left.extend(unfittable.into_iter().map(|s| Left {
         id: s.id,
         reason: "no net crossing or no bounce recorded: nothing to fit the launch to".into(),
     }));
-    let mut fittable = fittable;
     if let Some(limit) = choice.limit {
         fittable.truncate(limit);
     }

@@ -24,6 +24,7 @@ pub mod app;
 pub mod atomic_file;
 pub mod bench;
 pub mod bounded_read;
+pub mod call_headline;
 pub mod charts;
 pub mod compose;
 pub mod export;

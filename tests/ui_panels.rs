@@ -884,7 +884,12 @@ fn every_screenshot_draws_the_court_the_window_draws() {
     simulate(&mut harness, &mut sim);
     let app = harness.state();
     assert_eq!(app.state.pane_groups(), vec![vec![0, 1]]);
-    let window = spinlab::snapshot::window_scene(app, &[0, 1], app.state.playback.time_s);
+    let window = spinlab::snapshot::window_scene(
+        app,
+        &[0, 1],
+        app.shown.rig.view,
+        app.state.playback.time_s,
+    );
     assert_eq!(window.surface, spinlab::render::SurfaceLook::Hard);
     for with_panels in [false, true] {
         let request = spinlab::ui::ScreenshotRequest {

@@ -24,11 +24,15 @@ fn simulated_harness() -> Harness<'static, SpinLabUi> {
 fn the_players_menu_switches_the_figures_in_the_window_scene() {
     let mut harness = simulated_harness();
     let has_players = |harness: &Harness<'static, SpinLabUi>| {
-        window_scene(harness.state(), &[0], 0.0).players.is_some()
+        window_scene(harness.state(), &[0], None, 0.0)
+            .players
+            .is_some()
     };
     // On from a first start, the server at the selected serve's contact point.
     assert!(harness.state().state.players.shown);
-    let scene_players = window_scene(harness.state(), &[0], 0.0).players.unwrap();
+    let scene_players = window_scene(harness.state(), &[0], None, 0.0)
+        .players
+        .unwrap();
     let contact = harness.state().trajectory(0).unwrap().samples[0]
         .position_m
         .as_vec3();

@@ -102,7 +102,11 @@ impl Running {
             let scenes: Vec<Scene<'_>> = request
                 .panes
                 .iter()
-                .map(|pane| window_scene(&self.ui, &pane.serves, request.time_s))
+                .enumerate()
+                .map(|(i, pane)| {
+                    let view = self.ui.shown.pane_view(&self.ui.state.compare, i);
+                    window_scene(&self.ui, &pane.serves, view, request.time_s)
+                })
                 .collect();
             let cameras: Vec<Camera> = request.panes.iter().map(|p| p.camera).collect();
             let motion = Motion {

@@ -277,7 +277,7 @@ fn run_file(args: &FitArgs, path: &std::path::Path) -> anyhow::Result<()> {
         .iter()
         .map(|s| Failure {
             id: s.id.clone(),
-            reason: format!("line {}: {}", s.line, s.reason),
+            reason: s.why(),
         })
         .collect();
     for ((serve, model), outcome) in serves.iter().zip(&models).zip(outcomes) {

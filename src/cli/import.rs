@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 use spinlab::bounded_read::{read_text, TRACKING_FILE_MAX_BYTES};
-use spinlab::import::{import, Choice, ImportError};
+use spinlab::import::{import, Choice};
 use spinlab::tracking::CourtSide;
 
 use super::usage;
@@ -52,7 +52,8 @@ pub struct CourtvisionArgs {
     pub json: bool,
 }
 
-fn side(text: &str) -> Result<CourtSide, String> {
+/// A court side from a flag: `deuce` or `ad`.
+pub(super) fn side(text: &str) -> Result<CourtSide, String> {
     text.parse()
         .map_err(|_| format!("'{text}': accepted deuce or ad"))
 }
@@ -96,10 +97,7 @@ fn run_courtvision(args: &CourtvisionArgs) -> anyhow::Result<()> {
         }
         imported
     }
-    .map_err(|e| match e {
-        ImportError::Read(e) => usage(format!("{}: {e}", args.file.display())),
-        other => usage(format!("{}: {other}", args.file.display())),
-    })?;
+    .map_err(|e| usage(format!("{}: {e}", args.file.display())))?;
     let elapsed_s = started.elapsed().as_secs_f64();
     if imported.set.serves.is_empty() {
         for left in &imported.left {

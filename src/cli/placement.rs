@@ -27,7 +27,7 @@ pub struct PlacementArgs {
     #[arg(long, value_name = "1|2", requires = "placement", value_parser = |t: &str| super::whole_number(t, 1, 2, " (first or second serve)"))]
     pub serve_number: Option<u32>,
     /// With --placement: only serves into this court.
-    #[arg(long, value_name = "deuce|ad", requires = "placement", value_parser = |t: &str| t.parse::<CourtSide>().map_err(|_| format!("'{t}': accepted deuce or ad")))]
+    #[arg(long, value_name = "deuce|ad", requires = "placement", value_parser = super::import::side)]
     pub side: Option<CourtSide>,
     /// With --placement: colour the dots by speed or by serve number.
     #[arg(long, value_name = "speed|serve-number", requires = "placement", value_parser = |t: &str| match t { "speed" => Ok(ColourBy::Speed), "serve-number" => Ok(ColourBy::ServeNumber), _ => Err(format!("'{t}': accepted speed or serve-number")) })]

@@ -97,6 +97,19 @@ pub struct Scene<'a> {
 }
 
 impl<'a> Scene<'a> {
+    /// Dresses the scene for its view: the call close-up is about true sizes (the ball as
+    /// large as its mark, no path to come over the mark, no figures); any other view gets
+    /// `players`. One rule for the window and the pictures.
+    pub fn dress_for(&mut self, close_up: bool, players: Option<Players>) {
+        if close_up {
+            self.ball_visual_scale = 1.0;
+            self.path_to_come = false;
+            self.players = None;
+        } else {
+            self.players = players;
+        }
+    }
+
     /// A scene with the default ball enlargement.
     pub fn new(surface: SurfaceLook, serves: Vec<SceneServe<'a>>, time_s: Option<f64>) -> Self {
         Self {

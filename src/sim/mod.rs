@@ -70,9 +70,8 @@ impl SimResult {
             } else {
                 sent.iter().position(|s| s == serve)?
             };
-            let mut again = result.serves.get(at)?.clone();
-            again.name.clone_from(&serve.name);
-            Some(again)
+            // (Equal serves have equal names: the result's name is this serve's.)
+            result.serves.get(at).cloned()
         };
         let serves = serves
             .iter()

@@ -342,34 +342,17 @@ fn side_scale(ui: &mut egui::Ui, index: usize, scale: &SideScale, pixels_per_poi
 
 /// The call close-up's verdict, large, in the top right corner of its pane.
 fn headline_box(ui: &mut egui::Ui, index: usize, headline: &Headline, pixels_per_point: f32) {
-    // Top right: the legend has the top left, the mark the middle.
-    let [x, y, w, _] = headline.rect_px;
-    let margin_px = 12.0 * pixels_per_point;
-    let top_right =
-        egui::pos2(x as f32 + w as f32 - margin_px, y as f32 + margin_px) / pixels_per_point;
-    let (_, [r, g, b]) = crate::compose::verdict(headline.result);
-    egui::Area::new(egui::Id::unique(("headline", index)))
-        .pivot(egui::Align2::RIGHT_TOP)
-        .fixed_pos(top_right)
-        .interactable(false)
-        .fade_in(false)
-        .show(ui.ctx(), |ui| {
-            egui::Frame::new()
-                .fill(Color32::from_rgb(r, g, b))
-                .corner_radius(6.0)
-                .inner_margin(egui::Margin::symmetric(16, 6))
-                .show(ui, |ui| {
-                    ui.label(
-                        RichText::new(crate::compose::verdict_line(
-                            headline.result,
-                            headline.margin_mm,
-                        ))
-                        .size(34.0)
-                        .strong()
-                        .color(Color32::WHITE),
-                    );
-                });
-        });
+    let [x, y, w, h] = headline.rect_px;
+    let pane = egui::Rect::from_min_size(
+        egui::pos2(x as f32, y as f32) / pixels_per_point,
+        egui::vec2(w as f32, h as f32) / pixels_per_point,
+    );
+    let layer = egui::LayerId::new(
+        egui::Order::Foreground,
+        egui::Id::unique(("headline", index)),
+    );
+    let painter = ui.ctx().layer_painter(layer).with_clip_rect(pane);
+    crate::call_headline::paint(&painter, pane, headline.result, headline.margin_mm);
 }
 
 /// A legend in a corner of its pane (top left unless that covers a ball or a bounce): a

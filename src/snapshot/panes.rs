@@ -50,6 +50,14 @@ pub struct PanePlan {
     pub camera: Option<Camera>,
 }
 
+impl PanePlan {
+    /// The serve the pane is about (its close-up, its server): the one whose court it draws,
+    /// else its first.
+    pub fn main_serve(&self) -> Option<usize> {
+        self.court_serve.or(self.serves.first().copied())
+    }
+}
+
 /// The panes `spinlab snapshot` draws `count` serves in under `layout`: every serve shown,
 /// none selected (each pane draws its first serve's court).
 pub fn plan_panes(count: usize, layout: Layout) -> Result<Vec<PanePlan>, SnapshotError> {

@@ -99,7 +99,7 @@ impl Snapshotter {
         let focuses: Vec<Option<CallFocus>> = plans
             .iter()
             .map(|plan| {
-                let serve = plan.court_serve.or(plan.serves.first().copied())?;
+                let serve = plan.main_serve()?;
                 close_up
                     .then(|| CallFocus::of(&serves.get(serve)?.trajectory))
                     .flatten()
@@ -121,19 +121,11 @@ impl Snapshotter {
                     .map_or(SurfaceLook::Hard, |s| SurfaceLook::of_preset(s.court));
                 let time_s = options.time_s.or(focus.map(|f| f.bounce_t_s));
                 let mut scene = Scene::new(surface, chosen, time_s);
-                if close_up {
-                    // The close-up is about true sizes: the ball as large as its mark.
-                    scene.ball_visual_scale = 1.0;
-                    scene.path_to_come = false;
-                } else {
-                    // The server of the serve whose court the pane shows (the window's rule:
-                    // the selected serve where it is shown), else of its first serve.
-                    let server = plan
-                        .court_serve
-                        .or(plan.serves.first().copied())
-                        .and_then(|i| serves.get(i));
-                    scene.players = options.players.players_for(server.map(|s| &s.trajectory));
-                }
+                // The server of the serve the pane is about (in the window's own panes: the
+                // selected serve where it is shown).
+                let server = plan.main_serve().and_then(|i| serves.get(i));
+                let players = options.players.players_for(server.map(|s| &s.trajectory));
+                scene.dress_for(close_up, players);
                 scene
             })
             .collect();

@@ -6,9 +6,15 @@ use crate::render::{Scene, SceneServe, SurfaceLook};
 use crate::ui::window_panel::landing_cloud;
 use crate::ui::SpinLabUi;
 
-/// The scene of the newest result for serves `shown` at playback time `time_s`: on the
-/// selected serve's court when it is shown, else the first shown serve's.
-pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scene<'a> {
+/// The scene of the newest result for serves `shown` at playback time `time_s`, seen in the
+/// named view `view` (the pane's): on the selected serve's court when it is shown, else the
+/// first shown serve's.
+pub fn window_scene<'a>(
+    ui: &'a SpinLabUi,
+    shown: &[usize],
+    view: Option<crate::render::ViewName>,
+    time_s: f64,
+) -> Scene<'a> {
     let serves = ui
         .trajectories()
         .into_iter()
@@ -25,24 +31,18 @@ pub fn window_scene<'a>(ui: &'a SpinLabUi, shown: &[usize], time_s: f64) -> Scen
             tracked_m: tracked_marks(ui, i),
         })
         .collect();
-    let surface = ui
-        .state
-        .court_serve(shown)
+    // The serve whose court is drawn (the selected one where it is shown): its surface, its
+    // server.
+    let court_serve = ui.state.court_serve(shown);
+    let surface = court_serve
         .and_then(|i| ui.state.surface_look(i))
         .unwrap_or(SurfaceLook::Hard);
     let mut scene = Scene::new(surface, serves, Some(time_s));
-    if ui.shown.rig.view == Some(crate::render::ViewName::Call) {
-        // The close-up is about true sizes: the ball as large as its mark.
-        scene.ball_visual_scale = 1.0;
-        scene.path_to_come = false;
-    } else {
-        // The server of the serve whose court is drawn: the selected one where it is shown.
-        let server = ui.state.court_serve(shown);
-        scene.players = ui
-            .state
-            .players
-            .players_for(server.and_then(|i| ui.trajectory(i)));
-    }
+    let players = ui
+        .state
+        .players
+        .players_for(court_serve.and_then(|i| ui.trajectory(i)));
+    scene.dress_for(view == Some(crate::render::ViewName::Call), players);
     // The service window's landing cloud, in the panes that show the selected serve.
     if ui.state.window_panel.open
         && ui.state.window_panel.show_cloud

@@ -99,7 +99,10 @@ pub fn render_window(
         .collect();
     let scenes: Vec<Scene<'_>> = pane_rects
         .iter()
-        .map(|(i, _)| window_scene(&shot, &view.panes[*i].serves, view.time_s))
+        .map(|(i, _)| {
+            let pane_view = shot.shown.pane_view(&shot.state.compare, *i);
+            window_scene(&shot, &view.panes[*i].serves, pane_view, view.time_s)
+        })
         .collect();
 
     let validation = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);

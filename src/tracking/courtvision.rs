@@ -66,6 +66,13 @@ pub struct Skipped {
     pub reason: String,
 }
 
+impl Skipped {
+    /// Why, with where: "line 12: no bounce point".
+    pub fn why(&self) -> String {
+        format!("line {}: {}", self.line, self.reason)
+    }
+}
+
 /// What a file held: its serves in file order, and the rows left out with their reasons.
 #[derive(Clone, Debug, Default)]
 pub struct Read {

@@ -201,7 +201,7 @@ impl SpinLabUi {
         if index >= self.state.serves.len() {
             return false;
         }
-        self.push_undo();
+        self.undo.remember(&self.state);
         let serve = &mut self.state.serves[index];
         serve.elevation_deg = elevation_deg;
         serve.azimuth_deg = azimuth_deg;

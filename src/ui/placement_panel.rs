@@ -46,9 +46,8 @@ pub fn placed(state: &UiState, results: Option<&SimResult>) -> Vec<Placed> {
 }
 
 /// The servers of the list's tracked serves, sorted, each once.
-pub fn servers(state: &UiState) -> Vec<String> {
-    let mut servers: Vec<String> = state
-        .serves
+pub fn servers(serves: &[super::ServeEdit]) -> Vec<String> {
+    let mut servers: Vec<String> = serves
         .iter()
         .filter_map(|s| s.tracked.as_ref()?.server.clone())
         .collect();
@@ -58,8 +57,9 @@ pub fn servers(state: &UiState) -> Vec<String> {
 }
 
 /// The filter's choices (server, serve number, side) in one row; shared by this panel and the
-/// serve list.
-pub fn filter_row(ui: &mut egui::Ui, filter: &mut ServeFilter, servers: &[String]) {
+/// serve list. The servers are listed from `serves` only while the box is open (a match's
+/// 600 serves need not be sorted every frame).
+pub fn filter_row(ui: &mut egui::Ui, filter: &mut ServeFilter, serves: &[super::ServeEdit]) {
     ui.horizontal_wrapped(|ui| {
         let shown = filter
             .server
@@ -69,7 +69,7 @@ pub fn filter_row(ui: &mut egui::Ui, filter: &mut ServeFilter, servers: &[String
             .selected_text(shown)
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut filter.server, None, "every server");
-                for server in servers {
+                for server in &servers(serves) {
                     ui.selectable_value(&mut filter.server, Some(server.clone()), server);
                 }
             });
@@ -103,8 +103,7 @@ pub fn placement_window(ctx: &egui::Context, state: &mut UiState, results: Optio
 
 /// The panel's contents: filters, colour choice, chart, summary.
 pub fn placement_ui(ui: &mut egui::Ui, state: &mut UiState, results: Option<&SimResult>) {
-    let servers = servers(state);
-    filter_row(ui, &mut state.filter, &servers);
+    filter_row(ui, &mut state.filter, &state.serves);
     ui.horizontal(|ui| {
         ui.label("Colour by");
         ui.selectable_value(&mut state.placement.colour_by, ColourBy::Speed, "speed");

@@ -156,7 +156,6 @@ fn spin_text(spin_rad_s: DVec3, velocity_mps: DVec3) -> String {
     format!("{total:.0} rpm ({kind} {:.0})", top.abs())
 }
 
-/// Draws the readouts of the selected serve.
 /// The readouts of the selected serve; its "close-up" button asks for the call view.
 pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::Commands) {
     // Wrap rather than widen: a panel that grows with its text would shrink the view while

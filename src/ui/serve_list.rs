@@ -131,8 +131,7 @@ pub fn serve_list_ui(
     // shows the same choice), and scroll.
     let tracked = state.serves.iter().any(|s| s.tracked.is_some());
     if tracked {
-        let servers = super::placement_panel::servers(state);
-        super::placement_panel::filter_row(ui, &mut state.filter, &servers);
+        super::placement_panel::filter_row(ui, &mut state.filter, &state.serves);
     }
     let shown: Vec<usize> = (0..state.serves.len())
         .filter(|&i| state.filter.admits(state.serves[i].tracked.as_ref()))

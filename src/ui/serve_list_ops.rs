@@ -4,11 +4,6 @@
 use super::{set_loading, ServeEdit, SpinLabUi};
 
 impl SpinLabUi {
-    /// Remembers the serve list before a change to it, for Undo.
-    pub fn push_undo(&mut self) {
-        self.undo.remember(&self.state);
-    }
-
     /// Puts back the serve list as it was before the last change; false if there is none.
     pub fn undo_last(&mut self) -> bool {
         self.undo.undo(&mut self.state)
@@ -29,16 +24,8 @@ impl SpinLabUi {
             return;
         };
         let loaded = match pending.look() {
-            set_loading::LoadState::Reading => {
-                let (done, total) = pending.progress();
-                if total > 0 {
-                    let path = pending.path().display().to_string();
-                    self.notice.say(format!(
-                        "importing {path}: {done} of {total} serves fitted…"
-                    ));
-                }
-                return;
-            }
+            // Still reading (an import counts its fits in the list's progress bar).
+            set_loading::LoadState::Reading => return,
             set_loading::LoadState::Done(loaded) => loaded,
         };
         let path = pending.path().to_path_buf();
@@ -64,7 +51,7 @@ impl SpinLabUi {
             .map(ServeEdit::from_set_serve)
             .collect::<Result<_, _>>()
             .map_err(|e| format!("{}: {e}", path.display()))?;
-        self.push_undo();
+        self.undo.remember(&self.state);
         let count = serves.len();
         self.state.serves = serves;
         self.state.selected = 0;

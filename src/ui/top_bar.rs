@@ -54,10 +54,12 @@ pub fn top_bar(
             view_menu(ui, state);
             ui.separator();
             // The call close-up has its button by the call readout (and key 6).
+            // Numbered as the keys are, in `ViewName::ALL`'s order.
             let views = crate::render::ViewName::ALL
                 .into_iter()
-                .filter(|v| *v != crate::render::ViewName::Call);
-            for (i, view) in views.enumerate() {
+                .enumerate()
+                .filter(|(_, v)| *v != crate::render::ViewName::Call);
+            for (i, view) in views {
                 let selected = shown.rig.view == Some(view);
                 let button = ui
                     .selectable_label(selected, view.name())

@@ -310,11 +310,14 @@ fn camera_input(
 ) {
     let shift = ui.input(|i| i.modifiers.shift);
     let delta = response.drag_delta();
-    let points = Seen {
-        state,
-        shown: &*shown,
-    }
-    .path_points_m();
+    // The paths' points only for a double click's broadcast view (they are many).
+    let points = response.double_clicked().then(|| {
+        Seen {
+            state,
+            shown: &*shown,
+        }
+        .path_points_m()
+    });
     let rig = shown.rig_of_pane(&state.compare, pane);
     if response.dragged_by(egui::PointerButton::Secondary)
         || response.dragged_by(egui::PointerButton::Middle)
@@ -331,7 +334,7 @@ fn camera_input(
             rig.zoom(scroll / 50.0);
         }
     }
-    if response.double_clicked() {
+    if let Some(points) = points {
         rig.go_to(ViewName::Broadcast, &points, size_px);
     }
     // Click-to-aim: in aim mode, or with Ctrl (Cmd) held, a click on the court aims the
@@ -364,15 +367,7 @@ fn close_up_headline(painter: &egui::Painter, seen: Seen<'_>, area: Rect, group:
     else {
         return;
     };
-    let text = crate::compose::verdict_line(focus.result, focus.margin_mm);
-    let galley = painter.layout_no_wrap(text, FontId::proportional(32.0), Color32::WHITE);
-    let size = galley.size() + egui::vec2(32.0, 12.0);
-    let rect = Rect::from_min_size(
-        Pos2::new(area.max.x - 12.0 - size.x, area.min.y + 12.0),
-        size,
-    );
-    painter.rect_filled(rect, 6.0, verdict_colour(focus.result));
-    painter.galley(rect.min + egui::vec2(16.0, 6.0), galley, Color32::WHITE);
+    crate::call_headline::paint(painter, area, focus.result, focus.margin_mm);
 }
 
 /// The most serves of an overlay that each get their call label.
@@ -410,7 +405,7 @@ fn call_labels(
         };
         let call = &trajectory.call;
         let text = match call.margin_mm {
-            Some(m) => format!("{} {m:+.0} mm", verdict_text(call.result)),
+            Some(m) => crate::compose::verdict_line(call.result, m),
             None => verdict_text(call.result).to_string(),
         };
         let anchor = pos + egui::vec2(0.0, -14.0);

@@ -69,20 +69,23 @@ impl ViewState {
         &mut self.pane_rigs[pane]
     }
 
+    /// The rig that moves pane `pane`'s camera: its own with free cameras in Split, else the
+    /// shared one.
+    fn pane_rig(&self, compare: &CompareSettings, pane: usize) -> &CameraRig {
+        match self.pane_rigs.get(pane) {
+            Some(rig) if free_cameras(compare) => rig,
+            _ => &self.rig,
+        }
+    }
+
     /// The camera of pane `pane`.
     pub fn pane_camera(&self, compare: &CompareSettings, pane: usize) -> Camera {
-        match self.pane_rigs.get(pane) {
-            Some(rig) if free_cameras(compare) => rig.camera(),
-            _ => self.rig.camera(),
-        }
+        self.pane_rig(compare, pane).camera()
     }
 
     /// The named view pane `pane`'s camera is at (or moving to), if any.
     pub fn pane_view(&self, compare: &CompareSettings, pane: usize) -> Option<ViewName> {
-        match self.pane_rigs.get(pane) {
-            Some(rig) if free_cameras(compare) => rig.view,
-            _ => self.rig.view,
-        }
+        self.pane_rig(compare, pane).view
     }
 
     /// Whether the shown map is for another version of `serve` than the current one.
