@@ -207,6 +207,10 @@ impl ApplicationHandler<UserEvent> for App {
         let Some(running) = self.running.as_mut() else {
             return;
         };
+        // After a close, events still queued for a window that may be gone are not handled.
+        if event_loop.exiting() {
+            return;
+        }
         // A window another program destroyed is closed (issue 16): save and exit 0.
         if let Err(window_gone::WindowGone(why)) =
             window_gone::window_call(|| running.window_event(event_loop, event))
@@ -394,11 +398,28 @@ impl Running {
         }
         self.surface_config.width = size_px[0];
         self.surface_config.height = size_px[1];
-        self.surface
-            .configure(&self.gpu.device, &self.surface_config);
+        self.configure_surface();
         let logical = winit::dpi::PhysicalSize::new(size_px[0], size_px[1])
             .to_logical::<f32>(self.window.scale_factor());
         self.ui.state.layout.window_size = [logical.width, logical.height];
+    }
+
+    /// Configures the surface with `surface_config`; `false`, touching nothing, where the
+    /// surface no longer has capabilities on the adapter: its window was destroyed by another
+    /// program (`xdotool windowclose`, a window manager) and the close event is on its way.
+    /// wgpu treats configuring such a surface as a validation error and panics.
+    fn configure_surface(&self) -> bool {
+        if self
+            .surface
+            .get_capabilities(&self.gpu.adapter)
+            .formats
+            .is_empty()
+        {
+            return false;
+        }
+        self.surface
+            .configure(&self.gpu.device, &self.surface_config);
+        true
     }
 
     fn save_state(&mut self) {

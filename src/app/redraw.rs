@@ -73,9 +73,9 @@ impl Running {
             wgpu::CurrentSurfaceTexture::Success(frame)
             | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface
-                    .configure(&self.gpu.device, &self.surface_config);
-                self.window.request_redraw();
+                if self.configure_surface() {
+                    self.window.request_redraw();
+                }
                 return;
             }
             wgpu::CurrentSurfaceTexture::Timeout
