@@ -13,7 +13,7 @@ use strum::IntoEnumIterator;
 use super::command::Commands;
 use super::serve_edit::{ServeEdit, BALL_WEAR};
 use super::undo::UndoStack;
-use super::value_slider::value_slider;
+use super::value_slider::{value_slider, SliderSpec};
 use super::UiState;
 
 /// Slider ranges, in SI or the unit the label names.
@@ -128,83 +128,109 @@ fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
     });
 }
 
+/// Decimals of each slider's number, and so its resolution ([`super::value_slider::resolution`]):
+/// a tenth of a km/h (mph, m/s), a hundredth of a degree, a centimetre, one rpm.
+pub mod decimals {
+    /// Speed, in any unit.
+    pub const SPEED: usize = 1;
+    /// Launch angles (degrees).
+    pub const ANGLE: usize = 2;
+    /// Contact point (m).
+    pub const POSITION: usize = 2;
+    /// Spins (rpm).
+    pub const SPIN: usize = 0;
+}
+
 fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
+    // What a double-click resets to: the serve's preset, or the default serve's where no
+    // preset has its name (a copy, a set's serve).
+    let preset = ServeEdit::from_preset(&serve.name).unwrap_or_default();
     ui.label(RichText::new("Launch").strong());
     let mut speed = units.from_mps(serve.speed_mps);
     let (lo, hi) = ranges::SPEED_MPS;
     let (min_kmh, max_kmh) = accepted::SPEED_KMH;
-    let decimals = usize::from(units == super::SpeedUnit::Mps);
-    if value_slider(
-        ui,
+    let speed_spec = SliderSpec::new(
         "Speed",
-        &mut speed,
         units.from_mps(lo)..=units.from_mps(hi),
         units.from_mps(kmh_to_mps(min_kmh))..=units.from_mps(kmh_to_mps(max_kmh)),
         units.symbol(),
-        decimals,
+        decimals::SPEED,
     )
-    .changed()
-    {
+    .reset_to(units.from_mps(preset.speed_mps));
+    if value_slider(ui, &speed_spec, &mut speed).changed() {
         serve.speed_mps = units.to_mps(speed);
     }
-    slider(
-        ui,
-        "Elevation",
-        &mut serve.elevation_deg,
-        (ranges::ELEVATION_DEG, accepted::ANGLE_DEG),
-        "°",
-        1,
-    );
-    slider(
-        ui,
-        "Azimuth",
-        &mut serve.azimuth_deg,
-        (ranges::AZIMUTH_DEG, accepted::ANGLE_DEG),
-        "°",
-        1,
-    );
-    ui.label(RichText::new("Contact").strong());
-    slider(
-        ui,
-        "Contact height",
-        &mut serve.contact_height_m,
-        (ranges::CONTACT_HEIGHT_M, accepted::POSITION_M[2]),
-        "m",
-        2,
-    );
-    slider(
-        ui,
-        "Lateral position",
-        &mut serve.lateral_m,
-        (ranges::LATERAL_M, accepted::POSITION_M[0]),
-        "m",
-        2,
-    );
-    ui.label(RichText::new("Spin").strong());
-    slider(
-        ui,
-        "Topspin",
-        &mut serve.topspin_rpm,
-        (ranges::TOPSPIN_RPM, accepted::SPIN_RPM),
-        "rpm",
-        0,
-    );
-    slider(
-        ui,
-        "Sidespin",
-        &mut serve.sidespin_rpm,
-        (ranges::SIDESPIN_RPM, accepted::SPIN_RPM),
-        "rpm",
-        0,
-    );
-    slider(
-        ui,
-        "Gyro spin",
-        &mut serve.gyro_rpm,
-        (ranges::GYRO_RPM, accepted::SPIN_RPM),
-        "rpm",
-        0,
-    );
+    let rows: [(&str, &mut f64, f64, _, &str, usize); 7] = [
+        (
+            "Elevation",
+            &mut serve.elevation_deg,
+            preset.elevation_deg,
+            (ranges::ELEVATION_DEG, accepted::ANGLE_DEG),
+            "°",
+            decimals::ANGLE,
+        ),
+        (
+            "Azimuth",
+            &mut serve.azimuth_deg,
+            preset.azimuth_deg,
+            (ranges::AZIMUTH_DEG, accepted::ANGLE_DEG),
+            "°",
+            decimals::ANGLE,
+        ),
+        (
+            "Contact height",
+            &mut serve.contact_height_m,
+            preset.contact_height_m,
+            (ranges::CONTACT_HEIGHT_M, accepted::POSITION_M[2]),
+            "m",
+            decimals::POSITION,
+        ),
+        (
+            "Lateral position",
+            &mut serve.lateral_m,
+            preset.lateral_m,
+            (ranges::LATERAL_M, accepted::POSITION_M[0]),
+            "m",
+            decimals::POSITION,
+        ),
+        (
+            "Topspin",
+            &mut serve.topspin_rpm,
+            preset.topspin_rpm,
+            (ranges::TOPSPIN_RPM, accepted::SPIN_RPM),
+            "rpm",
+            decimals::SPIN,
+        ),
+        (
+            "Sidespin",
+            &mut serve.sidespin_rpm,
+            preset.sidespin_rpm,
+            (ranges::SIDESPIN_RPM, accepted::SPIN_RPM),
+            "rpm",
+            decimals::SPIN,
+        ),
+        (
+            "Gyro spin",
+            &mut serve.gyro_rpm,
+            preset.gyro_rpm,
+            (ranges::GYRO_RPM, accepted::SPIN_RPM),
+            "rpm",
+            decimals::SPIN,
+        ),
+    ];
+    for (index, (label, value, reset, ranges, unit, places)) in rows.into_iter().enumerate() {
+        match index {
+            2 => {
+                ui.label(RichText::new("Contact").strong());
+            }
+            4 => {
+                ui.label(RichText::new("Spin").strong());
+            }
+            _ => {}
+        }
+        let spec = spec(label, ranges, unit, places).reset_to(reset);
+        value_slider(ui, &spec, value);
+    }
     let spin = serve.spin_vector_rad_s();
     let total_rpm = crate::physics::units::rad_s_to_rpm(spin.length());
     let tilt_deg = if spin.length() > 1e-9 {
@@ -217,16 +243,32 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
     ));
 }
 
-/// A slider with its rail over `(lo, hi)` that takes typed values over `(min, max)`.
+/// A slider's spec with its rail over `(lo, hi)` that takes typed values over `(min, max)`.
+fn spec<'a>(
+    label: &'a str,
+    ((lo, hi), (min, max)): ((f64, f64), (f64, f64)),
+    unit: &'a str,
+    decimals: usize,
+) -> SliderSpec<'a> {
+    SliderSpec::new(label, lo..=hi, min..=max, unit, decimals)
+}
+
+/// A slider with its rail over `(lo, hi)` that takes typed values over `(min, max)`, reset by
+/// a double-click to `reset`.
 fn slider(
     ui: &mut Ui,
     label: &str,
     value: &mut f64,
-    ((lo, hi), (min, max)): ((f64, f64), (f64, f64)),
+    ranges: ((f64, f64), (f64, f64)),
     unit: &str,
     decimals: usize,
+    reset: f64,
 ) {
-    value_slider(ui, label, value, lo..=hi, min..=max, unit, decimals);
+    value_slider(
+        ui,
+        &spec(label, ranges, unit, decimals).reset_to(reset),
+        value,
+    );
 }
 
 fn model_choices(ui: &mut Ui, serve: &mut ServeEdit) {
@@ -302,15 +344,11 @@ fn bounce_parameters(ui: &mut Ui, conditions: &mut crate::ui::serve_edit::Condit
             for &term in SurfaceTerm::ALL {
                 let mut value = term.get(&s);
                 let (lo, hi) = term.range();
-                value_slider(
-                    ui,
-                    term.label(),
-                    &mut value,
-                    lo..=hi,
-                    lo..=hi,
-                    term.unit(),
-                    term.decimals(),
-                );
+                let preset = term.get(&conditions.surface.surface());
+                let spec =
+                    SliderSpec::new(term.label(), lo..=hi, lo..=hi, term.unit(), term.decimals())
+                        .reset_to(preset);
+                value_slider(ui, &spec, &mut value);
                 term.set(&mut s, value);
             }
             if s != before {
@@ -376,6 +414,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         );
     }
     let weather_before = (conditions.temperature_c, conditions.altitude_m);
+    let defaults = crate::ui::serve_edit::Conditions::default();
     slider(
         ui,
         "Temperature",
@@ -383,6 +422,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         (ranges::TEMPERATURE_C, accepted::TEMPERATURE_C),
         "°C",
         0,
+        defaults.temperature_c,
     );
     slider(
         ui,
@@ -391,6 +431,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         (ranges::ALTITUDE_M, accepted::ALTITUDE_M),
         "m",
         0,
+        defaults.altitude_m,
     );
     if (conditions.temperature_c, conditions.altitude_m) != weather_before {
         conditions.standard_air = false;
@@ -421,6 +462,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         (ranges::WIND_MPS, (0.0, accepted::WIND_MPS.1)),
         "m/s",
         1,
+        defaults.wind_speed_mps,
     );
     slider(
         ui,
@@ -429,6 +471,7 @@ fn conditions_ui(ui: &mut Ui, state: &mut UiState) {
         ((-180.0, 180.0), (-180.0, 180.0)),
         "°",
         0,
+        defaults.wind_toward_deg,
     );
     ui.label(
         RichText::new("Wind toward 0° = tailwind down the court, ±180° = headwind, 90° = toward the server's right")

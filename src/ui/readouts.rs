@@ -189,7 +189,7 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
         }
     };
     let call = &trajectory.call;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(
             RichText::new(verdict_text(call.result))
                 .size(30.0)
@@ -214,16 +214,7 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            egui::Grid::new("readouts")
-                .num_columns(2)
-                .striped(true)
-                .show(ui, |ui| {
-                    for (label, value) in readout_rows(trajectory, seen.state.units) {
-                        ui.add(egui::Label::new(RichText::new(label).weak()).extend());
-                        ui.add(egui::Label::new(value).wrap());
-                        ui.end_row();
-                    }
-                });
+            rows_table(ui, "readouts", readout_rows(trajectory, seen.state.units));
             let tracked = seen
                 .state
                 .serves
@@ -233,16 +224,7 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
                 ui.add_space(6.0);
                 ui.label(RichText::new("Tracked (Hawk-Eye) against the model").strong())
                     .on_hover_text(tracked.id.as_str());
-                egui::Grid::new("tracked readouts")
-                    .num_columns(2)
-                    .striped(true)
-                    .show(ui, |ui| {
-                        for (label, value) in tracked_rows(trajectory, tracked) {
-                            ui.add(egui::Label::new(RichText::new(label).weak()).extend());
-                            ui.add(egui::Label::new(value).wrap());
-                            ui.end_row();
-                        }
-                    });
+                rows_table(ui, "tracked readouts", tracked_rows(trajectory, tracked));
             }
             ui.add_space(6.0);
             ui.label(
@@ -253,5 +235,23 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
                 .small()
                 .weak(),
             );
+        });
+}
+
+/// Rows of (label, value) in two columns that share the panel's width: no column grows past
+/// half of it, so a longer value wraps instead of widening the panel (and shrinking the view)
+/// while a slider is dragged.
+fn rows_table(ui: &mut Ui, id: &str, rows: Vec<(&'static str, String)>) {
+    let column_px = ((ui.available_width() - ui.spacing().item_spacing.x) / 2.0).max(40.0);
+    egui::Grid::new(id)
+        .num_columns(2)
+        .striped(true)
+        .max_col_width(column_px)
+        .show(ui, |ui| {
+            for (label, value) in rows {
+                ui.add(egui::Label::new(RichText::new(label).weak()).wrap());
+                ui.add(egui::Label::new(value).wrap());
+                ui.end_row();
+            }
         });
 }
