@@ -439,7 +439,7 @@ impl Running {
                 if self.save_error.as_deref() != Some(&e.to_string()) {
                     log::error!("{e}");
                 }
-                self.ui.notice.say(format!("settings not saved: {e}"));
+                self.ui.notice.warn(format!("settings not saved: {e}"));
                 self.save_error = Some(e.to_string());
             }
         }

@@ -5,86 +5,26 @@
 
 mod ui_support;
 
-use egui::accesskit::Role;
-use egui::{Modifiers, PointerButton, Pos2};
-use egui_kittest::kittest::Queryable;
+use egui::{Modifiers, Pos2};
 use egui_kittest::Harness;
 use spinlab::ui::editor::decimals;
+use spinlab::ui::editor::ranges::ELEVATION_DEG;
 use spinlab::ui::value_slider::resolution;
-use spinlab::ui::{SpinLabUi, ViewImage};
-use ui_support::{paused, simulate};
+use spinlab::ui::SpinLabUi;
+use ui_support::{drag_slider, handle_x, move_to, paused, press, rail, simulate, window_at_60_hz};
 
-/// The window at 1280×800 with the default serve, paused, stepping 1/60 s a frame (as the
-/// window does, so that a double-click's two clicks fall within egui's 0.3 s), settled: the
-/// bottom panels take a few frames to reach their heights.
 fn harness() -> Harness<'static, SpinLabUi> {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_step_dt(1.0 / 60.0)
-        .build_ui_state(
-            |ui, app: &mut SpinLabUi| {
-                app.ui(ui, ViewImage::default());
-            },
-            SpinLabUi::new(paused()),
-        );
-    harness.run_steps(60);
-    harness
-}
-
-fn rail(harness: &Harness<'static, SpinLabUi>, label: &str) -> egui::Rect {
-    harness.get_by_role_and_label(Role::Slider, label).rect()
+    window_at_60_hz(paused())
 }
 
 fn elevation(harness: &Harness<'static, SpinLabUi>) -> f64 {
     harness.state().state.serves[0].elevation_deg
 }
 
-/// Where the handle of `label` is drawn for `value` over its rail `lo..=hi` (the handle's
-/// radius, 0.4 of the rail's height, is kept free at each end).
-fn handle_x(rect: egui::Rect, value: f64, (lo, hi): (f64, f64)) -> f32 {
-    let r = rect.height() * 0.4;
-    let span = rect.width() - 2.0 * r;
-    rect.left() + r + ((value - lo) / (hi - lo)) as f32 * span
-}
-
-fn press(harness: &mut Harness<'static, SpinLabUi>, at: Pos2, pressed: bool) {
-    harness.event(egui::Event::PointerButton {
-        pos: at,
-        button: PointerButton::Primary,
-        pressed,
-        modifiers: Modifiers::NONE,
-    });
-    harness.run_steps(1);
-}
-
-fn move_to(harness: &mut Harness<'static, SpinLabUi>, at: Pos2) {
-    harness.event(egui::Event::PointerMoved(at));
-    harness.run_steps(1);
-}
-
-/// Drags the elevation handle by `dx_px` (in one-pixel moves), Shift held or not; returns
-/// how far the value moved.
+/// Drags the elevation handle by `dx_px`, Shift held or not; returns how far it moved.
 fn drag_elevation(harness: &mut Harness<'static, SpinLabUi>, dx_px: i32, shift: bool) -> f64 {
-    let rect = rail(harness, "Elevation");
     let before = elevation(harness);
-    let start = Pos2::new(
-        handle_x(rect, before, spinlab::ui::editor::ranges::ELEVATION_DEG),
-        rect.center().y,
-    );
-    move_to(harness, start);
-    if shift {
-        harness.event(egui::Event::ModifiersChanged(Modifiers::SHIFT));
-    }
-    press(harness, start, true);
-    for px in 1..=dx_px.abs() {
-        move_to(
-            harness,
-            start + egui::vec2((px * dx_px.signum()) as f32, 0.0),
-        );
-    }
-    press(harness, start + egui::vec2(dx_px as f32, 0.0), false);
-    harness.event(egui::Event::ModifiersChanged(Modifiers::NONE));
-    harness.run_steps(1);
+    drag_slider(harness, "Elevation", before, ELEVATION_DEG, dx_px, shift);
     elevation(harness) - before
 }
 
@@ -136,10 +76,7 @@ fn arrow_keys_and_the_wheel_step_a_focused_slider_by_its_resolution() {
     let rect = rail(&harness, "Elevation");
     let before = elevation(&harness);
     // A click on the handle focuses the slider without moving it.
-    let at = Pos2::new(
-        handle_x(rect, before, spinlab::ui::editor::ranges::ELEVATION_DEG),
-        rect.center().y,
-    );
+    let at = Pos2::new(handle_x(rect, before, ELEVATION_DEG), rect.center().y);
     move_to(&mut harness, at);
     press(&mut harness, at, true);
     press(&mut harness, at, false);

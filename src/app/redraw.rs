@@ -18,18 +18,18 @@ impl Running {
             .flatten()
         {
             log::error!("{failure}");
-            self.ui.notice.say(failure);
+            self.ui.notice.warn(failure);
         }
         for done in self.screenshots.poll() {
-            self.ui.notice.say(match done.result {
-                Ok([w, h]) => format!(
+            self.ui.notice.report(match done.result {
+                Ok([w, h]) => Ok(format!(
                     "screenshot {w}×{h} saved to {} ({:.0} ms)",
                     done.request.path.display(),
                     done.elapsed_ms
-                ),
+                )),
                 Err(e) => {
                     self.ui.export.release_shot_path(&done.request.path);
-                    format!("screenshot not saved: {e}")
+                    Err(format!("screenshot not saved: {e}"))
                 }
             });
         }

@@ -14,8 +14,12 @@ use crate::render::ViewName;
 pub enum Command {
     /// Show this line in the notice.
     Say(String),
-    /// Put back the serve list as it was before its last change.
+    /// Take back the last edit of the serve list.
     Undo,
+    /// Make again the last edit undone.
+    Redo,
+    /// Show this error in the notice (it stays longer).
+    Warn(String),
     /// Read the serve set in this file (off the UI thread) and replace the list by it.
     Load(PathBuf),
     /// Aim the selected serve's first bounce at this court point (m), solved off the UI thread.
@@ -54,6 +58,11 @@ impl Commands {
     /// Asks for `text` to be shown in the notice.
     pub fn say(&mut self, text: impl Into<String>) {
         self.push(Command::Say(text.into()));
+    }
+
+    /// Asks for the error `text` to be shown in the notice.
+    pub fn warn(&mut self, text: impl Into<String>) {
+        self.push(Command::Warn(text.into()));
     }
 
     /// The commands given, oldest first, leaving none.

@@ -49,7 +49,7 @@ pub const ADD_ORDER: [&str; 5] = ["flat", "slice", "kick", "topspin", "second-se
 pub fn editor_ui(
     ui: &mut Ui,
     state: &mut UiState,
-    undo: &mut UndoStack,
+    undo: &UndoStack,
     loading: Option<(u64, u64)>,
     commands: &mut Commands,
 ) {

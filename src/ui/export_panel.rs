@@ -175,7 +175,7 @@ impl ExportWindow {
             ),
         };
         let path = next_free_path(&directory, stem, extension);
-        notice.say(saved(&path, save_text(&path, &text)));
+        notice.report(saved(&path, save_text(&path, &text)));
     }
 }
 
@@ -239,10 +239,13 @@ fn export_ui(ui: &mut Ui, export: &mut ExportSettings) -> Option<ExportAction> {
     action
 }
 
-fn saved(path: &Path, result: Result<(), crate::atomic_file::WriteError>) -> String {
+fn saved(
+    path: &Path,
+    result: Result<(), crate::atomic_file::WriteError>,
+) -> Result<String, String> {
     match result {
-        Ok(()) => format!("saved {}", path.display()),
-        Err(e) => e.to_string(),
+        Ok(()) => Ok(format!("saved {}", path.display())),
+        Err(e) => Err(e.to_string()),
     }
 }
 

@@ -11,6 +11,7 @@ pub mod camera_rig;
 pub mod command;
 pub mod compare_table;
 pub mod conditions;
+mod edit_names;
 pub mod editor;
 pub mod export_panel;
 pub mod loaded_serve;
@@ -48,7 +49,7 @@ pub use notice::Notice;
 pub use serve_edit::{Conditions, ServeEdit};
 pub use state::{CompareSettings, PanelLayout, UiState, STATE_VERSION};
 pub use timeline::Playback;
-pub use undo::UndoStack;
+pub use undo::{History, UndoStack};
 pub use units::SpeedUnit;
 pub use view_request::{PaneRequest, ViewImage, ViewRequest};
 
@@ -70,7 +71,7 @@ pub struct SpinLabUi {
     /// What the window shows beyond the saved state: cameras, results, the map, the aim mode.
     /// A screenshot clones it whole ([`Self::screenshot_copy`]).
     pub shown: view_state::ViewState,
-    /// Earlier serve lists (and selections), for Undo (Ctrl+Z).
+    /// Every edit of the serve list, for Undo (Ctrl+Z) and Redo (Ctrl+Shift+Z, Ctrl+Y).
     pub undo: UndoStack,
     /// The message for the user (e.g. the settings file was replaced), until dismissed.
     pub notice: Notice,
@@ -149,7 +150,7 @@ impl SpinLabUi {
                     .is_none_or(|old| w.generation >= old.generation);
                 if newer {
                     if let Err(e) = &w.window {
-                        self.notice.say(format!("service window: {e}"));
+                        self.notice.warn(format!("service window: {e}"));
                     }
                     self.shown.window = Some(w);
                 }
@@ -158,7 +159,7 @@ impl SpinLabUi {
                 Some(Ok((index, elevation_deg, azimuth_deg))) => {
                     self.aimed(index, elevation_deg, azimuth_deg, a.target_m);
                 }
-                Some(Err(message)) => self.notice.say(message),
+                Some(Err(message)) => self.notice.warn(message),
                 _ => {}
             },
         }
@@ -201,7 +202,10 @@ impl SpinLabUi {
         if index >= self.state.serves.len() {
             return false;
         }
-        self.undo.remember(&self.state);
+        self.undo.name_next(format!(
+            "the aim of {} (elevation {elevation_deg:+.2}°, azimuth {azimuth_deg:+.2}°)",
+            self.state.serves[index].name
+        ));
         let serve = &mut self.state.serves[index];
         serve.elevation_deg = elevation_deg;
         serve.azimuth_deg = azimuth_deg;
@@ -218,11 +222,15 @@ impl SpinLabUi {
         for command in commands {
             match command {
                 Command::Say(text) => self.notice.say(text),
-                Command::Undo => {
-                    if !self.undo_last() {
-                        self.notice.say("nothing to undo");
-                    }
-                }
+                Command::Warn(text) => self.notice.warn(text),
+                Command::Undo => match self.undo.undo(&mut self.state) {
+                    Some(what) => self.notice.say(format!("undid {what}")),
+                    None => self.notice.say("nothing to undo"),
+                },
+                Command::Redo => match self.undo.redo(&mut self.state) {
+                    Some(what) => self.notice.say(format!("redid {what}")),
+                    None => self.notice.say("nothing to redo"),
+                },
                 Command::Load(path) => self.start_load(path),
                 Command::AimAt(target_m) => self.aim_selected_at(target_m),
                 Command::SetAim {
@@ -381,7 +389,7 @@ impl SpinLabUi {
             .default_size(self.state.layout.editor_width)
             .size_range(state::EDITOR_WIDTH.0..=state::EDITOR_WIDTH.1)
             .show(ui, |ui| {
-                editor::editor_ui(ui, &mut self.state, &mut self.undo, loading, &mut commands)
+                editor::editor_ui(ui, &mut self.state, &self.undo, loading, &mut commands)
             });
         self.state.layout.editor_width = editor.response.rect.width();
         let readouts = egui::Panel::right("readouts")
@@ -435,6 +443,10 @@ impl SpinLabUi {
         let results = self.shown.results.clone();
         placement_panel::placement_window(&ctx, &mut self.state, results.as_deref());
         self.apply(commands.take());
+        // Every edit of the list becomes one undo step once the pointer is up and no text is
+        // being typed: a drag is one step however long.
+        let settled = !ctx.input(|i| i.pointer.any_down()) && !ctx.text_edit_focused();
+        self.undo.observe(&self.state, settled, self.state.units);
         self.notice.overlay(&ctx, view_rect);
         // Where the camera is heading, if it moves: a named view saved mid-move would come
         // back lit on a camera short of it.

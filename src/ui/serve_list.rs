@@ -21,11 +21,10 @@ pub fn unused_colour(serves: &[ServeEdit]) -> u32 {
 }
 
 /// Adds `serve` at the end (in an unused colour, visible) and selects it.
-pub fn add_serve(state: &mut UiState, undo: &mut UndoStack, mut serve: ServeEdit) {
+pub fn add_serve(state: &mut UiState, mut serve: ServeEdit) {
     if state.serves.len() >= MAX_SERVES {
         return;
     }
-    undo.remember(state);
     serve.colour_srgb = unused_colour(&state.serves);
     serve.visible = true;
     state.serves.push(serve);
@@ -33,7 +32,7 @@ pub fn add_serve(state: &mut UiState, undo: &mut UndoStack, mut serve: ServeEdit
 }
 
 /// Duplicates the selected serve right after it and selects the copy.
-pub fn duplicate_selected(state: &mut UiState, undo: &mut UndoStack) {
+pub fn duplicate_selected(state: &mut UiState) {
     if state.serves.len() >= MAX_SERVES {
         return;
     }
@@ -44,23 +43,21 @@ pub fn duplicate_selected(state: &mut UiState, undo: &mut UndoStack) {
     copy.name = format!("{} (copy)", original.name);
     copy.colour_srgb = unused_colour(&state.serves);
     let at = state.selected + 1;
-    undo.remember(state);
     state.serves.insert(at, copy);
     state.selected = at;
 }
 
 /// Deletes the selected serve (never the last one); Undo brings it back.
-pub fn delete_selected(state: &mut UiState, undo: &mut UndoStack) {
+pub fn delete_selected(state: &mut UiState) {
     if state.serves.len() <= 1 {
         return;
     }
-    undo.remember(state);
     state.serves.remove(state.selected);
     state.selected = state.selected.min(state.serves.len() - 1);
 }
 
 /// Moves the selected serve one place up (`-1`) or down (`+1`) the list.
-pub fn move_selected(state: &mut UiState, undo: &mut UndoStack, by: isize) {
+pub fn move_selected(state: &mut UiState, by: isize) {
     let from = state.selected;
     let Some(to) = from.checked_add_signed(by) else {
         return;
@@ -68,7 +65,6 @@ pub fn move_selected(state: &mut UiState, undo: &mut UndoStack, by: isize) {
     if to >= state.serves.len() {
         return;
     }
-    undo.remember(state);
     state.serves.swap(from, to);
     state.selected = to;
 }
@@ -112,19 +108,35 @@ fn serve_row(ui: &mut Ui, state: &mut UiState, i: usize, scroll_to: bool) {
 pub fn serve_list_ui(
     ui: &mut Ui,
     state: &mut UiState,
-    undo: &mut UndoStack,
+    undo: &UndoStack,
     loading: Option<(u64, u64)>,
     commands: &mut Commands,
 ) {
     ui.horizontal(|ui| {
         ui.heading("Serves");
-        let can_undo = !undo.is_empty();
+        let undo_hint = undo.next_undo().map_or_else(
+            || "Nothing to undo".to_string(),
+            |what| format!("Undo {what} (Ctrl+Z)"),
+        );
         if ui
-            .add_enabled(can_undo, egui::Button::new("Undo").small())
-            .on_hover_text("Undo the last change to the list (Ctrl+Z)")
+            .add_enabled(!undo.is_empty(), egui::Button::new("Undo").small())
+            .on_hover_text(undo_hint)
+            .on_disabled_hover_text("Nothing to undo")
             .clicked()
         {
             commands.push(Command::Undo);
+        }
+        let redo_hint = undo.next_redo().map_or_else(
+            || "Nothing to redo".to_string(),
+            |what| format!("Redo {what} (Ctrl+Shift+Z, Ctrl+Y)"),
+        );
+        if ui
+            .add_enabled(!undo.nothing_to_redo(), egui::Button::new("Redo").small())
+            .on_hover_text(redo_hint)
+            .on_disabled_hover_text("Nothing to redo")
+            .clicked()
+        {
+            commands.push(Command::Redo);
         }
     });
     // A tracked match fills the list: choose by server, serve and side (the placement panel
@@ -171,26 +183,26 @@ pub fn serve_list_ui(
             .on_hover_text("A copy of the selected serve, to change one thing")
             .clicked()
         {
-            duplicate_selected(state, undo);
+            duplicate_selected(state);
         }
         if ui
             .add_enabled(count > 1, egui::Button::new("Delete"))
             .on_hover_text("Delete the selected serve (Undo brings it back)")
             .clicked()
         {
-            delete_selected(state, undo);
+            delete_selected(state);
         }
         if ui
             .add_enabled(state.selected > 0, egui::Button::new("Move up"))
             .clicked()
         {
-            move_selected(state, undo, -1);
+            move_selected(state, -1);
         }
         if ui
             .add_enabled(state.selected + 1 < count, egui::Button::new("Move down"))
             .clicked()
         {
-            move_selected(state, undo, 1);
+            move_selected(state, 1);
         }
     });
     ui.horizontal_wrapped(|ui| {
@@ -204,7 +216,6 @@ pub fn serve_list_ui(
                 let n = state.serves.len() + 1;
                 add_serve(
                     state,
-                    undo,
                     ServeEdit {
                         name: format!("serve {n}"),
                         ..current
@@ -219,8 +230,8 @@ pub fn serve_list_ui(
                     for name in presets::names() {
                         if ui.selectable_label(false, name).clicked() {
                             match ServeEdit::from_preset(name) {
-                                Ok(serve) => add_serve(state, undo, serve),
-                                Err(e) => commands.say(format!("preset {name}: {e}")),
+                                Ok(serve) => add_serve(state, serve),
+                                Err(e) => commands.warn(format!("preset {name}: {e}")),
                             }
                         }
                     }
@@ -267,10 +278,14 @@ fn set_file_row(
             .add_enabled(has_path, egui::Button::new("Save"))
             .clicked()
         {
-            commands.say(match save_set(state, &path) {
-                Ok(()) => format!("saved {} serves to {}", state.serves.len(), path.display()),
-                Err(e) => format!("not saved: {e}"),
-            });
+            match save_set(state, &path) {
+                Ok(()) => commands.say(format!(
+                    "saved {} serves to {}",
+                    state.serves.len(),
+                    path.display()
+                )),
+                Err(e) => commands.warn(format!("not saved: {e}")),
+            }
         }
     });
     if let Some((done, total)) = loading.filter(|(_, total)| *total > 0) {

@@ -4,9 +4,9 @@
 use super::{set_loading, ServeEdit, SpinLabUi};
 
 impl SpinLabUi {
-    /// Puts back the serve list as it was before the last change; false if there is none.
+    /// Takes back the last edit of the serve list; false if there is none.
     pub fn undo_last(&mut self) -> bool {
-        self.undo.undo(&mut self.state)
+        self.undo.undo(&mut self.state).is_some()
     }
 
     /// Starts loading the serve set in `path` (read on a thread of its own; see
@@ -31,11 +31,11 @@ impl SpinLabUi {
         let path = pending.path().to_path_buf();
         self.loading = None;
         let said = match loaded.and_then(|l| Ok((self.take_set(&path, &l.set)?, l.note))) {
-            Ok((n, None)) => format!("loaded {n} serves from {}", path.display()),
-            Ok((n, Some(note))) => format!("loaded {n} serves from {}; {note}", path.display()),
-            Err(e) => format!("not loaded, the list is unchanged: {e}"),
+            Ok((n, None)) => Ok(format!("loaded {n} serves from {}", path.display())),
+            Ok((n, Some(note))) => Ok(format!("loaded {n} serves from {}; {note}", path.display())),
+            Err(e) => Err(format!("not loaded, the list is unchanged: {e}")),
         };
-        self.notice.say(said);
+        self.notice.report(said);
     }
 
     /// Replaces the list by `set`, read from `path`; on any error the list is kept as it was
@@ -51,7 +51,8 @@ impl SpinLabUi {
             .map(ServeEdit::from_set_serve)
             .collect::<Result<_, _>>()
             .map_err(|e| format!("{}: {e}", path.display()))?;
-        self.undo.remember(&self.state);
+        self.undo
+            .name_next(format!("the Load of {}", path.display()));
         let count = serves.len();
         self.state.serves = serves;
         self.state.selected = 0;

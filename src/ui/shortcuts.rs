@@ -9,7 +9,7 @@ use super::command::{Command, Commands};
 use super::UiState;
 
 /// Every shortcut and what it does, as the help window lists them.
-pub const SHORTCUTS: [(&str, &str); 18] = [
+pub const SHORTCUTS: [(&str, &str); 22] = [
     ("Space", "play / pause"),
     ("R", "restart"),
     ("Left / Right arrow", "one frame back / on"),
@@ -27,7 +27,17 @@ pub const SHORTCUTS: [(&str, &str); 18] = [
     ("W", "service window panel"),
     ("P", "placement panel (where the serves bounced)"),
     ("Ctrl + click the court", "aim the selected serve there"),
-    ("Ctrl + Z", "undo the last change to the serve list"),
+    (
+        "Ctrl + Z",
+        "undo the last edit (a drag, a typed value, a preset, the list, an aim)",
+    ),
+    ("Ctrl + Shift + Z, Ctrl + Y", "redo what was undone"),
+    (
+        "Click a slider, then the arrow keys or the wheel",
+        "step it by its resolution",
+    ),
+    ("Shift + drag a slider", "a tenth of the speed"),
+    ("Double click a slider", "back to the preset's value"),
     ("F1 or ?", "this help"),
     ("Esc", "close this help, or the Export window"),
     ("Ctrl + Q", "quit (the state is saved)"),
@@ -46,8 +56,17 @@ pub fn handle(
     if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Q)) {
         commands.push(Command::Quit);
     }
-    if ctx.egui_wants_keyboard_input() {
+    // Typing (a name, a number) keeps its keys; a focused slider keeps only the arrows.
+    if ctx.text_edit_focused() {
         return;
+    }
+    let widget_focused = ctx.egui_wants_keyboard_input();
+    // Redo first: egui's match of Ctrl+Z ignores a held Shift.
+    if ctx.input_mut(|i| {
+        i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)
+            || i.consume_key(Modifiers::COMMAND, Key::Y)
+    }) {
+        commands.push(Command::Redo);
     }
     if ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND, Key::Z)) {
         commands.push(Command::Undo);
@@ -74,12 +93,19 @@ pub fn handle(
     let presses = |modifiers: Modifiers, key: Key| {
         ctx.input_mut(|i| i.count_and_consume_key(modifiers, key)) as f64
     };
+    let presses = |modifiers: Modifiers, key: Key| {
+        if widget_focused {
+            0.0
+        } else {
+            presses(modifiers, key)
+        }
+    };
     let shifted_steps =
         presses(Modifiers::SHIFT, Key::ArrowRight) - presses(Modifiers::SHIFT, Key::ArrowLeft);
     let frame_steps =
         presses(Modifiers::NONE, Key::ArrowRight) - presses(Modifiers::NONE, Key::ArrowLeft);
     let frames = 6.0 * shifted_steps + frame_steps;
-    if frames != 0.0 {
+    if frames != 0.0 && !widget_focused {
         state.playback.step(frames, end_s);
     }
     let question = ctx.input(|i| {

@@ -81,14 +81,14 @@ pub fn timeline_ui(ui: &mut Ui, playback: &mut Playback, end_s: f64) {
         }
         if ui
             .button("< Frame")
-            .on_hover_text("One frame back (←)")
+            .on_hover_text("One frame back (Left arrow)")
             .clicked()
         {
             playback.step(-1.0, end_s);
         }
         if ui
             .button("Frame >")
-            .on_hover_text("One frame on (→)")
+            .on_hover_text("One frame on (Right arrow)")
             .clicked()
         {
             playback.step(1.0, end_s);
