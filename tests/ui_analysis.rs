@@ -106,3 +106,31 @@ fn aiming_at_a_court_point_moves_the_serve_there_and_undo_takes_it_back() {
         app.notice
     );
 }
+
+#[test]
+fn the_maps_hover_read_out_is_a_line_of_the_docked_panel_never_cut() {
+    // Issue 20: the read-out was a tooltip, cut off at the window's edge.
+    let mut state = paused();
+    state.window_panel.open = true;
+    state.window_panel.grid = 51;
+    let mut harness = harness(state);
+    let mut thread = AnalysisThread::spawn(|| {}).unwrap();
+    harness.run_steps(2);
+    pump(&mut harness, &mut thread);
+    let map = harness.get_by_label_contains("hover over the map").rect();
+    // Hover the map's centre (the map is the image above the read-out's line).
+    let at = egui::pos2(map.center().x, map.top() - 60.0);
+    harness.hover_at(at);
+    harness.run_steps(2);
+    // "elevation −6.12°, azimuth −2.50°: in at (−1.20, 17.10) m, margin +640 mm".
+    let read_out = harness.get_by_label_contains("°: ").rect();
+    let panel_right = 1280.0 - harness.state().state.layout.readouts_width;
+    let panel_left = panel_right - harness.state().state.layout.window_panel_width;
+    assert!(
+        read_out.left() >= panel_left - 1.0 && read_out.right() <= panel_right + 1.0,
+        "read-out {read_out:?} beyond the panel's {panel_left}..{panel_right}"
+    );
+    assert!(harness
+        .query_by_label_contains("hover over the map")
+        .is_none());
+}

@@ -38,6 +38,26 @@ const PRESETS: [(&str, &str); 11] = [
     ),
 ];
 
+/// What begins the name of each of the seed program's presets (its serves and its test
+/// fixtures), kept apart from the coaching presets in the window's pickers.
+pub const SEED_PREFIX: &str = "seed-";
+
+/// The coaching presets: a flat, slice, kick, topspin and second serve.
+pub fn coaching_names() -> Vec<&'static str> {
+    names()
+        .into_iter()
+        .filter(|n| !n.starts_with(SEED_PREFIX))
+        .collect()
+}
+
+/// The seed program's presets (its own serves and the cases its tests fly).
+pub fn seed_names() -> Vec<&'static str> {
+    names()
+        .into_iter()
+        .filter(|n| n.starts_with(SEED_PREFIX))
+        .collect()
+}
+
 /// The preset names.
 pub fn names() -> Vec<&'static str> {
     PRESETS.iter().map(|(n, _)| *n).collect()

@@ -7,7 +7,7 @@ use crate::physics::aero::AeroModel;
 use crate::physics::bounce::BounceModel;
 use crate::physics::surface::{SurfacePreset, SurfaceTerm};
 use crate::physics::units::kmh_to_mps;
-use crate::serve_file::{accepted, presets};
+use crate::serve_file::accepted;
 use strum::IntoEnumIterator;
 
 use super::command::Commands;
@@ -106,25 +106,59 @@ fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
         };
         ComboBox::from_label("Preset")
             .selected_text(shown)
+            .height(480.0)
             .show_ui(ui, |ui| {
-                for name in presets::names() {
-                    if ui.selectable_label(serve.name == name, name).clicked() {
-                        match ServeEdit::from_preset(name) {
-                            // The preset's launch and model; the list's colour, visibility
-                            // and the serve's court stay.
-                            Ok(preset) => {
-                                *serve = ServeEdit {
-                                    colour_srgb: serve.colour_srgb,
-                                    visible: serve.visible,
-                                    conditions: serve.conditions.clone(),
-                                    ..preset
+                for (group, names) in ServeEdit::preset_groups() {
+                    ui.label(RichText::new(group).small().weak());
+                    for name in names {
+                        if ui.selectable_label(serve.name == name, &name).clicked() {
+                            match ServeEdit::from_preset(&name) {
+                                // The preset's launch and model; the list's colour, visibility
+                                // and the serve's court stay.
+                                Ok(preset) => {
+                                    *serve = ServeEdit {
+                                        colour_srgb: serve.colour_srgb,
+                                        visible: serve.visible,
+                                        conditions: serve.conditions.clone(),
+                                        ..preset
+                                    }
                                 }
+                                Err(e) => log::error!("preset {name}: {e}"),
                             }
-                            Err(e) => log::error!("preset {name}: {e}"),
                         }
                     }
+                    ui.separator();
                 }
             });
+    });
+    mirror_row(ui, serve);
+}
+
+/// The serve's court and hand, and the buttons that mirror it to the other of each.
+fn mirror_row(ui: &mut Ui, serve: &mut ServeEdit) {
+    ui.horizontal_wrapped(|ui| {
+        let side = serve.court_side();
+        ui.label(format!("From the {} court", side.name()));
+        if ui
+            .button("Other court")
+            .on_hover_text(
+                "Serve from the other half (deuce to ad, or back): the contact point and the aim mirrored \
+                 about the centre line, the spins kept",
+            )
+            .clicked()
+        {
+            *serve = serve.other_court();
+        }
+        if ui
+            .button("Other hand")
+            .on_hover_text(
+                "The same serve by the other hand (right to left, or back): sidespin and gyro spin \
+                 mirrored; with Other court, the exact mirror image",
+            )
+            .clicked()
+        {
+            *serve = serve.other_hand();
+        }
     });
 }
 

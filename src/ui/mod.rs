@@ -15,6 +15,7 @@ mod edit_names;
 pub mod editor;
 pub mod export_panel;
 pub mod loaded_serve;
+pub mod mirror;
 pub mod notice;
 pub mod placement_panel;
 pub mod plots;
@@ -424,6 +425,8 @@ impl SpinLabUi {
                 .show(ui, |ui| plots::plots_ui(ui, self.seen()));
             self.state.layout.plots_height = plots.response.rect.height();
         }
+        self.analysis
+            .window_ui(ui, &mut self.state, &mut self.shown, &mut commands);
         let central = egui::CentralPanel::no_frame().show(ui, |ui| {
             view::view_ui(ui, &self.state, &mut self.shown, image, &mut commands)
         });
@@ -438,8 +441,6 @@ impl SpinLabUi {
             };
             self.export.perform(action, seen, &mut self.notice);
         }
-        self.analysis
-            .window_ui(&ctx, &mut self.state, &mut self.shown, &mut commands);
         let results = self.shown.results.clone();
         placement_panel::placement_window(&ctx, &mut self.state, results.as_deref());
         self.apply(commands.take());

@@ -114,10 +114,42 @@ impl ServeEdit {
         }
     }
 
-    /// The shipped preset `name`, as the editor shows it.
+    /// The shipped preset `name`, as the editor shows it, or the left-handed version of a
+    /// coaching preset ("kick (left-handed)", [`super::mirror::left_handed`]).
     pub fn from_preset(name: &str) -> Result<Self, ServeFileError> {
+        if let Some(base) = name.strip_suffix(super::mirror::LEFT_HANDED) {
+            if presets::coaching_names().contains(&base) {
+                return Ok(super::mirror::left_handed(&Self::from_preset(base)?));
+            }
+        }
         let serve = presets::serve(name)?;
         Ok(Self::from_named_serve(&serve))
+    }
+
+    /// The presets the window offers, in groups: the coaching presets and their left-handed
+    /// versions, then the seed program's.
+    pub fn preset_groups() -> [(&'static str, Vec<String>); 3] {
+        let coaching = presets::coaching_names();
+        [
+            (
+                "Coaching (right-handed)",
+                coaching.iter().map(|n| (*n).to_owned()).collect(),
+            ),
+            (
+                "Coaching (left-handed)",
+                coaching
+                    .iter()
+                    .map(|n| format!("{n}{}", super::mirror::LEFT_HANDED))
+                    .collect(),
+            ),
+            (
+                "Seed program (its serves and test cases)",
+                presets::seed_names()
+                    .iter()
+                    .map(|n| (*n).to_owned())
+                    .collect(),
+            ),
+        ]
     }
 
     /// A resolved serve as the editor shows it (raw velocity and spin vectors are turned into

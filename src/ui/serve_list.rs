@@ -5,7 +5,6 @@
 use egui::{ComboBox, RichText, Ui};
 
 use crate::render::palette;
-use crate::serve_file::presets;
 
 use super::command::{Command, Commands};
 use super::serve_edit::ServeEdit;
@@ -224,18 +223,27 @@ pub fn serve_list_ui(
             }
         }
         ui.add_enabled_ui(can_add, |ui| {
-            ComboBox::from_label("Add preset")
-                .selected_text("+ preset")
+            let picker = ComboBox::from_id_salt("Add preset")
+                .selected_text("Add preset…")
+                .height(480.0)
                 .show_ui(ui, |ui| {
-                    for name in presets::names() {
-                        if ui.selectable_label(false, name).clicked() {
-                            match ServeEdit::from_preset(name) {
-                                Ok(serve) => add_serve(state, serve),
-                                Err(e) => commands.warn(format!("preset {name}: {e}")),
+                    for (group, names) in ServeEdit::preset_groups() {
+                        ui.label(RichText::new(group).small().weak());
+                        for name in names {
+                            if ui.selectable_label(false, &name).clicked() {
+                                match ServeEdit::from_preset(&name) {
+                                    Ok(serve) => add_serve(state, serve),
+                                    Err(e) => commands.warn(format!("preset {name}: {e}")),
+                                }
                             }
                         }
+                        ui.separator();
                     }
                 });
+            // Its text says what it does; screen readers get the same name.
+            picker.response.widget_info(|| {
+                egui::WidgetInfo::labeled(egui::WidgetType::ComboBox, true, "Add preset")
+            });
         });
     });
     if count >= MAX_SERVES {

@@ -43,6 +43,8 @@ pub struct PanelLayout {
     pub readouts_width: f32,
     /// Height of the plots (points).
     pub plots_height: f32,
+    /// Width of the service-window panel, docked beside the view (points).
+    pub window_panel_width: f32,
     /// Show the plots.
     pub show_plots: bool,
     /// egui's dark theme (else light).
@@ -57,6 +59,7 @@ impl Default for PanelLayout {
             editor_width: 300.0,
             readouts_width: 250.0,
             plots_height: 170.0,
+            window_panel_width: 290.0,
             show_plots: true,
             dark_theme: true,
             window_size: [1280.0, 800.0],
@@ -126,6 +129,8 @@ impl Default for UiState {
 pub const EDITOR_WIDTH: (f32, f32) = (240.0, 420.0);
 /// The readouts' width (points).
 pub const READOUTS_WIDTH: (f32, f32) = (200.0, 340.0);
+/// The service-window panel's width (points).
+pub const WINDOW_PANEL_WIDTH: (f32, f32) = (250.0, 420.0);
 /// The plots' height (points).
 pub const PLOTS_HEIGHT: (f32, f32) = (110.0, 400.0);
 /// The window's saved inner size (points, each side).
@@ -193,6 +198,11 @@ impl UiState {
             any_panel,
         )?;
         within("layout.plots_height", f64::from(l.plots_height), any_panel)?;
+        within(
+            "layout.window_panel_width",
+            f64::from(l.window_panel_width),
+            any_panel,
+        )?;
         for (side, v) in ["width", "height"].iter().zip(l.window_size) {
             within(
                 &format!("layout.window_size.{side}"),
@@ -237,6 +247,9 @@ impl UiState {
         l.editor_width = l.editor_width.clamp(EDITOR_WIDTH.0, EDITOR_WIDTH.1);
         l.readouts_width = l.readouts_width.clamp(READOUTS_WIDTH.0, READOUTS_WIDTH.1);
         l.plots_height = l.plots_height.clamp(PLOTS_HEIGHT.0, PLOTS_HEIGHT.1);
+        l.window_panel_width = l
+            .window_panel_width
+            .clamp(WINDOW_PANEL_WIDTH.0, WINDOW_PANEL_WIDTH.1);
         self.selected = self.selected.min(self.serves.len() - 1);
         self
     }

@@ -25,11 +25,6 @@ pub fn top_bar(
                     .on_hover_text(format!("Speeds shown and typed in {}", unit.symbol()));
             }
             ui.separator();
-            // Toggles rather than boxes: narrower, so that the bar keeps one row in Split at
-            // 1280 px with every panel's switch on it.
-            ui.toggle_value(&mut state.layout.show_plots, "Plots");
-            ui.toggle_value(&mut state.compare.show_table, "Compare");
-            ui.add_space(6.0);
             ui.selectable_value(&mut state.compare.layout, Layout::Overlay, "Overlay")
                 .on_hover_text("Every visible serve in one view");
             ui.selectable_value(&mut state.compare.layout, Layout::Split, "Split")
@@ -68,7 +63,7 @@ pub fn top_bar(
                     commands.push(Command::GoToView(view));
                 }
             }
-            ui.toggle_value(&mut state.window_panel.open, "Window")
+            ui.toggle_value(&mut state.window_panel.open, "Service window")
                 .on_hover_text("The service window: launch angles that land in the box (W)");
             ui.toggle_value(&mut state.placement.open, "Placement")
                 .on_hover_text("Where the list's serves bounced, on the service boxes (P)");
@@ -86,7 +81,7 @@ pub fn top_bar(
     });
 }
 
-/// The "View" menu: the theme, and the figures for scale on or off with where the receiver
+/// The "View" menu: the plots and the comparison table, the theme, and the figures for scale on or off with where the receiver
 /// stands (ranges from `crate::players`).
 fn view_menu(ui: &mut egui::Ui, state: &mut UiState) {
     use crate::players::{RECEIVER_BEHIND_RANGE_M, RECEIVER_X_RANGE_M};
@@ -95,6 +90,11 @@ fn view_menu(ui: &mut egui::Ui, state: &mut UiState) {
         .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
     let menu = egui::containers::menu::MenuButton::new("View").config(config);
     menu.ui(ui, |ui| {
+        // The bottom panels' switches live here: the bar keeps one row in Split at 1280 px
+        // with "Service window" named in full.
+        ui.checkbox(&mut state.layout.show_plots, "Plots");
+        ui.checkbox(&mut state.compare.show_table, "Comparison table");
+        ui.separator();
         ui.checkbox(&mut state.layout.dark_theme, "Dark theme");
         ui.separator();
         let players = &mut state.players;

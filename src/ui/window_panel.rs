@@ -142,6 +142,7 @@ impl WindowPanel {
             painter.line_segment([aim - Vec2::Y * 7.0, aim + Vec2::Y * 7.0], stroke);
         }
         let mut action = None;
+        let mut read_out = "hover over the map to read a launch; click to aim there".to_string();
         if let Some(p) = response.hover_pos() {
             // The cell under the pointer, read and aimed at its own angles: a click gives the
             // landing the hover shows.
@@ -158,7 +159,7 @@ impl WindowPanel {
                 ),
                 _ => format!("elevation {el:+.2}°, azimuth {az:+.2}°: {}", cell.outcome.name()),
             };
-            response.clone().on_hover_text(text);
+            read_out = text;
             if response.clicked() {
                 action = Some(WindowPanelAction::AimAt {
                     elevation_deg: el,
@@ -166,6 +167,13 @@ impl WindowPanel {
                 });
             }
         }
+        // Under the map, in the panel's width (a tooltip was cut off at the window's edge);
+        // two lines kept for it so the panel does not jump as the pointer moves.
+        let line = ui.text_style_height(&egui::TextStyle::Body);
+        ui.add_sized(
+            [ui.available_width(), 2.0 * line + 4.0],
+            egui::Label::new(egui::RichText::new(read_out).strong()).wrap(),
+        );
         ui.label(format!(
             "elevation {:+.1}° (bottom) to {:+.1}° (top), azimuth {:+.1}° (left) to {:+.1}° (right)",
             grid.elevation.min_deg, grid.elevation.max_deg, grid.azimuth.min_deg, grid.azimuth.max_deg
@@ -328,12 +336,12 @@ impl AnalysisLink {
 }
 
 impl AnalysisLink {
-    /// The service-window panel, as a floating window while `state` has it open: asks for the
+    /// The service-window panel, docked beside the 3D view while `state` has it open: asks for the
     /// selected serve's map, shows the newest one `shown` holds, and asks in `commands` for the
     /// aim a click on the map picks.
     pub fn window_ui(
         &mut self,
-        ctx: &egui::Context,
+        ui: &mut egui::Ui,
         state: &mut UiState,
         shown: &mut ViewState,
         commands: &mut Commands,
@@ -351,28 +359,39 @@ impl AnalysisLink {
         // The result's Arc, not the map: no copy of 40,000 cells per frame.
         let map = shown.window.clone();
         let stale = selected.as_ref().is_some_and(|s| shown.is_stale(s));
-        // First shown at the top right of the 3D view, clear of the notice line and the
-        // serve's legend.
-        let top_right = egui::pos2(
-            ctx.content_rect().right() - state.layout.readouts_width - 16.0,
-            90.0,
-        );
-        egui::Window::new("Service window")
-            .open(&mut open)
-            .default_width(300.0)
-            .pivot(egui::Align2::RIGHT_TOP)
-            .default_pos(top_right)
-            .show(ctx, |ui| {
-                ui.label("Launch angles that land in the box (click to aim there)");
-                let window = map
-                    .as_ref()
-                    .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
-                action = self.panel.show(ui, &mut panel, window, stale);
-                ui.checkbox(
-                    &mut shown.aim_mode,
-                    "click the court to aim (or Ctrl + click)",
-                );
+        // Docked beside the view, between it and the readouts: floating, it covered the very
+        // box where its landing cloud is drawn.
+        let docked = egui::Panel::right("service window")
+            .resizable(true)
+            .default_size(state.layout.window_panel_width)
+            .size_range(super::state::WINDOW_PANEL_WIDTH.0..=super::state::WINDOW_PANEL_WIDTH.1)
+            .show(ui, |ui| {
+                ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
+                ui.horizontal(|ui| {
+                    ui.heading("Service window");
+                    if ui
+                        .small_button("close")
+                        .on_hover_text("Close the service window (W)")
+                        .clicked()
+                    {
+                        open = false;
+                    }
+                });
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| {
+                        ui.label("Launch angles that land in the box (click to aim there)");
+                        let window = map
+                            .as_ref()
+                            .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
+                        action = self.panel.show(ui, &mut panel, window, stale);
+                        ui.checkbox(
+                            &mut shown.aim_mode,
+                            "click the court to aim (or Ctrl + click)",
+                        );
+                    });
             });
+        state.layout.window_panel_width = docked.response.rect.width();
         if panel.grid != state.window_panel.grid {
             self.invalidate();
         }
