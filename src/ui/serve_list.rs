@@ -242,7 +242,7 @@ pub fn serve_list_ui(
                 });
             // Its text says what it does; screen readers get the same name.
             picker.response.widget_info(|| {
-                egui::WidgetInfo::labeled(egui::WidgetType::ComboBox, true, "Add preset")
+                egui::WidgetInfo::labeled(egui::Role::ComboBox, true, "Add preset")
             });
         });
     });
