@@ -7,8 +7,14 @@ use crate::physics::CallResult;
 
 /// Paints the verdict box in the top right corner of `pane` (points); the legend has the top
 /// left, the mark the middle.
-pub fn paint(painter: &egui::Painter, pane: Rect, result: CallResult, margin_mm: f64) {
-    let text = crate::compose::verdict_line(result, margin_mm);
+pub fn paint(
+    painter: &egui::Painter,
+    pane: Rect,
+    result: CallResult,
+    margin_mm: f64,
+    lengths: crate::lengths::LengthUnits,
+) {
+    let text = crate::compose::verdict_line(result, margin_mm, lengths);
     let galley = painter.layout_no_wrap(text, FontId::proportional(32.0), Color32::WHITE);
     let size = galley.size() + egui::vec2(32.0, 12.0);
     let rect = Rect::from_min_size(

@@ -66,9 +66,14 @@ pub fn verdict(result: crate::physics::CallResult) -> (&'static str, [u8; 3]) {
     }
 }
 
-/// The call close-up's headline: "IN +404 mm".
-pub fn verdict_line(result: crate::physics::CallResult, margin_mm: f64) -> String {
-    format!("{} {margin_mm:+.0} mm", verdict(result).0)
+/// A call with its margin as a replay graphic writes it: "IN +37 mm", "OUT -3.19 m"
+/// ([`crate::lengths::LengthUnits::margin`]).
+pub fn verdict_line(
+    result: crate::physics::CallResult,
+    margin_mm: f64,
+    lengths: crate::lengths::LengthUnits,
+) -> String {
+    format!("{} {}", verdict(result).0, lengths.margin(margin_mm))
 }
 
 #[cfg(test)]

@@ -30,6 +30,7 @@ pub mod compose;
 pub mod export;
 pub mod import;
 pub mod interrupt;
+pub mod lengths;
 pub mod players;
 pub use spinlab_physics as physics;
 pub mod render;

@@ -45,9 +45,12 @@ fn in_the_overlay_every_serve_gets_its_call_label() {
         .into_iter()
         .filter(|t| t.starts_with("IN ") || t.starts_with("OUT"))
         .collect();
-    // One over the court for each serve (the readouts' own call line is not an "IN +… mm"
-    // box; it is counted apart below).
-    let boxes = labels.iter().filter(|t| t.ends_with(" mm")).count();
+    // One over the court for each serve (the readouts' own call line is not an "IN +0.40 m"
+    // box; it is counted apart below). Margins past 10 cm are in metres (issue 20).
+    let boxes = labels
+        .iter()
+        .filter(|t| t.ends_with(" mm") || t.ends_with(" m"))
+        .count();
     assert!(
         boxes >= 3,
         "call labels: {labels:?} of {:?}",

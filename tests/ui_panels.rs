@@ -137,8 +137,9 @@ fn the_call_readout_shows_out_for_a_long_serve() {
     assert!(margin < -1000.0, "margin {margin} mm");
     harness.get_by_label("OUT");
     harness.get_by_label_contains("out (long), deuce box");
-    // The margin shows in the readout and in the comparison table's row of the serve.
-    let label = format!("{margin:+.0} mm");
+    // The margin shows in the readout and in the comparison table's row of the serve, in
+    // metres past 10 cm (issue 20): "-1.33 m".
+    let label = format!("{:+.2} m", margin / 1e3);
     assert_eq!(harness.get_all_by_label(&label).count(), 2);
 }
 

@@ -281,9 +281,10 @@ fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
                     ui.label(RichText::new(&row.name).strong());
                 });
                 ui.label(&row.speed);
-                let margin = row
-                    .margin_mm
-                    .map_or_else(|| "no bounce".to_string(), |m| format!("{m:+.0} mm"));
+                let margin = row.margin_mm.map_or_else(
+                    || "no bounce".to_string(),
+                    |m| crate::lengths::LengthUnits::Metric.margin(m),
+                );
                 ui.label(format!("{}  {margin}", row.call));
                 ui.add_space(4.0);
             }
@@ -352,7 +353,13 @@ fn headline_box(ui: &mut egui::Ui, index: usize, headline: &Headline, pixels_per
         egui::Id::unique(("headline", index)),
     );
     let painter = ui.ctx().layer_painter(layer).with_clip_rect(pane);
-    crate::call_headline::paint(&painter, pane, headline.result, headline.margin_mm);
+    crate::call_headline::paint(
+        &painter,
+        pane,
+        headline.result,
+        headline.margin_mm,
+        crate::lengths::LengthUnits::Metric,
+    );
 }
 
 /// A legend in a corner of its pane (top left unless that covers a ball or a bounce): a
@@ -402,9 +409,9 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                                     .strong()
                                     .color(Color32::WHITE),
                             );
-                            let margin = row
-                                .margin_mm
-                                .map_or_else(String::new, |m| format!(" {m:+.0} mm"));
+                            let margin = row.margin_mm.map_or_else(String::new, |m| {
+                                format!(" {}", crate::lengths::LengthUnits::Metric.margin(m))
+                            });
                             ui.label(
                                 RichText::new(format!(
                                     "{} · {}{margin}",

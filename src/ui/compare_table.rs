@@ -56,6 +56,11 @@ pub fn compare_ui(ui: &mut Ui, seen: Seen<'_>) {
     let speed = |mps: Option<f64>| mps.map(|v| units.from_mps(v));
     let speed_decimals = usize::from(units == SpeedUnit::Mps);
     let u = format!(" {}", units.symbol());
+    let lengths = units.lengths();
+    let (clear_per_m, clear_decimals, clear_unit) = lengths.clearance_scale();
+    let clear_unit = format!(" {clear_unit}");
+    let (pos_per_m, pos_decimals, pos_unit) = lengths.position_scale();
+    let pos = |m: Option<f64>| m.map(|v| v * pos_per_m);
     ui.horizontal(|ui| {
         ui.label(RichText::new("Comparison").strong());
         ui.label(
@@ -114,28 +119,47 @@ pub fn compare_ui(ui: &mut Ui, seen: Seen<'_>) {
                             signed(speed(d.bounce_speed_mps), speed_decimals, ""),
                         ));
                         ui.label(cell(
-                            plain(r.net_clearance_m.map(|m| m * 100.0), 0, " cm"),
-                            signed(d.net_clearance_m.map(|m| m * 100.0), 0, ""),
+                            plain(
+                                r.net_clearance_m.map(|m| m * clear_per_m),
+                                clear_decimals,
+                                &clear_unit,
+                            ),
+                            signed(
+                                d.net_clearance_m.map(|m| m * clear_per_m),
+                                clear_decimals,
+                                "",
+                            ),
                         ));
-                        let landing = match (r.landing_x_m, r.landing_y_m) {
-                            (Some(x), Some(y)) => format!("{}, {y:.2} m", signed_text(x, 2)),
+                        let landing = match (pos(r.landing_x_m), pos(r.landing_y_m)) {
+                            (Some(x), Some(y)) => format!(
+                                "{}, {y:.pos_decimals$} {pos_unit}",
+                                signed_text(x, pos_decimals)
+                            ),
                             _ => "–".into(),
                         };
-                        let landing_delta = match (d.landing_x_m, d.landing_y_m) {
-                            (Some(x), Some(y)) => {
-                                format!("{}, {}", signed_text(x, 2), signed_text(y, 2))
-                            }
+                        let landing_delta = match (pos(d.landing_x_m), pos(d.landing_y_m)) {
+                            (Some(x), Some(y)) => format!(
+                                "{}, {}",
+                                signed_text(x, pos_decimals),
+                                signed_text(y, pos_decimals)
+                            ),
                             _ => "–".into(),
                         };
                         ui.label(cell(landing, landing_delta));
                         ui.label(&r.call);
                         ui.label(cell(
-                            plain(r.margin_mm, 0, " mm"),
-                            signed(d.margin_mm, 0, ""),
+                            r.margin_mm
+                                .map_or_else(|| "–".into(), |m| lengths.margin(m)),
+                            d.margin_mm
+                                .map_or_else(|| "–".into(), |m| lengths.margin(m)),
                         ));
                         ui.label(cell(
-                            plain(r.bounce_height_m, 2, " m"),
-                            signed(d.bounce_height_m, 2, ""),
+                            plain(
+                                pos(r.bounce_height_m),
+                                pos_decimals,
+                                &format!(" {pos_unit}"),
+                            ),
+                            signed(pos(d.bounce_height_m), pos_decimals, ""),
                         ));
                         ui.label(cell(
                             plain(r.flight_time_s, 3, " s"),

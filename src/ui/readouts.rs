@@ -9,6 +9,7 @@ use crate::physics::{CallResult, NetOutcome, Trajectory};
 
 use super::view_state::Seen;
 use super::SpeedUnit;
+use crate::lengths::LengthUnits;
 
 /// The call as a replay graphic writes it: "IN", "OUT" or "NET".
 pub fn verdict_text(result: CallResult) -> &'static str {
@@ -22,8 +23,10 @@ pub fn verdict_colour(result: CallResult) -> Color32 {
     Color32::from_rgb(r, g, b)
 }
 
-/// The call line: "out (long), deuce box, −123 mm".
-pub fn call_text(trajectory: &Trajectory) -> String {
+/// The call line: "out (long), deuce box, -0.12 m beyond the service line", or for a ball in
+/// "in, deuce box, +0.40 m inside the centre line; service line +0.69 m" (the line a coach
+/// asks about is given even when another is nearer).
+pub fn call_text(trajectory: &Trajectory, lengths: LengthUnits) -> String {
     let call = &trajectory.call;
     let mut text = call.result.name().to_string();
     if let Some(miss) = call.miss {
@@ -31,9 +34,27 @@ pub fn call_text(trajectory: &Trajectory) -> String {
     }
     text += &format!(", {} box", call.box_side.name());
     if let Some(margin) = call.margin_mm {
-        text += &format!(", {margin:+.0} mm");
+        text += &format!(", {}", lengths.margin(margin));
+        if let Some(line) = call.line {
+            text += &format!(" {}", line_words(margin, line));
+        }
+    }
+    if call.line != Some(crate::physics::CallLine::ServiceLine) {
+        if let Some(deep) = call.service_line_mm {
+            text += &format!("; service line {}", lengths.margin(deep));
+        }
     }
     text
+}
+
+/// "inside the centre line", "beyond the service line", "short of the net".
+pub fn line_words(margin_mm: f64, line: crate::physics::CallLine) -> String {
+    let how = match line {
+        crate::physics::CallLine::Net => "short of",
+        _ if margin_mm >= 0.0 => "inside",
+        _ => "beyond",
+    };
+    format!("{how} the {}", line.words())
 }
 
 /// The rows comparing a path with what was tracked of its serve: each tracked point, the
@@ -87,6 +108,7 @@ pub fn tracked_rows(
 
 /// The rows of readouts for one trajectory: (label, value).
 pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static str, String)> {
+    let lengths = units.lengths();
     let mut rows = Vec::new();
     if let Some(first) = trajectory.samples.first() {
         let v = first.velocity_mps;
@@ -98,7 +120,7 @@ pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static 
     let net = match trajectory.serve_net() {
         _ if bounced_short => "bounced before the net".to_string(),
         Some(net) => match (net.outcome, net.clearance_m) {
-            (NetOutcome::Clear, Some(c)) => format!("{:.0} cm over the cord", c * 100.0),
+            (NetOutcome::Clear, Some(c)) => format!("{} over the cord", lengths.clearance(c)),
             (NetOutcome::Net, _) => "into the net".to_string(),
             (NetOutcome::Post, _) => "hit the post".to_string(),
             (_, _) => "outside the posts".to_string(),
@@ -111,9 +133,16 @@ pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static 
     }
     if let Some(b) = trajectory.first_bounce() {
         let p = b.position_m;
-        rows.push(("Landing point", format!("x {:+.2} m, y {:.2} m", p.x, p.y)));
+        rows.push((
+            "Landing point",
+            format!(
+                "x {}, y {}",
+                lengths.position(p.x, true),
+                lengths.position(p.y, false)
+            ),
+        ));
     }
-    rows.push(("Call", call_text(trajectory)));
+    rows.push(("Call", call_text(trajectory, lengths)));
     if let Some(b) = trajectory.first_bounce() {
         rows.push((
             "At the bounce",
@@ -138,7 +167,7 @@ pub fn readout_rows(trajectory: &Trajectory, units: SpeedUnit) -> Vec<(&'static 
         ));
     }
     if let Some(peak) = trajectory.peak_after_bounce_m {
-        rows.push(("Peak after bounce", format!("{peak:.2} m")));
+        rows.push(("Peak after bounce", lengths.height(peak)));
     }
     rows
 }
@@ -197,7 +226,11 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
                 .color(verdict_colour(call.result)),
         );
         if let Some(margin) = call.margin_mm {
-            ui.label(RichText::new(format!("{margin:+.0} mm")).size(20.0));
+            let lengths = seen.state.units.lengths();
+            ui.label(RichText::new(lengths.margin(margin)).size(20.0));
+            if let Some(line) = call.line {
+                ui.label(RichText::new(line_words(margin, line)).small());
+            }
         }
         if call.footprint.is_some()
             && ui

@@ -22,6 +22,15 @@ impl SpeedUnit {
     /// Every unit, in the order the picker lists them.
     pub const ALL: [SpeedUnit; 3] = [SpeedUnit::Kmh, SpeedUnit::Mph, SpeedUnit::Mps];
 
+    /// How lengths are written beside speeds in this unit: feet and inches with mph,
+    /// metric otherwise.
+    pub fn lengths(self) -> crate::lengths::LengthUnits {
+        match self {
+            SpeedUnit::Mph => crate::lengths::LengthUnits::Imperial,
+            SpeedUnit::Kmh | SpeedUnit::Mps => crate::lengths::LengthUnits::Metric,
+        }
+    }
+
     /// The unit's symbol.
     pub fn symbol(self) -> &'static str {
         match self {

@@ -177,10 +177,9 @@ fn legend(painter: &egui::Painter, seen: Seen<'_>, area: Rect, group: &[usize]) 
     for &i in group {
         let serve = &seen.state.serves[i];
         let call = seen.trajectory(i).map_or(String::new(), |t| {
-            let margin = t
-                .call
-                .margin_mm
-                .map_or(String::new(), |m| format!(" {m:+.0} mm"));
+            let margin = t.call.margin_mm.map_or(String::new(), |m| {
+                format!(" {}", seen.state.units.lengths().margin(m))
+            });
             format!("  {}{margin}", verdict_text(t.call.result))
         });
         let model = if serve.seed_stepping {
@@ -367,7 +366,13 @@ fn close_up_headline(painter: &egui::Painter, seen: Seen<'_>, area: Rect, group:
     else {
         return;
     };
-    crate::call_headline::paint(painter, area, focus.result, focus.margin_mm);
+    crate::call_headline::paint(
+        painter,
+        area,
+        focus.result,
+        focus.margin_mm,
+        seen.state.units.lengths(),
+    );
 }
 
 /// The most serves of an overlay that each get their call label.
@@ -405,7 +410,7 @@ fn call_labels(
         };
         let call = &trajectory.call;
         let text = match call.margin_mm {
-            Some(m) => crate::compose::verdict_line(call.result, m),
+            Some(m) => crate::compose::verdict_line(call.result, m, seen.state.units.lengths()),
             None => verdict_text(call.result).to_string(),
         };
         let anchor = pos + egui::vec2(0.0, -14.0);

@@ -85,6 +85,7 @@ impl WindowPanel {
         state: &mut WindowPanelState,
         window: Option<(&ServiceWindow, u64)>,
         stale: bool,
+        lengths: crate::lengths::LengthUnits,
     ) -> Option<WindowPanelAction> {
         ui.horizontal(|ui| {
             egui::ComboBox::from_label("grid")
@@ -152,12 +153,16 @@ impl WindowPanel {
             let cell = map.cell(row, column);
             let text = match (cell.landing_m, cell.margin_mm) {
                 (Some(l), Some(m)) => format!(
-                    "elevation {el:+.2}°, azimuth {az:+.2}°: {} at ({:.2}, {:.2}) m, margin {m:+.0} mm",
+                    "elevation {el:+.2}°, azimuth {az:+.2}°: {} at ({}, {}), margin {}",
                     cell.outcome.name(),
-                    l.x,
-                    l.y
+                    lengths.position(l.x, true),
+                    lengths.position(l.y, false),
+                    lengths.margin(m)
                 ),
-                _ => format!("elevation {el:+.2}°, azimuth {az:+.2}°: {}", cell.outcome.name()),
+                _ => format!(
+                    "elevation {el:+.2}°, azimuth {az:+.2}°: {}",
+                    cell.outcome.name()
+                ),
             };
             read_out = text;
             if response.clicked() {
@@ -384,7 +389,9 @@ impl AnalysisLink {
                         let window = map
                             .as_ref()
                             .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
-                        action = self.panel.show(ui, &mut panel, window, stale);
+                        action =
+                            self.panel
+                                .show(ui, &mut panel, window, stale, state.units.lengths());
                         ui.checkbox(
                             &mut shown.aim_mode,
                             "click the court to aim (or Ctrl + click)",

@@ -81,6 +81,32 @@ impl CallResult {
     }
 }
 
+/// The line a call's margin is measured to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CallLine {
+    /// The service line, the box's far end.
+    ServiceLine,
+    /// The centre service line, between the two boxes.
+    CentreLine,
+    /// The singles sideline.
+    Sideline,
+    /// The net: a ball that bounced short of it.
+    Net,
+}
+
+impl CallLine {
+    /// In words, for readouts ("service line").
+    pub fn words(self) -> &'static str {
+        match self {
+            CallLine::ServiceLine => "service line",
+            CallLine::CentreLine => "centre line",
+            CallLine::Sideline => "sideline",
+            CallLine::Net => "net",
+        }
+    }
+}
+
 /// Where an out serve missed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -259,6 +285,14 @@ pub struct Call {
     pub miss: Option<Miss>,
     /// The footprint of the first bounce.
     pub footprint: Option<Footprint>,
+    /// The line `margin_mm` is measured to: the nearest for a ball in, the one it is farthest
+    /// beyond for a ball out (the service line for one long and wide).
+    #[serde(default)]
+    pub line: Option<CallLine>,
+    /// Signed margin from the footprint to the service line alone (mm; positive = short of
+    /// its outer edge): how deep the serve went, whichever line is nearer.
+    #[serde(default)]
+    pub service_line_mm: Option<f64>,
 }
 
 /// The call of a ball that hit the net.
@@ -269,6 +303,8 @@ pub fn call_net(box_side: BoxSide) -> Call {
         margin_mm: None,
         miss: None,
         footprint: None,
+        line: None,
+        service_line_mm: None,
     }
 }
 
@@ -280,6 +316,8 @@ pub fn call_no_bounce(box_side: BoxSide) -> Call {
         margin_mm: None,
         miss: Some(Miss::NoBounce),
         footprint: None,
+        line: None,
+        service_line_mm: None,
     }
 }
 
@@ -288,6 +326,43 @@ pub fn call_bounce(box_side: BoxSide, bounce: &Bounce, ball: &Ball) -> Call {
     let footprint = Footprint::of_bounce(bounce, ball);
     let rect = box_side.rect();
     let contact_y = bounce.position_m.y;
+    // The three lines of the box: far service line, and the two sides (the sideline, and the
+    // centre service line at x = 0). Per line, how far the footprint reaches past the line's
+    // outer edge (negative: beyond it).
+    let side_line = |x_m: f64| {
+        if x_m.abs() < rect.x_max_m.abs().min(rect.x_min_m.abs()) + 1e-9 {
+            CallLine::CentreLine
+        } else {
+            CallLine::Sideline
+        }
+    };
+    let edges = [
+        (
+            DVec2::new(0.0, -1.0),
+            -rect.y_max_m,
+            Miss::Long,
+            CallLine::ServiceLine,
+        ),
+        (
+            DVec2::new(1.0, 0.0),
+            rect.x_min_m,
+            Miss::Wide,
+            side_line(rect.x_min_m),
+        ),
+        (
+            DVec2::new(-1.0, 0.0),
+            -rect.x_max_m,
+            Miss::Wide,
+            side_line(rect.x_max_m),
+        ),
+    ];
+    let reach =
+        |n: DVec2, offset: f64| n.dot(footprint.centre_m) + footprint.reach_along(n) - offset;
+    let reaches: Vec<(f64, Miss, CallLine)> = edges
+        .iter()
+        .map(|&(n, c, miss, line)| (reach(n, c), miss, line))
+        .collect();
+    let service_line_mm = Some(reaches[0].0 * 1e3);
     if contact_y < NET_Y_M {
         return Call {
             box_side,
@@ -295,34 +370,29 @@ pub fn call_bounce(box_side: BoxSide, bounce: &Bounce, ball: &Ball) -> Call {
             margin_mm: Some(-(NET_Y_M - contact_y) * 1e3),
             miss: Some(Miss::Short),
             footprint: Some(footprint),
+            line: Some(CallLine::Net),
+            service_line_mm,
         };
     }
-    // The three lines of the box: far service line, and the two sides (sideline and centre
-    // service line). Per line, how far the footprint reaches past the line's outer edge.
-    let edges = [
-        (DVec2::new(0.0, -1.0), -rect.y_max_m, Miss::Long),
-        (DVec2::new(1.0, 0.0), rect.x_min_m, Miss::Wide),
-        (DVec2::new(-1.0, 0.0), -rect.x_max_m, Miss::Wide),
-    ];
-    let reach =
-        |n: DVec2, offset: f64| n.dot(footprint.centre_m) + footprint.reach_along(n) - offset;
-    let reaches: Vec<(f64, Miss)> = edges
-        .iter()
-        .map(|&(n, c, miss)| (reach(n, c), miss))
-        .collect();
     let gap = gap_to_rect(&footprint, &rect);
-    if gap <= 0.0 {
-        let margin = reaches
+    // The nearest line for a ball in; for one out, the line it is farthest beyond (the
+    // smallest reach either way).
+    let nearest = || {
+        reaches
             .iter()
-            .map(|r| r.0)
-            .fold(f64::INFINITY, f64::min)
-            .max(0.0);
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|r| (r.0, r.2))
+    };
+    if gap <= 0.0 {
+        let (margin, line) = nearest().map_or((0.0, None), |(m, l)| (m, Some(l)));
         Call {
             box_side,
             result: CallResult::In,
-            margin_mm: Some(margin * 1e3),
+            margin_mm: Some(margin.max(0.0) * 1e3),
             miss: None,
             footprint: Some(footprint),
+            line,
+            service_line_mm,
         }
     } else {
         let long = reaches[0].0 < 0.0;
@@ -332,12 +402,19 @@ pub fn call_bounce(box_side: BoxSide, bounce: &Bounce, ball: &Ball) -> Call {
             (false, true) => Miss::Wide,
             _ => Miss::Long,
         };
+        let line = if long {
+            Some(CallLine::ServiceLine)
+        } else {
+            nearest().map(|(_, l)| l)
+        };
         Call {
             box_side,
             result: CallResult::Out,
             margin_mm: Some(-gap * 1e3),
             miss: Some(miss),
             footprint: Some(footprint),
+            line,
+            service_line_mm,
         }
     }
 }

@@ -60,7 +60,7 @@ pub mod units;
 pub mod vector;
 
 pub use ball::Ball;
-pub use call::{BoxSide, Call, CallResult, Footprint, Miss};
+pub use call::{BoxSide, Call, CallLine, CallResult, Footprint, Miss};
 pub use error::{InputError, SimError};
 pub use model::{Model, Stepping};
 pub use options::SimOptions;
