@@ -462,7 +462,7 @@ impl Running {
             "saving screenshot {}×{} to {}…",
             shot.size_px[0],
             shot.size_px[1],
-            shot.path.display()
+            crate::user_folder::shown(&shot.path)
         ));
     }
 }

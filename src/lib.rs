@@ -42,4 +42,5 @@ pub mod sim;
 pub mod snapshot;
 pub mod tracking;
 pub mod ui;
+pub mod user_folder;
 pub mod validation;

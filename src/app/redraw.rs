@@ -24,7 +24,7 @@ impl Running {
             self.ui.notice.report(match done.result {
                 Ok([w, h]) => Ok(format!(
                     "screenshot {w}×{h} saved to {} ({:.0} ms)",
-                    done.request.path.display(),
+                    crate::user_folder::shown(&done.request.path),
                     done.elapsed_ms
                 )),
                 Err(e) => {

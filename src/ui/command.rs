@@ -41,6 +41,8 @@ pub enum Command {
     CloseDialog,
     /// Take a screenshot with the export settings.
     Screenshot,
+    /// Open the file dialog for this purpose.
+    Browse(super::file_dialogs::DialogPurpose),
     /// Save and close the window.
     Quit,
 }

@@ -28,9 +28,10 @@ pub struct ExportSettings {
     /// Draw the window's panels (serve list and editor, readouts, comparison, plots,
     /// timeline) around the 3D view in the screenshot, laid out at its size.
     pub with_panels: bool,
-    /// Where screenshots and exports go.
+    /// Where screenshots and exports go ([`crate::user_folder`] by default).
     pub directory: String,
-    /// The serve-set file of the Load and Save buttons.
+    /// The serve-set file of the Load and Save buttons (`serves.toml` in the user folder by
+    /// default).
     pub set_path: String,
     /// Trajectory CSV: grid rows every N ms (event rows always).
     pub every_ms: u32,
@@ -41,8 +42,11 @@ impl Default for ExportSettings {
         Self {
             size_px: [1920, 1080],
             with_panels: false,
-            directory: ".".into(),
-            set_path: "serves.toml".into(),
+            directory: crate::user_folder::user_folder().display().to_string(),
+            set_path: crate::user_folder::user_folder()
+                .join("serves.toml")
+                .display()
+                .to_string(),
             every_ms: 10,
         }
     }
@@ -102,6 +106,8 @@ pub enum ExportAction {
     ComparisonJson,
     /// The comparison table as CSV.
     ComparisonCsv,
+    /// Pick the folder in a file dialog (the window opens it).
+    ChooseFolder,
 }
 
 impl ExportWindow {
@@ -112,6 +118,8 @@ impl ExportWindow {
             export.size_px[1].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[1]),
         ];
         let directory = PathBuf::from(export.directory.trim());
+        // The user folder is made on the first export (a failure is the writer's to report).
+        let _ = std::fs::create_dir_all(&directory);
         // Screenshots are written on another thread: one asked for a moment ago may not
         // exist yet, so its name stays reserved.
         let path = next_free_path_except(&directory, "spinlab-shot", "png", &self.shot_paths);
@@ -160,6 +168,8 @@ impl ExportWindow {
         let directory = PathBuf::from(export.directory.trim());
         let (stem, extension, text) = match action {
             ExportAction::Screenshot => return self.request_screenshot(export),
+            // The window's file dialog, opened by the window.
+            ExportAction::ChooseFolder => return,
             ExportAction::TrajectoriesCsv => {
                 ("spinlab-trajectories", "csv", trajectories_csv(seen))
             }
@@ -174,6 +184,7 @@ impl ExportWindow {
                 super::compare_table::table(seen).to_csv(),
             ),
         };
+        let _ = std::fs::create_dir_all(&directory);
         let path = next_free_path(&directory, stem, extension);
         notice.report(saved(&path, save_text(&path, &text)));
     }
@@ -217,7 +228,14 @@ fn export_ui(ui: &mut Ui, export: &mut ExportSettings) -> Option<ExportAction> {
     ui.checkbox(&mut export.with_panels, "With the window's panels");
     ui.horizontal(|ui| {
         ui.label("Folder");
-        ui.text_edit_singleline(&mut export.directory);
+        ui.add(egui::TextEdit::singleline(&mut export.directory).desired_width(260.0));
+        if ui
+            .button("Choose…")
+            .on_hover_text("Pick the folder in a dialog")
+            .clicked()
+        {
+            action = Some(ExportAction::ChooseFolder);
+        }
     });
     if ui.button("Save screenshot").clicked() {
         action = Some(ExportAction::Screenshot);
@@ -244,7 +262,7 @@ fn saved(
     result: Result<(), crate::atomic_file::WriteError>,
 ) -> Result<String, String> {
     match result {
-        Ok(()) => Ok(format!("saved {}", path.display())),
+        Ok(()) => Ok(format!("saved {}", crate::user_folder::shown(path))),
         Err(e) => Err(e.to_string()),
     }
 }

@@ -14,6 +14,7 @@ pub mod conditions;
 mod edit_names;
 pub mod editor;
 pub mod export_panel;
+pub mod file_dialogs;
 pub mod loaded_serve;
 pub mod mirror;
 pub mod notice;
@@ -87,6 +88,8 @@ pub struct SpinLabUi {
     pub analysis: window_panel::AnalysisLink,
     /// A serve set being read for Load, off the UI thread.
     pub loading: Option<set_loading::PendingLoad>,
+    /// The file dialog of Load, Save as or the export folder, while one is open.
+    pub dialogs: file_dialogs::FileDialogs,
     /// What the view asked for last frame.
     last_view: Option<ViewRequest>,
     /// The layout (overlay, split with how many panes) the named view was last framed for.
@@ -110,6 +113,7 @@ impl SpinLabUi {
             quit_requested: false,
             analysis: window_panel::AnalysisLink::default(),
             loading: None,
+            dialogs: file_dialogs::FileDialogs::default(),
             last_view: None,
             framed_for: None,
         }
@@ -251,7 +255,40 @@ impl SpinLabUi {
                     }
                 }
                 Command::Screenshot => self.request_screenshot(),
+                Command::Browse(purpose) => {
+                    let current = match purpose {
+                        file_dialogs::DialogPurpose::ExportFolder => &self.state.export.directory,
+                        _ => &self.state.export.set_path,
+                    };
+                    let current = std::path::PathBuf::from(current.trim());
+                    self.dialogs.open(purpose, &current);
+                }
                 Command::Quit => self.quit_requested = true,
+            }
+        }
+    }
+
+    /// Does what a file dialog picked `path` for: Load it, save the list there, or make it
+    /// the export folder.
+    fn picked(&mut self, purpose: file_dialogs::DialogPurpose, path: std::path::PathBuf) {
+        use file_dialogs::DialogPurpose;
+        let text = path.display().to_string();
+        match purpose {
+            DialogPurpose::LoadSet => {
+                self.state.export.set_path = text;
+                self.start_load(path);
+            }
+            DialogPurpose::SaveSetAs => {
+                self.state.export.set_path = text;
+                let said = serve_list::save_set(&self.state, &path);
+                self.notice.report(said);
+            }
+            DialogPurpose::ExportFolder => {
+                self.notice.say(format!(
+                    "screenshots and exports now go to {}",
+                    crate::user_folder::shown(&path)
+                ));
+                self.state.export.directory = text;
             }
         }
     }
@@ -435,11 +472,17 @@ impl SpinLabUi {
             shortcuts::help_window(&ctx, &mut self.show_help);
         }
         if let Some(action) = self.export.show(&ctx, &mut self.state.export) {
+            if action == export_panel::ExportAction::ChooseFolder {
+                commands.push(Command::Browse(file_dialogs::DialogPurpose::ExportFolder));
+            }
             let seen = view_state::Seen {
                 state: &self.state,
                 shown: &self.shown,
             };
             self.export.perform(action, seen, &mut self.notice);
+        }
+        if let Some((purpose, path)) = self.dialogs.show(&ctx) {
+            self.picked(purpose, path);
         }
         let results = self.shown.results.clone();
         placement_panel::placement_window(&ctx, &mut self.state, results.as_deref());

@@ -7,6 +7,7 @@ use egui::{ComboBox, RichText, Ui};
 use crate::render::palette;
 
 use super::command::{Command, Commands};
+use super::file_dialogs::DialogPurpose;
 use super::serve_edit::ServeEdit;
 use super::undo::UndoStack;
 use super::{UiState, MAX_SERVES};
@@ -269,31 +270,48 @@ fn set_file_row(
         ui.label("Set file");
         ui.add(
             egui::TextEdit::singleline(&mut state.export.set_path)
-                .desired_width(130.0)
+                .desired_width(ui.available_width())
                 .hint_text("serves.toml"),
         )
-        .on_hover_text("A serve-set TOML file (see the README)");
+        .on_hover_text(format!(
+            "A serve-set TOML file (see the README), or a CourtVision match CSV to Load: {}",
+            crate::user_folder::shown(std::path::Path::new(state.export.set_path.trim()))
+        ));
+    });
+    ui.horizontal_wrapped(|ui| {
         let path = std::path::PathBuf::from(state.export.set_path.trim());
         let has_path = !state.export.set_path.trim().is_empty();
         let idle = loading.is_none();
         if ui
             .add_enabled(has_path && idle, egui::Button::new("Load"))
+            .on_hover_text("Load the file named above")
             .clicked()
         {
             commands.push(Command::Load(path.clone()));
         }
         if ui
             .add_enabled(has_path, egui::Button::new("Save"))
+            .on_hover_text("Save the list to the file named above")
             .clicked()
         {
             match save_set(state, &path) {
-                Ok(()) => commands.say(format!(
-                    "saved {} serves to {}",
-                    state.serves.len(),
-                    path.display()
-                )),
-                Err(e) => commands.warn(format!("not saved: {e}")),
+                Ok(said) => commands.say(said),
+                Err(e) => commands.warn(e),
             }
+        }
+        if ui
+            .add_enabled(idle, egui::Button::new("Open…"))
+            .on_hover_text("Pick a serve set or a tracked match to load")
+            .clicked()
+        {
+            commands.push(Command::Browse(DialogPurpose::LoadSet));
+        }
+        if ui
+            .button("Save as…")
+            .on_hover_text("Pick where to save the list")
+            .clicked()
+        {
+            commands.push(Command::Browse(DialogPurpose::SaveSetAs));
         }
     });
     if let Some((done, total)) = loading.filter(|(_, total)| *total > 0) {
@@ -304,7 +322,15 @@ fn set_file_row(
     }
 }
 
-/// Saves the list as a serve set in `path` (a temporary file, then a rename).
-fn save_set(state: &UiState, path: &std::path::Path) -> Result<(), String> {
-    crate::serve_set::save(path, &state.serve_set()).map_err(|e| e.to_string())
+/// Saves the list as a serve set in `path` (a temporary file, then a rename), making its
+/// folder if missing; says what was saved where (the full path), or why not.
+pub fn save_set(state: &UiState, path: &std::path::Path) -> Result<String, String> {
+    crate::user_folder::make_parent(path)
+        .map_err(|e| format!("not saved: {}: {e}", crate::user_folder::shown(path)))?;
+    crate::serve_set::save(path, &state.serve_set()).map_err(|e| format!("not saved: {e}"))?;
+    Ok(format!(
+        "saved {} serves to {}",
+        state.serves.len(),
+        crate::user_folder::shown(path)
+    ))
 }

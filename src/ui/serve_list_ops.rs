@@ -12,7 +12,8 @@ impl SpinLabUi {
     /// Starts loading the serve set in `path` (read on a thread of its own; see
     /// [`set_loading`]): its serves replace the list when it comes, with a notice.
     pub fn start_load(&mut self, path: std::path::PathBuf) {
-        self.notice.say(format!("loading {} …", path.display()));
+        self.notice
+            .say(format!("loading {} …", crate::user_folder::shown(&path)));
         self.loading = Some(set_loading::PendingLoad::start(path));
         self.finish_load();
     }

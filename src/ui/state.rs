@@ -243,6 +243,15 @@ impl UiState {
         for serve in &mut self.serves {
             serve.conditions = std::mem::take(&mut serve.conditions).completed();
         }
+        // The defaults before issue 20 were relative to wherever the program was started: they
+        // become the user folder's.
+        let fresh = super::ExportSettings::default();
+        if self.export.directory.trim() == "." {
+            self.export.directory = fresh.directory;
+        }
+        if self.export.set_path.trim() == "serves.toml" {
+            self.export.set_path = fresh.set_path;
+        }
         let l = &mut self.layout;
         l.editor_width = l.editor_width.clamp(EDITOR_WIDTH.0, EDITOR_WIDTH.1);
         l.readouts_width = l.readouts_width.clamp(READOUTS_WIDTH.0, READOUTS_WIDTH.1);
