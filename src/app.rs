@@ -10,6 +10,7 @@
 
 mod frame_stats;
 mod redraw;
+mod sequence;
 mod view_target;
 mod window_gone;
 
@@ -295,6 +296,10 @@ struct Running {
     pending_textures: egui::TexturesDelta,
     /// Renders and writes screenshots off the UI thread, at the size the user picked.
     screenshots: ScreenshotThread,
+    /// The image sequence being written for the Export window, if any.
+    sequence: Option<crate::snapshot::sequence_job::SequenceJob>,
+    /// Wakes the loop from the threads.
+    proxy: EventLoopProxy<UserEvent>,
 }
 
 impl Running {
@@ -354,6 +359,7 @@ impl Running {
         );
         let analysis_proxy = proxy.clone();
         let shot_proxy = proxy.clone();
+        let sequence_proxy = proxy.clone();
         let screenshots = ScreenshotThread::spawn(move || {
             let _ = shot_proxy.send_event(UserEvent::ScreenshotDone);
         })?;
@@ -389,6 +395,8 @@ impl Running {
             next_repaint: None,
             pending_textures: egui::TexturesDelta::default(),
             screenshots,
+            sequence: None,
+            proxy: sequence_proxy,
         })
     }
 

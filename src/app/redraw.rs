@@ -65,6 +65,7 @@ impl Running {
         if let Some(shot) = self.ui.export.screenshot.take() {
             self.take_screenshot(&shot);
         }
+        self.follow_sequence();
 
         let primitives = context.tessellate(output.shapes, output.pixels_per_point);
         let ui_done = Instant::now();

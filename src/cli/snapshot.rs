@@ -51,6 +51,10 @@ pub struct SnapshotArgs {
     /// (only SpinLab's own earlier frames are removed).
     #[arg(long, requires = "frames")]
     pub force: bool,
+    /// A caption along the foot of each picture: the time, and the first serve's ball speed
+    /// and height at that time (for a replay with --frames, or a still at --time-s).
+    #[arg(long)]
+    pub caption: bool,
     /// Frames per second of serve time for --frames, 1 to 240 (default 30).
     #[arg(long, value_name = "N", value_parser = fps, allow_hyphen_values = true)]
     pub fps: Option<u32>,
@@ -202,6 +206,7 @@ pub fn run(args: &SnapshotArgs) -> anyhow::Result<()> {
         frame_whole_paths: false,
         speed_unit: spinlab::ui::units::SpeedUnit::Kmh,
         players,
+        caption: args.caption,
     };
     let result = match (&args.frames, &args.out) {
         (Some(directory), _) => {

@@ -11,6 +11,7 @@ mod frames;
 mod overlay;
 mod panes;
 pub mod png;
+pub mod sequence_job;
 pub mod shot_thread;
 mod snapshotter;
 mod window_scene;
@@ -259,6 +260,26 @@ pub struct SnapshotOptions {
     pub speed_unit: crate::ui::units::SpeedUnit,
     /// The figures for scale (not drawn unless asked: `--players`).
     pub players: crate::players::PlayerSettings,
+    /// A caption along the foot of the picture: the time and the first serve's ball speed
+    /// and height then ([`caption_text`]); for replays (`--caption`).
+    pub caption: bool,
+}
+
+/// The caption of a replay frame at `time_s` for `trajectory` (the first serve's): "t 0.213 s
+/// · 172 km/h · height 1.23 m", in `unit` and its lengths.
+pub fn caption_text(
+    trajectory: &crate::physics::Trajectory,
+    time_s: f64,
+    unit: crate::ui::units::SpeedUnit,
+) -> String {
+    match trajectory.state_at(time_s) {
+        Some(s) => format!(
+            "t {time_s:.3} s  ·  {}  ·  height {}",
+            unit.format(s.velocity_mps.length()),
+            unit.lengths().height(s.position_m.z)
+        ),
+        None => format!("t {time_s:.3} s"),
+    }
 }
 
 impl Default for SnapshotOptions {
@@ -276,6 +297,7 @@ impl Default for SnapshotOptions {
                 shown: false,
                 ..Default::default()
             },
+            caption: false,
         }
     }
 }

@@ -94,6 +94,8 @@ pub struct OverlayContent<'a> {
     pub headlines: &'a [Headline],
     /// Side-view scales over the panes.
     pub side_scales: &'a [SideScale],
+    /// A caption along the foot of the picture (a replay's time, speed and height).
+    pub caption: Option<&'a str>,
 }
 
 /// Width of the serve panel (points).
@@ -161,6 +163,9 @@ impl Overlay {
                 }
                 for (i, scale) in content.side_scales.iter().enumerate() {
                     side_scale(ui, i, scale, pixels_per_point);
+                }
+                if let Some(text) = content.caption {
+                    caption(ui, text);
                 }
             });
             textures.append(std::mem::take(&mut full.textures_delta));
@@ -359,6 +364,28 @@ fn headline_box(ui: &mut egui::Ui, index: usize, headline: &Headline, pixels_per
         headline.result,
         headline.margin_mm,
         crate::lengths::LengthUnits::Metric,
+    );
+}
+
+/// The caption, white on a dark band along the foot of the picture, left aligned.
+fn caption(ui: &mut egui::Ui, text: &str) {
+    let screen = ui.ctx().content_rect();
+    let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("caption"));
+    let painter = ui.ctx().layer_painter(layer);
+    let galley = painter.layout_no_wrap(
+        text.to_owned(),
+        egui::FontId::proportional(16.0),
+        egui::Color32::WHITE,
+    );
+    let band = egui::Rect::from_min_max(
+        egui::pos2(screen.left(), screen.bottom() - galley.size().y - 12.0),
+        screen.max,
+    );
+    painter.rect_filled(band, 0.0, egui::Color32::from_black_alpha(170));
+    painter.galley(
+        band.min + egui::vec2(10.0, 6.0),
+        galley,
+        egui::Color32::WHITE,
     );
 }
 

@@ -219,7 +219,22 @@ impl Snapshotter {
             } else {
                 Vec::new()
             };
-        if options.ui || options.legend || !headlines.is_empty() || !side_scales.is_empty() {
+        let caption = options
+            .caption
+            .then(|| {
+                serves.first().map(|s| {
+                    let end_s = s.trajectory.samples.last().map_or(0.0, |l| l.t_s);
+                    let time_s = options.time_s.unwrap_or(end_s);
+                    super::caption_text(&s.trajectory, time_s, options.speed_unit)
+                })
+            })
+            .flatten();
+        if options.ui
+            || options.legend
+            || !headlines.is_empty()
+            || !side_scales.is_empty()
+            || caption.is_some()
+        {
             let rows: Vec<ServeRow> = serves
                 .iter()
                 .map(|s| ServeRow::of_serve(s, options.speed_unit))
@@ -249,6 +264,7 @@ impl Snapshotter {
                 legends: &legends,
                 headlines: &headlines,
                 side_scales: &side_scales,
+                caption: caption.as_deref(),
             };
             let overlay = self
                 .overlay

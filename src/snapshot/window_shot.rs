@@ -91,6 +91,7 @@ pub fn render_view(
         frame_whole_paths: false,
         speed_unit: ui.state.units,
         players: ui.state.players,
+        caption: false,
     };
     snapshotter.render_panes(&serves, &options, &plans)
 }

@@ -35,6 +35,10 @@ pub struct ExportSettings {
     pub set_path: String,
     /// Trajectory CSV: grid rows every N ms (event rows always).
     pub every_ms: u32,
+    /// Image sequence: frames per second of serve time.
+    pub fps: u32,
+    /// Image sequence: a caption (time, speed, height) along the foot of each frame.
+    pub caption: bool,
 }
 
 impl Default for ExportSettings {
@@ -48,6 +52,8 @@ impl Default for ExportSettings {
                 .display()
                 .to_string(),
             every_ms: 10,
+            fps: 30,
+            caption: true,
         }
     }
 }
@@ -93,6 +99,34 @@ pub struct ExportWindow {
     pub screenshot: Option<ScreenshotRequest>,
     /// Screenshot files asked for (newest last), whose names are not given out again.
     shot_paths: Vec<PathBuf>,
+    /// An image sequence the user asked for, for the app to write off the UI thread.
+    pub sequence: Option<SequenceAsk>,
+    /// The sequence being written: its folder, frames written and in all (set by the app).
+    pub sequence_progress: Option<(PathBuf, usize, usize)>,
+    /// The user pressed Cancel on the sequence being written (the app stops it).
+    pub cancel_sequence: bool,
+}
+
+/// An image sequence of the replay asked for from the Export window: the window's serves,
+/// view and units, `fps` frames a second into a new folder `directory`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SequenceAsk {
+    /// A new folder, `spinlab-frames-NNN` in the export folder.
+    pub directory: PathBuf,
+    /// Frames per second of serve time.
+    pub fps: u32,
+    /// Each frame's size (px): the screenshot size.
+    pub size_px: [u32; 2],
+    /// With the caption (time, speed, height).
+    pub caption: bool,
+}
+
+/// `directory/spinlab-frames-001`, the first number no file or folder has.
+pub fn next_free_folder(directory: &Path) -> PathBuf {
+    (1u64..)
+        .map(|n| directory.join(format!("spinlab-frames-{n:03}")))
+        .find(|p| !p.exists())
+        .expect("a folder cannot hold an entry of every number")
 }
 
 /// A button of the export window that writes a file.
@@ -108,6 +142,8 @@ pub enum ExportAction {
     ComparisonCsv,
     /// Pick the folder in a file dialog (the window opens it).
     ChooseFolder,
+    /// Write the replay as an image sequence.
+    ImageSequence,
 }
 
 impl ExportWindow {
@@ -156,7 +192,27 @@ impl ExportWindow {
             .open(&mut open)
             .collapsible(false)
             .resizable(false)
-            .show(ctx, |ui| action = export_ui(ui, export));
+            .show(ctx, |ui| {
+                action = export_ui(ui, export);
+                if let Some((directory, done, total)) = &self.sequence_progress {
+                    ui.horizontal(|ui| {
+                        let fraction = if *total == 0 {
+                            0.0
+                        } else {
+                            *done as f32 / *total as f32
+                        };
+                        ui.add(
+                            egui::ProgressBar::new(fraction)
+                                .desired_width(240.0)
+                                .text(format!("frame {done} of {total}")),
+                        )
+                        .on_hover_text(crate::user_folder::shown(directory));
+                        if ui.button("Cancel").clicked() {
+                            self.cancel_sequence = true;
+                        }
+                    });
+                }
+            });
         self.open &= open;
         action
     }
@@ -170,6 +226,23 @@ impl ExportWindow {
             ExportAction::Screenshot => return self.request_screenshot(export),
             // The window's file dialog, opened by the window.
             ExportAction::ChooseFolder => return,
+            ExportAction::ImageSequence => {
+                if self.sequence_progress.is_some() {
+                    notice.warn("an image sequence is being written: wait, or cancel it");
+                    return;
+                }
+                let _ = std::fs::create_dir_all(&directory);
+                self.sequence = Some(SequenceAsk {
+                    directory: next_free_folder(&directory),
+                    fps: export.fps,
+                    size_px: [
+                        export.size_px[0].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[0]),
+                        export.size_px[1].clamp(MIN_SCREENSHOT_PX, MAX_SCREENSHOT_PX[1]),
+                    ],
+                    caption: export.caption,
+                });
+                return;
+            }
             ExportAction::TrajectoriesCsv => {
                 ("spinlab-trajectories", "csv", trajectories_csv(seen))
             }
@@ -239,6 +312,32 @@ fn export_ui(ui: &mut Ui, export: &mut ExportSettings) -> Option<ExportAction> {
     });
     if ui.button("Save screenshot").clicked() {
         action = Some(ExportAction::Screenshot);
+    }
+    ui.separator();
+    ui.label(RichText::new("Replay as an image sequence").strong());
+    let fps_note = ui.scope_id().with("fps note");
+    ui.horizontal(|ui| {
+        let fps = crate::snapshot::FPS_RANGE;
+        count_box(
+            ui,
+            "frames per second",
+            &mut export.fps,
+            fps,
+            "fps",
+            fps_note,
+        );
+        ui.checkbox(&mut export.caption, "caption (time, speed, height)");
+    });
+    show_note(ui, fps_note);
+    if ui
+        .button("Write image sequence")
+        .on_hover_text(
+            "The replay from contact to the end, in the window's view and at the screenshot \
+             size, into a new folder spinlab-frames-NNN in the folder above",
+        )
+        .clicked()
+    {
+        action = Some(ExportAction::ImageSequence);
     }
     ui.separator();
     ui.label(RichText::new("Data (visible serves)").strong());

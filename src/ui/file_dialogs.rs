@@ -59,10 +59,12 @@ impl FileDialogs {
         };
         let mut dialog = match purpose {
             DialogPurpose::LoadSet => {
+                // Folders stay listed, to walk into.
                 FileDialog::open_file().show_files_filter(Box::new(|path: &Path| {
-                    path.extension().is_some_and(|e| {
-                        e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("csv")
-                    })
+                    path.is_dir()
+                        || path.extension().is_some_and(|e| {
+                            e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("csv")
+                        })
                 }))
             }
             DialogPurpose::SaveSetAs => {

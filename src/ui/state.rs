@@ -211,6 +211,12 @@ impl UiState {
             )?;
         }
         let e = &self.export;
+        let fps = crate::snapshot::FPS_RANGE;
+        within(
+            "export.fps",
+            f64::from(e.fps),
+            (f64::from(*fps.start()), f64::from(*fps.end())),
+        )?;
         let min_px = f64::from(super::export_panel::MIN_SCREENSHOT_PX);
         let max_px = super::export_panel::MAX_SCREENSHOT_PX.map(f64::from);
         within(
