@@ -55,6 +55,7 @@ pub fn paint(
     to_screen: &dyn Fn(Vec3) -> Option<Pos2>,
     crossings: &[CrossingMark],
     taken: &mut Vec<egui::Rect>,
+    lengths: crate::lengths::LengthUnits,
 ) {
     let scale_x = if crossings.is_empty() {
         0.0
@@ -71,15 +72,21 @@ pub fn paint(
     painter.line_segment([foot, top], shadow);
     painter.line_segment([foot, top], Stroke::new(2.0, ink));
 
-    let steps = (SCALE_TOP_M / SCALE_STEP_M * 5.0).round() as i32;
+    // Major ticks every SCALE_STEP_M with five minor steps, or with feet every foot and a
+    // minor tick every 3 inches.
+    let (step_m, minors) = match lengths {
+        crate::lengths::LengthUnits::Metric => (SCALE_STEP_M, 5),
+        crate::lengths::LengthUnits::Imperial => (0.3048, 4),
+    };
+    let steps = (SCALE_TOP_M / step_m * minors as f32).floor() as i32;
     // Labels at every major tick while they are 14 points apart; fewer when the scale is
     // small on screen (a far camera), so they never run into each other.
-    let major_pt = (foot.y - top.y).abs() * SCALE_STEP_M / SCALE_TOP_M;
+    let major_pt = (foot.y - top.y).abs() * step_m / SCALE_TOP_M;
     let label_every = (1..=6).find(|k| *k as f32 * major_pt >= 14.0).unwrap_or(6);
     for i in 0..=steps {
-        let z = i as f32 * SCALE_STEP_M / 5.0;
+        let z = i as f32 * step_m / minors as f32;
         let Some(p) = at(z) else { continue };
-        let major = i % 5 == 0;
+        let major = i % minors == 0;
         let length = if major { 10.0 } else { 5.0 };
         if major || major_pt >= 20.0 {
             painter.line_segment(
@@ -87,11 +94,15 @@ pub fn paint(
                 Stroke::new(if major { 2.0 } else { 1.0 }, ink),
             );
         }
-        if major && i > 0 && (i / 5) % label_every == 0 {
+        if major && i > 0 && (i / minors) % label_every == 0 {
+            let label = match lengths {
+                crate::lengths::LengthUnits::Metric => format!("{z:.1} m"),
+                crate::lengths::LengthUnits::Imperial => format!("{} ft", i / minors),
+            };
             painter.text(
                 p - egui::vec2(13.0, 0.0),
                 Align2::RIGHT_CENTER,
-                format!("{z:.1} m"),
+                label,
                 FontId::proportional(12.0),
                 ink,
             );
@@ -109,7 +120,10 @@ pub fn paint(
         painter.line_segment([from, to], Stroke::new(2.0, colour));
         painter.circle_filled(from, 3.0, Color32::WHITE);
         let galley = painter.layout_no_wrap(
-            format!("{:.0} cm over the net", mark.clearance_m * 100.0),
+            format!(
+                "{} over the net",
+                lengths.clearance(f64::from(mark.clearance_m))
+            ),
             FontId::proportional(13.0),
             Color32::WHITE,
         );

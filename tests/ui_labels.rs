@@ -2,30 +2,11 @@
 //! painted: every serve of an overlay gets its call label, and no label stands where its
 //! ball or bounce is not.
 
-use egui::epaint::Shape;
-use egui_kittest::Harness;
-
 use spinlab::sim::SimThread;
-use spinlab::ui::{ServeEdit, SpinLabUi};
+use spinlab::ui::ServeEdit;
 
 mod ui_support;
-use ui_support::{paused, simulate, window_harness};
-
-/// Every text egui painted in the last frame.
-fn painted_texts(harness: &Harness<'static, SpinLabUi>) -> Vec<String> {
-    fn collect(shape: &Shape, out: &mut Vec<String>) {
-        match shape {
-            Shape::Text(text) => out.push(text.galley.text().to_string()),
-            Shape::Vec(shapes) => shapes.iter().for_each(|s| collect(s, out)),
-            _ => {}
-        }
-    }
-    let mut out = Vec::new();
-    for clipped in &harness.output().shapes {
-        collect(&clipped.shape, &mut out);
-    }
-    out
-}
+use ui_support::{painted_texts, paused, simulate, window_harness};
 
 #[test]
 fn in_the_overlay_every_serve_gets_its_call_label() {

@@ -4,12 +4,12 @@
 
 mod ui_support;
 
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use spinlab::lengths::INCHES_PER_M;
 use spinlab::physics::{self, CallLine, CallResult};
 use spinlab::sim::SimThread;
 use spinlab::ui::ServeEdit;
-use ui_support::{paused, simulate, window_at_60_hz};
+use ui_support::{painted_texts, paused, simulate, window_at_60_hz};
 
 fn call_of(serve: &ServeEdit) -> physics::Trajectory {
     let named = serve.to_named();
@@ -48,6 +48,9 @@ fn with_mph_every_readout_length_is_in_feet_and_inches() {
     let mut sim = SimThread::spawn(|| {}).expect("the simulation thread");
     let mut harness = window_at_60_hz(paused());
     simulate(&mut harness, &mut sim);
+    // After the bounce: the call is labelled over the court from the bounce on.
+    harness.state_mut().state.playback.time_s = 1.2;
+    harness.run_steps(2);
     // Metric first: margins past 10 cm in metres, the line named, the service line's too.
     // The readout's large margin and the comparison table's.
     assert_eq!(harness.get_all_by_label("+0.40 m").count(), 2);
@@ -76,6 +79,36 @@ fn with_mph_every_readout_length_is_in_feet_and_inches() {
     harness.get_by_label(&format!("{} ft {} in", inches / 12, inches % 12));
     // The comparison table's row too.
     harness.get_by_label(&format!("{:.1} in", net * INCHES_PER_M));
+    // The plots' axes, the call label over the court and the side view's scale too.
+    let painted = painted_texts(&harness);
+    for text in [
+        "height (ft)",
+        "distance down the court (ft)",
+        "IN +1 ft 4 in",
+    ] {
+        assert!(painted.iter().any(|t| t == text), "{text} in {painted:?}");
+    }
+    harness
+        .state_mut()
+        .apply(vec![spinlab::ui::Command::GoToView(
+            spinlab::render::ViewName::Side,
+        )]);
+    harness.run_steps(60);
+    let painted = painted_texts(&harness);
+    let over = format!("{:.1} in over the net", net * INCHES_PER_M);
+    assert!(painted.contains(&over), "{over} in {painted:?}");
+    // Ticks every foot, labelled as far apart as they fit (here every third).
+    assert!(painted.iter().any(|t| t == "3 ft"), "{painted:?}");
+    // The contact's sliders read feet: 2.84 m is 9.32 ft.
+    let contact = harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "Contact height")
+        .accesskit_node()
+        .numeric_value()
+        .expect("a value");
+    assert!(
+        (contact - 2.84 * INCHES_PER_M / 12.0).abs() < 1e-9,
+        "{contact}"
+    );
     // No metric length is left in the readouts.
     assert!(harness
         .query_by_label_contains("cm over the cord")

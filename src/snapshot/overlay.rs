@@ -22,8 +22,9 @@ pub struct ServeRow {
     pub speed: String,
     /// "IN", "OUT" or "NET" and the box.
     pub call: String,
-    /// Margin to the nearest line (mm; positive = in), if it landed.
-    pub margin_mm: Option<f64>,
+    /// Margin to the nearest line as written in the unit's lengths ("+0.40 m", "+1 ft 4 in"),
+    /// if it landed.
+    pub margin: Option<String>,
     /// Surface and model ("clay, validated model").
     pub detail: String,
 }
@@ -43,7 +44,7 @@ impl ServeRow {
             colour_srgb: serve.colour_srgb,
             speed: unit.format(speed_mps),
             call: format!("{verdict} ({} box)", call.box_side.name()),
-            margin_mm: call.margin_mm,
+            margin: call.margin_mm.map(|m| unit.lengths().margin(m)),
             detail: format!("{}, {}", serve.surface_name, serve.model_name),
         }
     }
@@ -71,6 +72,8 @@ pub struct Headline {
     pub result: CallResult,
     /// The margin (mm; positive in).
     pub margin_mm: f64,
+    /// How the margin is written (feet and inches beside mph).
+    pub lengths: crate::lengths::LengthUnits,
 }
 
 /// The side view's height scale and net crossings over a pane ([`crate::side_scale`]).
@@ -82,6 +85,8 @@ pub struct SideScale {
     pub camera: crate::render::Camera,
     /// Its serves' net crossings.
     pub crossings: Vec<crate::side_scale::CrossingMark>,
+    /// How heights and clearances are written.
+    pub lengths: crate::lengths::LengthUnits,
 }
 
 /// What the egui pass draws.
@@ -286,10 +291,10 @@ fn serve_panel(ui: &mut egui::Ui, rows: &[ServeRow]) {
                     ui.label(RichText::new(&row.name).strong());
                 });
                 ui.label(&row.speed);
-                let margin = row.margin_mm.map_or_else(
-                    || "no bounce".to_string(),
-                    |m| crate::lengths::LengthUnits::Metric.margin(m),
-                );
+                let margin = row
+                    .margin
+                    .clone()
+                    .unwrap_or_else(|| "no bounce".to_string());
                 ui.label(format!("{}  {margin}", row.call));
                 ui.add_space(4.0);
             }
@@ -343,7 +348,13 @@ fn side_scale(ui: &mut egui::Ui, index: usize, scale: &SideScale, pixels_per_poi
         Some(pane.min + egui::vec2(p.x, p.y) / pixels_per_point)
     };
     // (A snapshot's legend has a corner of its own, chosen clear of the paths.)
-    crate::side_scale::paint(&painter, &to_screen, &scale.crossings, &mut Vec::new());
+    crate::side_scale::paint(
+        &painter,
+        &to_screen,
+        &scale.crossings,
+        &mut Vec::new(),
+        scale.lengths,
+    );
 }
 
 /// The call close-up's verdict, large, in the top right corner of its pane.
@@ -363,7 +374,7 @@ fn headline_box(ui: &mut egui::Ui, index: usize, headline: &Headline, pixels_per
         pane,
         headline.result,
         headline.margin_mm,
-        crate::lengths::LengthUnits::Metric,
+        headline.lengths,
     );
 }
 
@@ -436,9 +447,10 @@ fn legend_box(ui: &mut egui::Ui, index: usize, legend: &Legend, pixels_per_point
                                     .strong()
                                     .color(Color32::WHITE),
                             );
-                            let margin = row.margin_mm.map_or_else(String::new, |m| {
-                                format!(" {}", crate::lengths::LengthUnits::Metric.margin(m))
-                            });
+                            let margin = row
+                                .margin
+                                .as_ref()
+                                .map_or_else(String::new, |m| format!(" {m}"));
                             ui.label(
                                 RichText::new(format!(
                                     "{} · {}{margin}",

@@ -194,6 +194,7 @@ impl Snapshotter {
                     rect_px: *rect,
                     result: f.result,
                     margin_mm: f.margin_mm,
+                    lengths: options.speed_unit.lengths(),
                 })
             })
             .collect();
@@ -206,6 +207,7 @@ impl Snapshotter {
                     .map(|((plan, rect), camera)| overlay::SideScale {
                         rect_px: *rect,
                         camera: *camera,
+                        lengths: options.speed_unit.lengths(),
                         crossings: plan
                             .serves
                             .iter()

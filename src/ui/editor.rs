@@ -262,8 +262,26 @@ fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
             }
             _ => {}
         }
-        let spec = spec(label, ranges, unit, places).reset_to(reset);
-        value_slider(ui, &spec, value);
+        // Lengths in the unit that goes with the speeds (feet with mph), typed and shown so;
+        // the serve keeps metres.
+        let (per_m, _, length_unit) = units.lengths().position_scale();
+        if unit == "m" && per_m != 1.0 {
+            let scaled = |(lo, hi): (f64, f64)| (lo * per_m, hi * per_m);
+            let spec = spec(
+                label,
+                (scaled(ranges.0), scaled(ranges.1)),
+                length_unit,
+                places,
+            )
+            .reset_to(reset * per_m);
+            let mut shown = *value * per_m;
+            if value_slider(ui, &spec, &mut shown).changed() {
+                *value = shown / per_m;
+            }
+        } else {
+            let spec = spec(label, ranges, unit, places).reset_to(reset);
+            value_slider(ui, &spec, value);
+        }
     }
     let spin = serve.spin_vector_rad_s();
     let total_rpm = crate::physics::units::rad_s_to_rpm(spin.length());

@@ -51,6 +51,8 @@ fn tick_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String 
 pub fn plots_ui(ui: &mut Ui, seen: Seen<'_>) {
     let t_s = seen.state.playback.time_s;
     let units = seen.state.units;
+    // Distances and heights in the lengths that go with the speed unit (feet with mph).
+    let (per_m, _, length_unit) = units.lengths().position_scale();
     let trajectories = seen.trajectories();
     let height = ui.available_height();
     let width = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;
@@ -59,29 +61,34 @@ pub fn plots_ui(ui: &mut Ui, seen: Seen<'_>) {
             ui.set_width(width);
             Plot::new("height against distance")
                 .height(height - 4.0)
-                .x_axis_label("distance down the court (m)")
-                .y_axis_label("height (m)")
+                .x_axis_label(format!("distance down the court ({length_unit})"))
+                .y_axis_label(format!("height ({length_unit})"))
                 .x_grid_spacer(labelled_spacer(60.0))
                 .y_grid_spacer(labelled_spacer(20.0))
                 .x_axis_formatter(tick_label)
                 .y_axis_formatter(tick_label)
                 .include_x(0.0)
-                .include_x(24.0)
+                .include_x(24.0 * per_m)
                 .include_y(0.0)
-                .include_y(3.0)
+                .include_y(3.0 * per_m)
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     plot.line(
                         Line::new(
                             "net",
-                            PlotPoints::new(vec![[NET_Y_M, 0.0], [NET_Y_M, NET_CENTRE_HEIGHT_M]]),
+                            PlotPoints::new(vec![
+                                [NET_Y_M * per_m, 0.0],
+                                [NET_Y_M * per_m, NET_CENTRE_HEIGHT_M * per_m],
+                            ]),
                         )
                         .color(egui::Color32::GRAY)
                         .width(3.0),
                     );
                     for &(i, trajectory) in &trajectories {
                         let name = seen.state.serves[i].name.clone();
-                        let points = decimated(trajectory, |s| [s.position_m.y, s.position_m.z]);
+                        let points = decimated(trajectory, |s| {
+                            [s.position_m.y * per_m, s.position_m.z * per_m]
+                        });
                         plot.line(
                             Line::new(name.clone(), PlotPoints::new(points))
                                 .color(seen.colour_of(i)),
@@ -91,7 +98,10 @@ pub fn plots_ui(ui: &mut Ui, seen: Seen<'_>) {
                                 // No name: the ball's dot stays out of the legend.
                                 Points::new(
                                     "",
-                                    PlotPoints::new(vec![[s.position_m.y, s.position_m.z]]),
+                                    PlotPoints::new(vec![[
+                                        s.position_m.y * per_m,
+                                        s.position_m.z * per_m,
+                                    ]]),
                                 )
                                 .radius(4.0)
                                 .color(seen.colour_of(i)),

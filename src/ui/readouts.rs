@@ -62,17 +62,22 @@ pub fn line_words(margin_mm: f64, line: crate::physics::CallLine) -> String {
 pub fn tracked_rows(
     trajectory: &Trajectory,
     tracked: &crate::tracking::TrackedServe,
+    lengths: LengthUnits,
 ) -> Vec<(&'static str, String)> {
     let r = crate::analysis::fit::residuals_at(tracked, trajectory);
+    let (h, at) = (
+        |m: f64| lengths.height(m),
+        |m: f64| lengths.position(m, false),
+    );
     let mut rows = Vec::new();
     if let (Some(d), Some(t)) = (r.net_m, tracked.net_m) {
         rows.push((
             "Net crossing",
             format!(
-                "height: model {:.2} m, tracked {:.2} m; across {:+.0} mm",
-                t.z + d.y,
-                t.z,
-                d.x * 1e3
+                "height: model {}, tracked {}; across {}",
+                h(t.z + d.y),
+                h(t.z),
+                lengths.margin(d.x * 1e3)
             ),
         ));
     }
@@ -80,12 +85,12 @@ pub fn tracked_rows(
         rows.push((
             "Bounce",
             format!(
-                "model ({:.2}, {:.2}) m, tracked ({:.2}, {:.2}) m: {:.0} mm apart",
-                t.x + d.x,
-                t.y + d.y,
-                t.x,
-                t.y,
-                d.length() * 1e3
+                "model ({}, {}), tracked ({}, {}): {} apart",
+                at(t.x + d.x),
+                at(t.y + d.y),
+                at(t.x),
+                at(t.y),
+                lengths.margin(d.length() * 1e3).trim_start_matches('+')
             ),
         ));
     }
@@ -93,11 +98,11 @@ pub fn tracked_rows(
         rows.push((
             "Return contact",
             format!(
-                "height: model {:.2} m, tracked {:.2} m; across: model {:.2} m, tracked {:.2} m",
-                t.z + d.y,
-                t.z,
-                t.x + d.x,
-                t.x
+                "height: model {}, tracked {}; across: model {}, tracked {}",
+                h(t.z + d.y),
+                h(t.z),
+                at(t.x + d.x),
+                at(t.x)
             ),
         ));
     } else if tracked.return_m.is_none() {
@@ -257,7 +262,11 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
                 ui.add_space(6.0);
                 ui.label(RichText::new("Tracked (Hawk-Eye) against the model").strong())
                     .on_hover_text(tracked.id.as_str());
-                rows_table(ui, "tracked readouts", tracked_rows(trajectory, tracked));
+                rows_table(
+                    ui,
+                    "tracked readouts",
+                    tracked_rows(trajectory, tracked, seen.state.units.lengths()),
+                );
             }
             ui.add_space(6.0);
             ui.label(

@@ -112,7 +112,13 @@ pub fn view_ui(
                     crate::side_scale::CrossingMark::of(seen.trajectory(i)?, colour)
                 })
                 .collect();
-            crate::side_scale::paint(&pane_painter, &to_screen, &marks, &mut taken);
+            crate::side_scale::paint(
+                &pane_painter,
+                &to_screen,
+                &marks,
+                &mut taken,
+                seen.state.units.lengths(),
+            );
         }
         if shown.pane_view(&state.compare, index) == Some(ViewName::Call) {
             // The close-up's own verdict; the small label and the spin arrow (0.6 m long)

@@ -119,3 +119,19 @@ pub fn drag_slider(
     harness.event(egui::Event::ModifiersChanged(Modifiers::NONE));
     harness.run_steps(1);
 }
+
+/// Every text egui painted in the last frame.
+pub fn painted_texts(harness: &Harness<'static, SpinLabUi>) -> Vec<String> {
+    fn collect(shape: &egui::Shape, out: &mut Vec<String>) {
+        match shape {
+            egui::Shape::Text(text) => out.push(text.galley.text().to_string()),
+            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| collect(s, out)),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for clipped in &harness.output().shapes {
+        collect(&clipped.shape, &mut out);
+    }
+    out
+}
