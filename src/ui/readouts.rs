@@ -233,9 +233,6 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
         if let Some(margin) = call.margin_mm {
             let lengths = seen.state.units.lengths();
             ui.label(RichText::new(lengths.margin(margin)).size(20.0));
-            if let Some(line) = call.line {
-                ui.label(RichText::new(line_words(margin, line)).small());
-            }
         }
         if call.footprint.is_some()
             && ui
@@ -248,6 +245,13 @@ pub fn readouts_ui(ui: &mut Ui, seen: Seen<'_>, commands: &mut super::command::C
             ));
         }
     });
+    // The line of the margin on a line of its own, kept (empty) when there is none, so that
+    // the readouts below do not move as a drag turns one call into another.
+    let line = match (call.margin_mm, call.line) {
+        (Some(margin), Some(line)) => line_words(margin, line),
+        _ => String::new(),
+    };
+    ui.label(RichText::new(line).small());
     ui.separator();
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
