@@ -171,6 +171,47 @@ pub fn window_map_ms(
     })
 }
 
+/// Times the map alone of `spec`'s service window on its own covering `n`×`n` grid: the
+/// full map (every launch flown) and the adaptive one (only the boundaries,
+/// [`crate::analysis::window::compute_map_adaptive`]), alternately, at least [`WINDOWS`]
+/// times each and for about `budget`; their medians, full then adaptive.
+pub fn map_alone_ms(
+    spec: &ServeSpec,
+    model: &Model,
+    n: usize,
+    threads: usize,
+    budget: Duration,
+) -> Result<(MapTiming, MapTiming), SimError> {
+    use crate::analysis::watch::Unwatched;
+    use crate::analysis::window::{compute_map, compute_map_adaptive, service_window, sweep_model};
+    let grid = service_window(spec, model, n, threads)?.map.grid;
+    let fast = sweep_model(model);
+    let (position_m, angles) = (spec.position_m, spec.launch.angles());
+    let full = || compute_map(position_m, angles, &fast, grid, threads);
+    let adaptive = || compute_map_adaptive(position_m, angles, &fast, grid, threads, &Unwatched);
+    std::hint::black_box((full()?, adaptive()?));
+    let started = Instant::now();
+    let (mut full_ms, mut adaptive_ms) = (Vec::new(), Vec::new());
+    while full_ms.len() < WINDOWS || started.elapsed() < budget {
+        let t = Instant::now();
+        std::hint::black_box(full()?);
+        full_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        let t = Instant::now();
+        std::hint::black_box(adaptive()?);
+        adaptive_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let timing = |mut times: Vec<f64>| {
+        times.sort_by(f64::total_cmp);
+        MapTiming {
+            median_ms: times[times.len() / 2],
+            min_ms: times[0],
+            runs: times.len(),
+            threads,
+        }
+    };
+    Ok((timing(full_ms), timing(adaptive_ms)))
+}
+
 /// Tracked serves reconstructed per second (`spinlab fit`'s work: each launch fitted to its
 /// net crossing and bounce), on `threads` threads, over the validation sample's 800 serves;
 /// the best of as many passes as fit in `budget` (at least one).

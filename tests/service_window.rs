@@ -6,7 +6,10 @@
 
 use glam::{DVec2, DVec3};
 use spinlab::analysis::aim::{solve_aim, Unreachable};
-use spinlab::analysis::window::{compute_map, service_window, sweep_model, Outcome, SWEEP_DT_S};
+use spinlab::analysis::watch::Unwatched;
+use spinlab::analysis::window::{
+    compute_map, compute_map_adaptive, service_window, sweep_model, Outcome, SWEEP_DT_S,
+};
 use spinlab::physics::units::{kmh_to_mps, rpm_to_rad_s};
 use spinlab::physics::{simulate, CallResult, Launch, LaunchAngles, Model, ServeSpec};
 use spinlab::serve_file::presets;
@@ -296,5 +299,100 @@ fn a_grid_too_small_for_a_map_is_refused_not_a_panic() {
     for n in [0, 1, 2] {
         let err = service_window(&flat.spec, &flat.model, n, 2).unwrap_err();
         assert!(err.to_string().starts_with("grid:"), "{err}");
+    }
+}
+
+/// The adaptive map against the full one on `serve`'s own covering grid of `n`: every
+/// outcome the same, and every cell it flew the same to the bit; returns the share flown.
+fn adaptive_equals_full(name: &str, spec: &ServeSpec, model: &Model, n: usize) -> Option<f64> {
+    let window = match service_window(spec, model, n, 2) {
+        Ok(window) => window,
+        Err(e) => {
+            // The seed program's own test cases (its backspin lob) hit its NaN root: no full
+            // map to compare with. Said, never silent.
+            eprintln!("skipped {name}: the full map itself fails: {e}");
+            return None;
+        }
+    };
+    let full = &window.map;
+    let fast = sweep_model(model);
+    let adaptive = compute_map_adaptive(
+        spec.position_m,
+        spec.launch.angles(),
+        &fast,
+        full.grid,
+        2,
+        &Unwatched,
+    )
+    .expect("the adaptive map");
+    let mut flown = 0;
+    for (i, (a, f)) in adaptive.cells.iter().zip(&full.cells).enumerate() {
+        assert_eq!(
+            a.outcome,
+            f.outcome,
+            "{name} cell {i} (row {}, column {})",
+            i / n,
+            i % n
+        );
+        if a.landing_m.is_some() || a.margin_mm.is_some() {
+            assert_eq!(a, f, "{name} cell {i}: a flown cell is the full map's");
+            flown += 1;
+        }
+    }
+    Some(flown as f64 / (n * n) as f64)
+}
+
+#[test]
+fn the_adaptive_map_equals_the_full_map_cell_by_cell_on_every_preset() {
+    let mut compared = 0;
+    for name in presets::names() {
+        let serve = presets::serve(name).expect("a preset");
+        let Some(share) = adaptive_equals_full(name, &serve.spec, &serve.model, 201) else {
+            continue;
+        };
+        compared += 1;
+        eprintln!(
+            "{name}: the adaptive map flew {:.1} % of 201×201",
+            share * 100.0
+        );
+        // Only the boundaries are flown: well under half of the cells (the seed model's
+        // stepping is flown whole, its scattered islands being beyond any coarse grid).
+        if serve.model.stepping != spinlab::physics::Stepping::Seed {
+            assert!(share < 0.3, "{name}: flew {:.1} %", share * 100.0);
+        }
+    }
+    // Every coaching preset and the seed program's own serves at least.
+    assert!(compared >= 8, "{compared} presets compared");
+}
+
+#[test]
+fn the_adaptive_map_equals_the_full_map_on_randomized_serves() {
+    // A fixed linear congruential sequence: the same serves every run.
+    let mut state: u64 = 0x5eed_2026_1222;
+    let mut uniform = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for k in 0..12 {
+        let base = presets::serve(VALIDATED_PRESETS[k % VALIDATED_PRESETS.len()]).expect("preset");
+        let mut angles = base.spec.launch.angles();
+        angles.speed_mps = kmh_to_mps(120.0 + 110.0 * uniform());
+        angles.topspin_rad_s = rpm_to_rad_s(-500.0 + 4500.0 * uniform());
+        angles.sidespin_rad_s = rpm_to_rad_s(-2500.0 + 5000.0 * uniform());
+        angles.gyro_rad_s = rpm_to_rad_s(-2500.0 + 5000.0 * uniform());
+        let position_m = DVec3::new(
+            0.2 + 1.2 * uniform(),
+            base.spec.position_m.y,
+            2.5 + 0.5 * uniform(),
+        );
+        let spec = ServeSpec {
+            position_m,
+            launch: Launch::Angles(angles),
+        };
+        let share = adaptive_equals_full(&format!("random serve {k}"), &spec, &base.model, 101)
+            .expect("a validated serve's full map");
+        eprintln!("random serve {k}: flew {:.1} % of 101×101", share * 100.0);
     }
 }

@@ -64,6 +64,13 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         default_threads(),
         budget,
     )?;
+    let (full_map, adaptive_map) = spinlab::bench::map_alone_ms(
+        &flat.spec,
+        &Model::validated(),
+        DEFAULT_GRID,
+        default_threads(),
+        budget,
+    )?;
     let (fit_per_s, fit_serves) = spinlab::bench::fit_serves_per_second(default_threads(), budget);
     const MATCH_SERVES: usize = 200;
     let import_ms = spinlab::bench::import_match_ms(MATCH_SERVES, budget)
@@ -88,6 +95,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "samples_per_serve_validated": validated.samples_per_serve,
             "samples_per_serve_seed": seed.samples_per_serve,
             "window_map_201_ms": map.median_ms,
+            "map_201_full_ms": full_map.median_ms,
+            "map_201_adaptive_ms": adaptive_map.median_ms,
             "window_map_201_min_ms": map.min_ms,
             "window_map_threads": map.threads,
             "window_map": MAP,
@@ -124,6 +133,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             map.min_ms,
             map.runs,
             map.threads
+        )?;
+        say!(
+            "its 201x201 map alone: {:.1} ms median with every launch flown, {:.1} ms adaptive (only the boundaries flown; the same calls)",
+            full_map.median_ms,
+            adaptive_map.median_ms
         )?;
         say!(
             "fit: {fit_per_s:.0} tracked serves/s (launch fitted to net and bounce; {fit_serves} serves of the validation sample, {} threads)",

@@ -17,10 +17,12 @@ use super::aim::{solve_aim_watched, Unreachable};
 use super::bisect;
 use super::watch::{Unwatched, Watch};
 
+mod adaptive;
 mod map;
 use crate::physics::{
     simulate_batch, BoxSide, Launch, LaunchAngles, Model, ServeSpec, SimError, SimOptions, Stepping,
 };
+pub use adaptive::{compute_map_adaptive, COARSE_STEP};
 
 /// The step of the sweep on the validated stepping (s).
 pub const SWEEP_DT_S: f64 = 0.01;
@@ -124,7 +126,28 @@ fn compute_map_watched(
     watch: &dyn Watch,
 ) -> Result<WindowMap, SimError> {
     check_grid(grid.n)?;
-    watch.expect((grid.n * grid.n) as u64);
+    let all: Vec<usize> = (0..grid.n * grid.n).collect();
+    let cells = fly_cells(position_m, angles, model, grid, &all, threads, watch)?;
+    Ok(WindowMap {
+        grid,
+        cells,
+        box_side: BoxSide::for_server_x(position_m.x),
+    })
+}
+
+/// Flies the cells `indices` (row-major: `row * n + column`) of `grid`, in batches split
+/// across `threads` threads, each batch reported to `watch` (which may stop it); returns
+/// their cells in the order given.
+fn fly_cells(
+    position_m: DVec3,
+    angles: LaunchAngles,
+    model: &Model,
+    grid: WindowGrid,
+    indices: &[usize],
+    threads: usize,
+    watch: &dyn Watch,
+) -> Result<Vec<Cell>, SimError> {
+    watch.expect(indices.len() as u64);
     let n = grid.n;
     let spec_of = |i: usize| {
         spec_at(
@@ -140,26 +163,24 @@ fn compute_map_watched(
         margin_mm: None,
         net_clearance_m: None,
     };
-    let mut cells = vec![empty; n * n];
-    let chunk = cells.len().div_ceil(threads.max(1));
+    let mut cells = vec![empty; indices.len()];
+    let chunk = cells.len().div_ceil(threads.max(1)).max(1);
     let failures: Vec<Option<SimError>> = std::thread::scope(|scope| {
         let workers: Vec<_> = cells
             .chunks_mut(chunk)
-            .enumerate()
-            .map(|(k, part)| {
+            .zip(indices.chunks(chunk))
+            .map(|(part, wanted)| {
                 scope.spawn(move || {
                     // Small batches whose serves are made as they are needed, so the memory
                     // of one batch's runs is reused by the next instead of faulting in fresh
                     // pages for all 40,000.
-                    let first = k * chunk;
                     let mut specs = Vec::with_capacity(BATCH);
-                    for (b, out) in part.chunks_mut(BATCH).enumerate() {
+                    for (out, batch) in part.chunks_mut(BATCH).zip(wanted.chunks(BATCH)) {
                         if watch.stop_asked() {
                             return Some(SimError::Stopped);
                         }
                         specs.clear();
-                        let start = first + b * BATCH;
-                        specs.extend((start..start + out.len()).map(spec_of));
+                        specs.extend(batch.iter().map(|&i| spec_of(i)));
                         for (cell, r) in
                             out.iter_mut()
                                 .zip(simulate_batch(&specs, model, &SWEEP_OPTIONS))
@@ -186,11 +207,7 @@ fn compute_map_watched(
     if let Some(e) = failures.into_iter().flatten().next() {
         return Err(e);
     }
-    Ok(WindowMap {
-        grid,
-        cells,
-        box_side: BoxSide::for_server_x(position_m.x),
-    })
+    Ok(cells)
 }
 
 /// Angles that cover the box for this serve: from just under the net-skimming elevation to
