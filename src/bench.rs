@@ -142,24 +142,29 @@ pub struct MapTiming {
 
 /// Times `service_window` of `spec` on an `n`×`n` grid, start to finish (covering range, map,
 /// margin around the aim), at least [`WINDOWS`] times and for about `budget`; the median.
+/// `adaptive`: the window's own, `service_window_adaptive` (the map flown along its
+/// boundaries).
 pub fn window_map_ms(
     spec: &ServeSpec,
     model: &Model,
     n: usize,
     threads: usize,
     budget: Duration,
+    adaptive: bool,
 ) -> Result<MapTiming, SimError> {
+    use crate::analysis::window::{service_window, service_window_adaptive};
+    let window = if adaptive {
+        service_window_adaptive
+    } else {
+        service_window
+    };
     // One untimed run warms the caches and starts the allocator's per-thread heaps.
-    std::hint::black_box(crate::analysis::window::service_window(
-        spec, model, n, threads,
-    )?);
+    std::hint::black_box(window(spec, model, n, threads)?);
     let started = Instant::now();
     let mut times_ms = Vec::new();
     while times_ms.len() < WINDOWS || started.elapsed() < budget {
         let t = Instant::now();
-        std::hint::black_box(crate::analysis::window::service_window(
-            spec, model, n, threads,
-        )?);
+        std::hint::black_box(window(spec, model, n, threads)?);
         times_ms.push(t.elapsed().as_secs_f64() * 1e3);
     }
     times_ms.sort_by(f64::total_cmp);

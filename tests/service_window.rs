@@ -375,15 +375,17 @@ fn the_adaptive_map_equals_the_full_map_on_randomized_serves() {
             .wrapping_add(1_442_695_040_888_963_407);
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
-    for k in 0..12 {
+    for k in 0..24 {
         let base = presets::serve(VALIDATED_PRESETS[k % VALIDATED_PRESETS.len()]).expect("preset");
         let mut angles = base.spec.launch.angles();
         angles.speed_mps = kmh_to_mps(120.0 + 110.0 * uniform());
         angles.topspin_rad_s = rpm_to_rad_s(-500.0 + 4500.0 * uniform());
         angles.sidespin_rad_s = rpm_to_rad_s(-2500.0 + 5000.0 * uniform());
         angles.gyro_rad_s = rpm_to_rad_s(-2500.0 + 5000.0 * uniform());
+        // Half of them from the ad court.
+        let side = if k % 2 == 0 { 1.0 } else { -1.0 };
         let position_m = DVec3::new(
-            0.2 + 1.2 * uniform(),
+            side * (0.2 + 1.2 * uniform()),
             base.spec.position_m.y,
             2.5 + 0.5 * uniform(),
         );

@@ -63,6 +63,15 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         DEFAULT_GRID,
         default_threads(),
         budget,
+        true,
+    )?;
+    let map_full = window_map_ms(
+        &flat.spec,
+        &Model::validated(),
+        DEFAULT_GRID,
+        default_threads(),
+        budget,
+        false,
     )?;
     let (full_map, adaptive_map) = spinlab::bench::map_alone_ms(
         &flat.spec,
@@ -95,11 +104,13 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "samples_per_serve_validated": validated.samples_per_serve,
             "samples_per_serve_seed": seed.samples_per_serve,
             "window_map_201_ms": map.median_ms,
+            "window_map_201_full_ms": map_full.median_ms,
             "map_201_full_ms": full_map.median_ms,
             "map_201_adaptive_ms": adaptive_map.median_ms,
             "window_map_201_min_ms": map.min_ms,
             "window_map_threads": map.threads,
             "window_map": MAP,
+            "window_map_201_is": "the service window with its map flown along the boundaries (the window panel's); window_map_201_full_ms flies every launch (spinlab service-window); map_201_*_ms time the map alone",
             "fit_serves_per_s": fit_per_s,
             "fit_serves": fit_serves,
             "fit_threads": default_threads(),
@@ -128,11 +139,12 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             )?;
         }
         say!(
-            "service window: {:.1} ms median ({:.1} ms fastest, {} runs) on {} threads: {MAP}",
+            "service window: {:.1} ms median ({:.1} ms fastest, {} runs) on {} threads, the map flown along its boundaries as the window's panel flies it; {:.1} ms with every launch flown as `spinlab service-window` does: {MAP}",
             map.median_ms,
             map.min_ms,
             map.runs,
-            map.threads
+            map.threads,
+            map_full.median_ms
         )?;
         say!(
             "its 201x201 map alone: {:.1} ms median with every launch flown, {:.1} ms adaptive (only the boundaries flown; the same calls)",

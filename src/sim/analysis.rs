@@ -5,7 +5,7 @@
 //! thread never waits (sends never block, [`AnalysisThread::poll`] never blocks), and after
 //! publishing the thread calls `notify` so the window repaints. An aim is answered before a
 //! map, since a click wants its answer now. The map is computed with
-//! [`crate::analysis::window::service_window`] on all but one core (one at least), leaving a
+//! [`crate::analysis::window::service_window_adaptive`] on all but one core (one at least), leaving a
 //! core to the window's frames.
 //!
 //! Depends on `analysis`, `physics` and `serve_file` only: no UI, no GPU.
@@ -18,7 +18,7 @@ use glam::DVec2;
 use super::worker::{SpawnError, Worker};
 
 use crate::analysis::aim::{solve_aim, AimSolution};
-use crate::analysis::window::{default_threads, service_window, ServiceWindow};
+use crate::analysis::window::{default_threads, service_window_adaptive, ServiceWindow};
 use crate::serve_file::NamedServe;
 
 /// The thread's name.
@@ -205,7 +205,7 @@ fn answer(batch: Vec<Command>, threads: usize, publish: &mut dyn FnMut(AnalysisR
                 grid,
             } => {
                 let started = Instant::now();
-                let window = service_window(&serve.spec, &serve.model, grid, threads)
+                let window = service_window_adaptive(&serve.spec, &serve.model, grid, threads)
                     .map_err(|e| e.to_string());
                 AnalysisResult::Window(Arc::new(WindowResult {
                     generation,

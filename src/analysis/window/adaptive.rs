@@ -1,13 +1,15 @@
 //! The service-window map flown where it matters: a coarse grid first, then every cell of
-//! each block whose corners disagree, of the blocks around it (a band, so that a boundary
-//! passing between two coarse points is still found), and of any block a flown cell shows a
-//! boundary entering; the remaining blocks, whose corners and flown edges all agree, take
-//! their corners' outcome without being flown. Most of a map is deep inside one region (in,
+//! each block whose corners disagree; a flown block's edges are shared with its neighbours,
+//! a band into each of them, and a neighbour whose band shows another outcome than its
+//! corners is crossed by the boundary and flown too, and so on along the boundary until every
+//! block left agrees with its corners and its flown edges; those take their corners' outcome
+//! without being flown. Most of a map is deep inside one region (in,
 //! long, wide, net), so only the boundaries are flown.
 //!
 //! The outcomes equal the full map's cell by cell on every preset and on randomized serves
-//! (tests/service_window.rs); a region smaller than a block that touches no flown cell would
-//! be missed, which the band makes the rare case of an island inside one region. Cells not
+//! (tests/service_window.rs); a region smaller than a block that touches no flown cell (an
+//! island inside another region, between four coarse points) would be missed: none of the
+//! presets' or the randomized serves' maps has one. Cells not
 //! flown carry no landing point, margin or clearance.
 //!
 //! The seed model's stepping is flown whole: its fixed steps scatter single cells of one
@@ -81,12 +83,7 @@ pub fn compute_map_adaptive(
                 corner(&known, bi + 1, bj + 1),
             ];
             if corners.iter().any(|c| *c != corners[0]) {
-                // The block and the band of blocks around it.
-                for di in bi.saturating_sub(1)..=(bi + 1).min(blocks - 1) {
-                    for dj in bj.saturating_sub(1)..=(bj + 1).min(blocks - 1) {
-                        to_fly[di * blocks + dj] = true;
-                    }
-                }
+                to_fly[bi * blocks + bj] = true;
             }
         }
     }

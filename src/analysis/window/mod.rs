@@ -309,6 +309,27 @@ pub fn service_window(
     service_window_watched(spec, model, n, threads, &Unwatched)
 }
 
+/// [`service_window`] with its map flown only along its boundaries
+/// ([`compute_map_adaptive`]: the same outcomes in every cell; the cells inside a region
+/// carry no landing point): what the window's panel shows, recomputed at every slider step.
+pub fn service_window_adaptive(
+    spec: &ServeSpec,
+    model: &Model,
+    n: usize,
+    threads: usize,
+) -> Result<ServiceWindow, SimError> {
+    window_of(spec, model, n, threads, &Unwatched, MapFlight::Adaptive)
+}
+
+/// How a map's cells are flown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum MapFlight {
+    /// Every launch.
+    Full,
+    /// Only along the boundaries ([`compute_map_adaptive`]).
+    Adaptive,
+}
+
 /// [`service_window`] with its launches reported to `watch`, which may stop it
 /// ([`SimError::Stopped`]).
 pub fn service_window_watched(
@@ -318,6 +339,35 @@ pub fn service_window_watched(
     threads: usize,
     watch: &dyn Watch,
 ) -> Result<ServiceWindow, SimError> {
+    window_of(spec, model, n, threads, watch, MapFlight::Full)
+}
+
+fn window_of(
+    spec: &ServeSpec,
+    model: &Model,
+    n: usize,
+    threads: usize,
+    watch: &dyn Watch,
+    flight: MapFlight,
+) -> Result<ServiceWindow, SimError> {
+    let map_of = |grid: WindowGrid| match flight {
+        MapFlight::Full => compute_map_watched(
+            spec.position_m,
+            spec.launch.angles(),
+            &sweep_model(model),
+            grid,
+            threads,
+            watch,
+        ),
+        MapFlight::Adaptive => compute_map_adaptive(
+            spec.position_m,
+            spec.launch.angles(),
+            &sweep_model(model),
+            grid,
+            threads,
+            watch,
+        ),
+    };
     spec.check()?;
     model.check()?;
     check_grid(n)?;
@@ -330,7 +380,7 @@ pub fn service_window_watched(
     );
     let (mut grid, top_capped) = covering_grid(spec.position_m, angles, &fast, n, watch)?
         .unwrap_or_else(|| (grid_around_aim(aim_deg, n), false));
-    let mut map = compute_map_watched(spec.position_m, angles, &fast, grid, threads, watch)?;
+    let mut map = map_of(grid)?;
     // The corners bound the window for every serve tried; should spin bend it past the
     // grid anyway, widen that side and fly again.
     for _ in 0..3 {
@@ -348,7 +398,7 @@ pub fn service_window_watched(
         grid.elevation.max_deg += if high { el } else { 0.0 };
         grid.azimuth.min_deg -= if left { az } else { 0.0 };
         grid.azimuth.max_deg += if right { az } else { 0.0 };
-        map = compute_map_watched(spec.position_m, angles, &fast, grid, threads, watch)?;
+        map = map_of(grid)?;
     }
     let outcome_at = |elevation: f64, azimuth: f64| -> Result<Outcome, SimError> {
         let t = super::first_bounce(&spec_at(spec.position_m, angles, elevation, azimuth), &fast)?;
