@@ -217,6 +217,40 @@ pub fn map_alone_ms(
     Ok((timing(full_ms), timing(adaptive_ms)))
 }
 
+/// Times `spinlab scatter`'s work: `samples` launches around `spec` (the command's default
+/// spread), flown and summed up on `threads` threads, at least [`WINDOWS`] times and for
+/// about `budget`; the median.
+pub fn scatter_ms(
+    spec: &ServeSpec,
+    model: &Model,
+    samples: usize,
+    threads: usize,
+    budget: Duration,
+) -> Result<MapTiming, SimError> {
+    use crate::analysis::scatter::{scatter, ScatterSpread};
+    let spread = ScatterSpread {
+        elevation_deg: 0.3,
+        azimuth_deg: 0.5,
+        speed_kmh: 3.0,
+        spin_rpm: 200.0,
+    };
+    std::hint::black_box(scatter(spec, model, &spread, samples, 1, threads)?);
+    let started = Instant::now();
+    let mut times_ms = Vec::new();
+    while times_ms.len() < WINDOWS || started.elapsed() < budget {
+        let t = Instant::now();
+        std::hint::black_box(scatter(spec, model, &spread, samples, 1, threads)?);
+        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times_ms.sort_by(f64::total_cmp);
+    Ok(MapTiming {
+        median_ms: times_ms[times_ms.len() / 2],
+        min_ms: times_ms[0],
+        runs: times_ms.len(),
+        threads,
+    })
+}
+
 /// Tracked serves reconstructed per second (`spinlab fit`'s work: each launch fitted to its
 /// net crossing and bounce), on `threads` threads, over the validation sample's 800 serves;
 /// the best of as many passes as fit in `budget` (at least one).

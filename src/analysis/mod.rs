@@ -8,6 +8,7 @@ pub mod fit;
 pub mod fit_many;
 mod parallel;
 pub mod placement;
+pub mod scatter;
 pub mod watch;
 pub mod window;
 

@@ -80,6 +80,13 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         default_threads(),
         budget,
     )?;
+    let scatter = spinlab::bench::scatter_ms(
+        &flat.spec,
+        &Model::validated(),
+        10_000,
+        default_threads(),
+        budget,
+    )?;
     let (fit_per_s, fit_serves) = spinlab::bench::fit_serves_per_second(default_threads(), budget);
     const MATCH_SERVES: usize = 200;
     let import_ms = spinlab::bench::import_match_ms(MATCH_SERVES, budget)
@@ -105,6 +112,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "samples_per_serve_seed": seed.samples_per_serve,
             "window_map_201_ms": map.median_ms,
             "window_map_201_full_ms": map_full.median_ms,
+            "scatter_10k_ms": scatter.median_ms,
             "map_201_full_ms": full_map.median_ms,
             "map_201_adaptive_ms": adaptive_map.median_ms,
             "window_map_201_min_ms": map.min_ms,
@@ -150,6 +158,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "its 201x201 map alone: {:.1} ms median with every launch flown, {:.1} ms adaptive (only the boundaries flown; the same calls)",
             full_map.median_ms,
             adaptive_map.median_ms
+        )?;
+        say!(
+            "scatter: {:.1} ms median for 10,000 launches around the flat serve (spinlab scatter's default spread) on {} threads",
+            scatter.median_ms,
+            scatter.threads
         )?;
         say!(
             "fit: {fit_per_s:.0} tracked serves/s (launch fitted to net and bounce; {fit_serves} serves of the validation sample, {} threads)",

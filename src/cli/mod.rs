@@ -24,6 +24,7 @@ mod fit;
 mod import;
 mod placement;
 mod progress;
+mod scatter;
 mod serve_args;
 mod service_window;
 mod simulate;
@@ -82,6 +83,10 @@ pub enum Command {
     Calibrate(calibrate::CalibrateArgs),
     /// Map the launch angles that clear the net and land in the box (and the aim's margin).
     ServiceWindow(service_window::ServiceWindowArgs),
+    /// How often the serve goes in when its launch varies: launches sampled around it (normal
+    /// spreads of elevation, azimuth, speed and spin, from a seed), their shares in, long,
+    /// wide and net, and the landing ellipse.
+    Scatter(scatter::ScatterArgs),
     /// Measure simulation throughput on this machine.
     Bench(bench::BenchArgs),
     /// List the shipped serve presets.
@@ -259,6 +264,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Import(args)) => import::run(&args),
         Some(Command::Calibrate(args)) => calibrate::run(&args),
         Some(Command::ServiceWindow(args)) => service_window::run(&args),
+        Some(Command::Scatter(args)) => scatter::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Presets) => {
             for name in spinlab::serve_file::presets::names() {
