@@ -251,6 +251,55 @@ pub fn scatter_ms(
     })
 }
 
+/// Times `spinlab sweep --preset flat --x speed_kmh=150:230:101 --y topspin_rpm=0:4000:101
+/// --output net_clearance_m`'s work (10,201 paths, dt 1 ms, each to its first bounce) on
+/// `threads` threads, at least [`WINDOWS`] times and for about `budget`; the median.
+pub fn sweep_101_ms(threads: usize, budget: Duration) -> Result<MapTiming, SimError> {
+    use crate::analysis::sweep::{sweep, SweepAxis, SweepOutput};
+    let layers = [crate::serve_file::presets::layer("flat").map_err(|e| {
+        SimError::Input(crate::physics::InputError::new(
+            "preset",
+            "flat",
+            e.to_string(),
+        ))
+    })?];
+    let axis = |key: &str, lo: f64, hi: f64| SweepAxis {
+        key: key.into(),
+        lo,
+        hi,
+        steps: 101,
+    };
+    let (x, y) = (
+        axis("speed_kmh", 150.0, 230.0),
+        axis("topspin_rpm", 0.0, 4000.0),
+    );
+    let run = || {
+        sweep(&layers, &x, &y, SweepOutput::NetClearanceM, threads).map_err(|e| match e {
+            crate::analysis::sweep::SweepError::Sim(e) => e,
+            other => SimError::Input(crate::physics::InputError::new(
+                "sweep",
+                "",
+                other.to_string(),
+            )),
+        })
+    };
+    std::hint::black_box(run()?);
+    let started = Instant::now();
+    let mut times_ms = Vec::new();
+    while times_ms.len() < WINDOWS || started.elapsed() < budget {
+        let t = Instant::now();
+        std::hint::black_box(run()?);
+        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times_ms.sort_by(f64::total_cmp);
+    Ok(MapTiming {
+        median_ms: times_ms[times_ms.len() / 2],
+        min_ms: times_ms[0],
+        runs: times_ms.len(),
+        threads,
+    })
+}
+
 /// Tracked serves reconstructed per second (`spinlab fit`'s work: each launch fitted to its
 /// net crossing and bounce), on `threads` threads, over the validation sample's 800 serves;
 /// the best of as many passes as fit in `budget` (at least one).

@@ -9,6 +9,7 @@ pub mod fit_many;
 mod parallel;
 pub mod placement;
 pub mod scatter;
+pub mod sweep;
 pub mod watch;
 pub mod window;
 

@@ -6,6 +6,7 @@
 
 pub mod pixel_font;
 pub mod placement;
+pub mod sweep_map;
 pub mod window_map;
 
 /// An sRGB RGBA picture, rows top first.

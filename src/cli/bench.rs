@@ -87,6 +87,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         default_threads(),
         budget,
     )?;
+    let sweep = spinlab::bench::sweep_101_ms(default_threads(), budget)?;
     let (fit_per_s, fit_serves) = spinlab::bench::fit_serves_per_second(default_threads(), budget);
     const MATCH_SERVES: usize = 200;
     let import_ms = spinlab::bench::import_match_ms(MATCH_SERVES, budget)
@@ -113,6 +114,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "window_map_201_ms": map.median_ms,
             "window_map_201_full_ms": map_full.median_ms,
             "scatter_10k_ms": scatter.median_ms,
+            "sweep_101_ms": sweep.median_ms,
             "map_201_full_ms": full_map.median_ms,
             "map_201_adaptive_ms": adaptive_map.median_ms,
             "window_map_201_min_ms": map.min_ms,
@@ -163,6 +165,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "scatter: {:.1} ms median for 10,000 launches around the flat serve (spinlab scatter's default spread) on {} threads",
             scatter.median_ms,
             scatter.threads
+        )?;
+        say!(
+            "sweep: {:.1} ms median for 101x101 cells (flat, speed x topspin, net clearance; dt 1 ms to the first bounce) on {} threads",
+            sweep.median_ms,
+            sweep.threads
         )?;
         say!(
             "fit: {fit_per_s:.0} tracked serves/s (launch fitted to net and bounce; {fit_serves} serves of the validation sample, {} threads)",

@@ -30,6 +30,7 @@ mod service_window;
 mod simulate;
 mod snapshot;
 mod solve;
+mod sweep;
 mod trajectory;
 mod validate;
 
@@ -87,6 +88,9 @@ pub enum Command {
     /// spreads of elevation, azimuth, speed and spin, from a seed), their shares in, long,
     /// wide and net, and the landing ellipse.
     Scatter(scatter::ScatterArgs),
+    /// Any output against any two inputs a serve file takes (the "Tables" of Nathan's
+    /// trajectory calculator): a table, CSV or a heatmap.
+    Sweep(sweep::SweepArgs),
     /// Measure simulation throughput on this machine.
     Bench(bench::BenchArgs),
     /// List the shipped serve presets.
@@ -265,6 +269,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Calibrate(args)) => calibrate::run(&args),
         Some(Command::ServiceWindow(args)) => service_window::run(&args),
         Some(Command::Scatter(args)) => scatter::run(&args),
+        Some(Command::Sweep(args)) => sweep::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Presets) => {
             for name in spinlab::serve_file::presets::names() {

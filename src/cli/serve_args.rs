@@ -113,6 +113,28 @@ impl ServeArgs {
         }
     }
 
+    /// The layers of the single serve a command takes (preset, file, flags; lowest first),
+    /// for a command that varies it further (`spinlab sweep`).
+    pub fn single_layers(&self) -> Result<Vec<ServeLayer>, anyhow::Error> {
+        if self.preset.len() > 1 {
+            return Err(crate::cli::usage(format!(
+                "--preset: given {} times; this command takes one serve",
+                self.preset.len()
+            )));
+        }
+        // Resolved once, so a bad flag or file is refused as every command refuses it.
+        self.single()?;
+        let mut layers = Vec::new();
+        if let Some(name) = self.preset.first() {
+            layers.push(presets::layer(name)?);
+        }
+        if let Some(path) = &self.serve {
+            layers.push(read_layer_and_text(path)?.0);
+        }
+        layers.push(self.flag_layer()?);
+        Ok(layers)
+    }
+
     /// The single serve a command that simulates one serve takes.
     pub fn single(&self) -> Result<NamedServe, anyhow::Error> {
         if self.preset.len() > 1 {
