@@ -140,6 +140,30 @@ pub struct MapTiming {
     pub threads: usize,
 }
 
+/// Times `run` at least [`WINDOWS`] times and for about `budget` after one untimed run (which
+/// warms the caches and the allocator's per-thread heaps); the median, the fastest, the count.
+fn timed<T>(
+    threads: usize,
+    budget: Duration,
+    mut run: impl FnMut() -> Result<T, SimError>,
+) -> Result<MapTiming, SimError> {
+    std::hint::black_box(run()?);
+    let started = Instant::now();
+    let mut times_ms = Vec::new();
+    while times_ms.len() < WINDOWS || started.elapsed() < budget {
+        let t = Instant::now();
+        std::hint::black_box(run()?);
+        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times_ms.sort_by(f64::total_cmp);
+    Ok(MapTiming {
+        median_ms: times_ms[times_ms.len() / 2],
+        min_ms: times_ms[0],
+        runs: times_ms.len(),
+        threads,
+    })
+}
+
 /// Times `service_window` of `spec` on an `n`×`n` grid, start to finish (covering range, map,
 /// margin around the aim), at least [`WINDOWS`] times and for about `budget`; the median.
 /// `adaptive`: the window's own, `service_window_adaptive` (the map flown along its
@@ -158,22 +182,7 @@ pub fn window_map_ms(
     } else {
         service_window
     };
-    // One untimed run warms the caches and starts the allocator's per-thread heaps.
-    std::hint::black_box(window(spec, model, n, threads)?);
-    let started = Instant::now();
-    let mut times_ms = Vec::new();
-    while times_ms.len() < WINDOWS || started.elapsed() < budget {
-        let t = Instant::now();
-        std::hint::black_box(window(spec, model, n, threads)?);
-        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    times_ms.sort_by(f64::total_cmp);
-    Ok(MapTiming {
-        median_ms: times_ms[times_ms.len() / 2],
-        min_ms: times_ms[0],
-        runs: times_ms.len(),
-        threads,
-    })
+    timed(threads, budget, || window(spec, model, n, threads))
 }
 
 /// Times the map alone of `spec`'s service window on its own covering `n`×`n` grid: the
@@ -234,20 +243,8 @@ pub fn scatter_ms(
         speed_kmh: 3.0,
         spin_rpm: 200.0,
     };
-    std::hint::black_box(scatter(spec, model, &spread, samples, 1, threads)?);
-    let started = Instant::now();
-    let mut times_ms = Vec::new();
-    while times_ms.len() < WINDOWS || started.elapsed() < budget {
-        let t = Instant::now();
-        std::hint::black_box(scatter(spec, model, &spread, samples, 1, threads)?);
-        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    times_ms.sort_by(f64::total_cmp);
-    Ok(MapTiming {
-        median_ms: times_ms[times_ms.len() / 2],
-        min_ms: times_ms[0],
-        runs: times_ms.len(),
-        threads,
+    timed(threads, budget, || {
+        scatter(spec, model, &spread, samples, 1, threads)
     })
 }
 
@@ -283,21 +280,7 @@ pub fn sweep_101_ms(threads: usize, budget: Duration) -> Result<MapTiming, SimEr
             )),
         })
     };
-    std::hint::black_box(run()?);
-    let started = Instant::now();
-    let mut times_ms = Vec::new();
-    while times_ms.len() < WINDOWS || started.elapsed() < budget {
-        let t = Instant::now();
-        std::hint::black_box(run()?);
-        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    times_ms.sort_by(f64::total_cmp);
-    Ok(MapTiming {
-        median_ms: times_ms[times_ms.len() / 2],
-        min_ms: times_ms[0],
-        runs: times_ms.len(),
-        threads,
-    })
+    timed(threads, budget, run)
 }
 
 /// Tracked serves reconstructed per second (`spinlab fit`'s work: each launch fitted to its
