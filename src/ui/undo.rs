@@ -11,8 +11,9 @@
 use super::edit_names::describe;
 use super::{ServeEdit, SpeedUnit, UiState};
 
-/// The most steps remembered each way.
-pub const MAX_UNDO: usize = 100;
+/// The most steps remembered each way (each step keeps the whole list, a match's tracked
+/// points included, so the history is bounded).
+pub const MAX_UNDO: usize = 50;
 
 /// The serve list and its selection at one moment.
 #[derive(Clone, Debug, Default, PartialEq)]
