@@ -186,43 +186,33 @@ pub fn scatter(
         record_steps: false,
         time_cap_s: 10.0,
     };
-    let chunk = n.div_ceil(threads.max(1)).max(1);
-    let parts: Vec<Result<Vec<Landing>, SimError>> = std::thread::scope(|scope| {
-        let workers: Vec<_> = launches
-            .chunks(chunk)
-            .map(|part| {
-                let fast = &fast;
-                scope.spawn(move || {
-                    let mut out = Vec::with_capacity(part.len());
-                    for batch in part.chunks(16 * crate::physics::LANES) {
-                        let specs: Vec<ServeSpec> = batch
-                            .iter()
-                            .map(|a| ServeSpec {
-                                position_m: spec.position_m,
-                                launch: Launch::Angles(*a),
-                            })
-                            .collect();
-                        for r in simulate_batch(&specs, fast, &options) {
-                            let t = r?;
-                            out.push((
+    let points: Vec<Landing> = super::parallel::parallel(&launches, threads, |part| {
+        let mut out = Vec::with_capacity(part.len());
+        for batch in part.chunks(16 * crate::physics::LANES) {
+            let specs: Vec<ServeSpec> = batch
+                .iter()
+                .map(|a| ServeSpec {
+                    position_m: spec.position_m,
+                    launch: Launch::Angles(*a),
+                })
+                .collect();
+            out.extend(
+                simulate_batch(&specs, &fast, &options)
+                    .into_iter()
+                    .map(|r| {
+                        r.map(|t| {
+                            (
                                 t.first_bounce().map(|b| b.position_m.truncate()),
                                 Outcome::of(&t.call),
-                            ));
-                        }
-                    }
-                    Ok(out)
-                })
-            })
-            .collect();
-        workers
-            .into_iter()
-            .map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-            .collect()
-    });
-    let mut points = Vec::with_capacity(n);
-    for part in parts {
-        points.extend(part?);
-    }
+                            )
+                        })
+                    }),
+            );
+        }
+        out
+    })
+    .into_iter()
+    .collect::<Result<_, SimError>>()?;
     let mut counts = [0usize; 4];
     for (_, outcome) in &points {
         let k = Outcome::ALL.iter().position(|o| o == outcome).unwrap_or(0);

@@ -239,38 +239,26 @@ pub fn sweep(
         record_steps: after_bounce,
         ..SimOptions::default()
     };
-    let chunk = serves.len().div_ceil(threads.max(1)).max(1);
-    let parts: Vec<Result<Vec<Option<f64>>, SimError>> = std::thread::scope(|scope| {
-        let workers: Vec<_> = serves
-            .chunks(chunk)
-            .map(|part| {
-                scope.spawn(move || {
-                    let mut out = Vec::with_capacity(part.len());
-                    // Serves of one model fly together, a few lanes' worth at a time (their
-                    // paths are read and dropped batch by batch); a model varied by the
-                    // sweep flies each serve in its own batch.
-                    let batches = part
-                        .chunk_by(|a, b| a.model == b.model)
-                        .flat_map(|group| group.chunks(16 * crate::physics::LANES));
-                    for group in batches {
-                        let specs: Vec<_> = group.iter().map(|s| s.spec.clone()).collect();
-                        for r in simulate_batch(&specs, &group[0].model, &options) {
-                            out.push(output.of(&r?));
-                        }
-                    }
-                    Ok(out)
-                })
-            })
-            .collect();
-        workers
-            .into_iter()
-            .map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-            .collect()
-    });
-    let mut values = Vec::with_capacity(serves.len());
-    for part in parts {
-        values.extend(part?);
-    }
+    let values = super::parallel::parallel(&serves, threads, |part| {
+        let mut out = Vec::with_capacity(part.len());
+        // Serves of one model fly together, a few lanes' worth at a time (their paths are
+        // read and dropped batch by batch); a model varied by the sweep flies each serve in
+        // its own batch.
+        let batches = part
+            .chunk_by(|a, b| a.model == b.model)
+            .flat_map(|group| group.chunks(16 * crate::physics::LANES));
+        for group in batches {
+            let specs: Vec<_> = group.iter().map(|s| s.spec.clone()).collect();
+            out.extend(
+                simulate_batch(&specs, &group[0].model, &options)
+                    .into_iter()
+                    .map(|r| r.map(|t| output.of(&t))),
+            );
+        }
+        out
+    })
+    .into_iter()
+    .collect::<Result<Vec<_>, SimError>>()?;
     let own_of = |key: &str| own_value(layers, key);
     Ok(Sweep {
         serve: serve.name,

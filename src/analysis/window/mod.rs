@@ -350,29 +350,16 @@ fn window_of(
     watch: &dyn Watch,
     flight: MapFlight,
 ) -> Result<ServiceWindow, SimError> {
-    let map_of = |grid: WindowGrid| match flight {
-        MapFlight::Full => compute_map_watched(
-            spec.position_m,
-            spec.launch.angles(),
-            &sweep_model(model),
-            grid,
-            threads,
-            watch,
-        ),
-        MapFlight::Adaptive => compute_map_adaptive(
-            spec.position_m,
-            spec.launch.angles(),
-            &sweep_model(model),
-            grid,
-            threads,
-            watch,
-        ),
-    };
     spec.check()?;
     model.check()?;
     check_grid(n)?;
     let fast = sweep_model(model);
     let angles = spec.launch.angles();
+    let fly = match flight {
+        MapFlight::Full => compute_map_watched,
+        MapFlight::Adaptive => compute_map_adaptive,
+    };
+    let map_of = |grid: WindowGrid| fly(spec.position_m, angles, &fast, grid, threads, watch);
     check_toward_the_net(angles.azimuth_rad.to_degrees())?;
     let aim_deg = (
         angles.elevation_rad.to_degrees(),
