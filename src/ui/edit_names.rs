@@ -34,17 +34,12 @@ pub fn describe(before: &[ServeEdit], after: &[ServeEdit], units: SpeedUnit) -> 
     let changed: Vec<usize> = (0..after.len())
         .filter(|&i| before[i] != after[i])
         .collect();
-    let mut sorted_before = name_of(before);
-    let mut sorted_after = name_of(after);
+    // The same serves in another order: a move (the serve that came first among the changed).
+    let (mut sorted_before, mut sorted_after) = (name_of(before), name_of(after));
     sorted_before.sort();
     sorted_after.sort();
     if changed.len() > 1 && sorted_before == sorted_after && name_of(before) != name_of(after) {
-        let moved = changed
-            .iter()
-            .map(|&i| &after[i])
-            .find(|s| before.iter().position(|b| b == *s).is_some())
-            .map_or("a serve", |s| s.name.as_str());
-        return format!("moving {moved}");
+        return format!("moving {}", after[changed[0]].name);
     }
     match changed.as_slice() {
         [] => "nothing".into(),

@@ -71,8 +71,11 @@ pub fn editor_ui(
                     )
                     .on_hover_text("Rename the selected serve");
                 });
-                preset_picker(ui, serve);
-                launch_sliders(ui, serve, units);
+                // The serve's preset, read once a frame for the picker's "(edited)" and the
+                // sliders' double-click reset.
+                let preset = ServeEdit::from_preset(&serve.name).ok();
+                preset_picker(ui, serve, preset.as_ref());
+                launch_sliders(ui, serve, units, preset.unwrap_or_default());
                 ui.separator();
                 model_choices(ui, serve);
                 file_only_fields(ui, serve);
@@ -82,13 +85,13 @@ pub fn editor_ui(
         });
 }
 
-fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
+fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit, preset: Option<&ServeEdit>) {
     ui.horizontal(|ui| {
         // Edited when the launch or model differs from the preset's (colour, visibility and
         // court belong to the list). A serve named otherwise (a copy, a set's serve, one added
         // from the editor) comes from no preset the picker can name.
-        let shown = match ServeEdit::from_preset(&serve.name) {
-            Ok(p) => {
+        let shown = match preset.cloned() {
+            Some(p) => {
                 let edited = ServeEdit {
                     colour_srgb: serve.colour_srgb,
                     visible: serve.visible,
@@ -102,7 +105,7 @@ fn preset_picker(ui: &mut Ui, serve: &mut ServeEdit) {
                     serve.name.clone()
                 }
             }
-            Err(_) => "none (pick one to start from it)".to_string(),
+            None => "none (pick one to start from it)".to_string(),
         };
         ComboBox::from_label("Preset")
             .selected_text(shown)
@@ -175,10 +178,9 @@ pub mod decimals {
     pub const SPIN: usize = 0;
 }
 
-fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit) {
-    // What a double-click resets to: the serve's preset, or the default serve's where no
-    // preset has its name (a copy, a set's serve).
-    let preset = ServeEdit::from_preset(&serve.name).unwrap_or_default();
+/// The launch, contact and spin sliders; a double-click resets one to `preset`'s value (the
+/// serve's preset, or the default serve where no preset has its name: a copy, a set's serve).
+fn launch_sliders(ui: &mut Ui, serve: &mut ServeEdit, units: super::SpeedUnit, preset: ServeEdit) {
     ui.label(RichText::new("Launch").strong());
     let mut speed = units.from_mps(serve.speed_mps);
     let (lo, hi) = ranges::SPEED_MPS;

@@ -104,6 +104,31 @@ fn serve_row(ui: &mut Ui, state: &mut UiState, i: usize, scroll_to: bool) {
     });
 }
 
+/// The Undo or Redo button: enabled while there is a step `next` to take, its hover naming
+/// the step and the keys; a click asks for `command`.
+fn history_button(
+    ui: &mut Ui,
+    label: &str,
+    next: Option<&str>,
+    keys: &str,
+    command: Command,
+    commands: &mut Commands,
+) {
+    let nothing = format!("Nothing to {}", label.to_lowercase());
+    let hint = next.map_or_else(
+        || nothing.clone(),
+        |what| format!("{label} {what} ({keys})"),
+    );
+    if ui
+        .add_enabled(next.is_some(), egui::Button::new(label).small())
+        .on_hover_text(hint)
+        .on_disabled_hover_text(nothing)
+        .clicked()
+    {
+        commands.push(command);
+    }
+}
+
 /// Draws the list, its actions and the set file row.
 pub fn serve_list_ui(
     ui: &mut Ui,
@@ -114,30 +139,22 @@ pub fn serve_list_ui(
 ) {
     ui.horizontal(|ui| {
         ui.heading("Serves");
-        let undo_hint = undo.next_undo().map_or_else(
-            || "Nothing to undo".to_string(),
-            |what| format!("Undo {what} (Ctrl+Z)"),
+        history_button(
+            ui,
+            "Undo",
+            undo.next_undo(),
+            "Ctrl+Z",
+            Command::Undo,
+            commands,
         );
-        if ui
-            .add_enabled(!undo.is_empty(), egui::Button::new("Undo").small())
-            .on_hover_text(undo_hint)
-            .on_disabled_hover_text("Nothing to undo")
-            .clicked()
-        {
-            commands.push(Command::Undo);
-        }
-        let redo_hint = undo.next_redo().map_or_else(
-            || "Nothing to redo".to_string(),
-            |what| format!("Redo {what} (Ctrl+Shift+Z, Ctrl+Y)"),
+        history_button(
+            ui,
+            "Redo",
+            undo.next_redo(),
+            "Ctrl+Shift+Z, Ctrl+Y",
+            Command::Redo,
+            commands,
         );
-        if ui
-            .add_enabled(!undo.nothing_to_redo(), egui::Button::new("Redo").small())
-            .on_hover_text(redo_hint)
-            .on_disabled_hover_text("Nothing to redo")
-            .clicked()
-        {
-            commands.push(Command::Redo);
-        }
     });
     // A tracked match fills the list: choose by server, serve and side (the placement panel
     // shows the same choice), and scroll.

@@ -124,11 +124,6 @@ impl History {
         self.undo.is_empty()
     }
 
-    /// Whether there is nothing to redo.
-    pub fn nothing_to_redo(&self) -> bool {
-        self.redo.is_empty()
-    }
-
     /// The name of the step Undo would take back.
     pub fn next_undo(&self) -> Option<&str> {
         self.undo.last().map(|s| s.what.as_str())
