@@ -10,6 +10,16 @@
 
 use super::ServeEdit;
 
+/// `v` mirrored: its negative, with a zero kept 0 (not the −0 the editor would show as
+/// "-0 rpm").
+fn mirrored(v: f64) -> f64 {
+    if v == 0.0 {
+        0.0
+    } else {
+        -v
+    }
+}
+
 /// What a left-handed preset's name adds to its right-handed preset's name.
 pub const LEFT_HANDED: &str = " (left-handed)";
 
@@ -18,8 +28,8 @@ impl ServeEdit {
     /// contact point and the aim mirrored about the centre line, the spins kept.
     pub fn other_court(&self) -> Self {
         Self {
-            lateral_m: -self.lateral_m,
-            azimuth_deg: -self.azimuth_deg,
+            lateral_m: mirrored(self.lateral_m),
+            azimuth_deg: mirrored(self.azimuth_deg),
             ..self.clone()
         }
     }
@@ -29,8 +39,8 @@ impl ServeEdit {
     /// his right).
     pub fn other_hand(&self) -> Self {
         Self {
-            sidespin_rpm: -self.sidespin_rpm,
-            gyro_rpm: -self.gyro_rpm,
+            sidespin_rpm: mirrored(self.sidespin_rpm),
+            gyro_rpm: mirrored(self.gyro_rpm),
             ..self.clone()
         }
     }
