@@ -127,6 +127,32 @@ pub fn machine_description() -> String {
     format!("{cpu}, {cores} logical cores, {}", std::env::consts::OS)
 }
 
+/// The vector features this processor reports that the batches' SIMD could use (x86: SSE2 to
+/// AVX-512; aarch64: NEON), space-separated: with [`crate::physics::vector_path`], what a
+/// batch figure was measured with.
+pub fn cpu_features() -> String {
+    let mut found: Vec<&str> = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        macro_rules! probe {
+            ($($name:tt),*) => {
+                $(if std::arch::is_x86_feature_detected!($name) {
+                    found.push($name);
+                })*
+            };
+        }
+        probe!("sse2", "sse4.2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512vl");
+    }
+    #[cfg(target_arch = "aarch64")]
+    if std::arch::is_aarch64_feature_detected!("neon") {
+        found.push("neon");
+    }
+    if found.is_empty() {
+        found.push("none");
+    }
+    found.join(" ")
+}
+
 /// Wall time of whole service-window computations.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
 pub struct MapTiming {

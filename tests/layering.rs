@@ -74,7 +74,12 @@ fn physics_imports_no_graphics_ui_or_program_code() {
         .filter_map(|l| l.split_once('=').map(|(name, _)| name.trim()))
         .filter(|name| !name.is_empty() && !name.starts_with('#'))
         .collect();
-    assert_eq!(deps, ["glam", "serde", "strum", "thiserror"], "{manifest}");
+    // pulp: explicit SIMD (issue 21), a pure computing crate with no threads or I/O.
+    assert_eq!(
+        deps,
+        ["glam", "pulp", "serde", "strum", "thiserror"],
+        "{manifest}"
+    );
 }
 
 #[test]

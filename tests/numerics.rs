@@ -283,25 +283,52 @@ fn a_batch_of_every_kind_of_serve_gives_each_its_result_alone() {
             ..SimOptions::default()
         },
     ];
-    for model in [Model::validated(), Model::seed()] {
-        for options in &options {
-            let batch = spinlab::physics::simulate_batch(&set, &model, options);
-            assert_eq!(batch.len(), set.len());
-            let mut ends = Vec::new();
-            for (spec, result) in set.iter().zip(batch) {
-                let alone = simulate_with(spec, &model, options);
-                if let Ok(t) = &alone {
-                    ends.push(t.end.reason);
+    // Both steppings, and the force laws' other paths: Štěpánek's coefficients (computed
+    // lane by lane), a wind, spin decay under the seed's law (its general step).
+    let stepanek = Model {
+        aero: spinlab::physics::aero::AeroModel::Stepanek1988,
+        ..Model::validated()
+    };
+    let mut windy_seed = Model::seed();
+    windy_seed.air.wind_mps = glam::DVec3::new(2.0, -3.0, 0.0);
+    let mut windy = Model::validated();
+    windy.air.wind_mps = glam::DVec3::new(-1.5, 4.0, 0.0);
+    let models = [
+        Model::validated(),
+        Model::seed(),
+        stepanek,
+        windy_seed,
+        windy,
+    ];
+    let units = spinlab::physics::simd::VectorUnit::all();
+    // This processor's widest unit, and at least the one-lane one (a processor without a
+    // vector unit), run every batch.
+    assert!(units.len() >= 2, "{units:?}");
+    for unit in &units {
+        for model in &models {
+            for options in &options {
+                let batch = spinlab::physics::simulate_batch_on(*unit, &set, model, options);
+                assert_eq!(batch.len(), set.len());
+                let mut ends = Vec::new();
+                for (spec, result) in set.iter().zip(batch) {
+                    let alone = simulate_with(spec, model, options);
+                    if let Ok(t) = &alone {
+                        ends.push(t.end.reason);
+                    }
+                    assert_same_bits(
+                        &result,
+                        &alone,
+                        &format!("{unit:?} {:?} {options:?}", model.aero),
+                    );
                 }
-                assert_same_bits(&result, &alone, &format!("{:?} {options:?}", model.aero));
-            }
-            // The set really holds what it is meant to: a refused serve, a net hit (in
-            // 0.3 s, before the cap), and, capped at 0.3 s, every other serve still flying.
-            assert_eq!(ends.len(), set.len() - 1);
-            assert!(ends.contains(&EndReason::Net), "{ends:?}");
-            if options.time_cap_s < 1.0 {
-                let capped = ends.iter().filter(|r| **r == EndReason::TimeCap).count();
-                assert_eq!(capped, ends.len() - 1, "{ends:?}");
+                // The set really holds what it is meant to: a refused serve, a net hit (in
+                // 0.3 s, before the cap), and, capped at 0.3 s, every other serve still flying.
+                assert_eq!(ends.len(), set.len() - 1);
+                assert!(ends.contains(&EndReason::Net), "{model:?}: {ends:?}");
+                if options.time_cap_s < 1.0 {
+                    let capped = ends.iter().filter(|r| **r == EndReason::TimeCap).count();
+                    assert_eq!(capped, ends.len() - 1, "{ends:?}");
+                }
             }
         }
     }

@@ -93,6 +93,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let import_ms = spinlab::bench::import_match_ms(MATCH_SERVES, budget)
         .map_err(|e| anyhow::anyhow!("import benchmark: {e}"))?;
     let machine = machine_description();
+    let vectors = spinlab::physics::vector_path();
+    let features = spinlab::bench::cpu_features();
     let render = args
         .render
         .then(|| spinlab::snapshot::bench::render_benchmark([1280, 720], 5, args.msaa))
@@ -102,6 +104,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "machine": machine,
             "threads": 1,
             "lanes": LANES,
+            "vector_path": vectors.name,
+            "vector_f64_lanes": vectors.f64_lanes,
+            "cpu_features": features,
             "serve": SERVE,
             "serves_per_s_validated": validated.serves_per_s,
             "serves_per_s_seed": seed.serves_per_s,
@@ -138,6 +143,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         say!("{}", serde_json::to_string_pretty(&object)?)?;
     } else {
         say!("machine: {machine}")?;
+        say!(
+            "vectors: {} ({} f64 lanes per operation); CPU features: {features}",
+            vectors.name,
+            vectors.f64_lanes
+        )?;
         say!("{SERVE}")?;
         for (name, batched, alone) in [
             ("validated", validated, validated_alone),

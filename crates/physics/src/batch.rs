@@ -9,6 +9,7 @@ use super::model::{Model, Stepping};
 use super::options::SimOptions;
 use super::run::{Next, Run, Start};
 use super::seed::SeedRun;
+use super::simd::VectorUnit;
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
 
@@ -42,19 +43,20 @@ fn drive_one<R: Run>(mut run: R, params: &AeroParams) -> Result<Trajectory, SimE
         .expect("a run without a pending step has ended"))
 }
 
-/// Simulates every serve under one model, [`LANES`] at a time on this thread. The result for
-/// each serve is identical to simulating it alone.
+/// Simulates every serve under one model, [`LANES`] at a time on this thread, on vector unit
+/// `unit`. The result for each serve is identical to simulating it alone.
 pub fn run_batch(
     specs: &[ServeSpec],
     model: &Model,
     options: &SimOptions,
+    unit: VectorUnit,
 ) -> Vec<Result<Trajectory, SimError>> {
     if let Err(e) = model.check() {
         return specs.iter().map(|_| Err(e.clone().into())).collect();
     }
     let params = model.aero_params();
     match model.stepping {
-        Stepping::EventLocated => super::flight_batch::drive(specs, model, &params, options),
-        Stepping::Seed => super::seed_batch::drive(specs, model, &params, options),
+        Stepping::EventLocated => super::flight_batch::drive(specs, model, &params, options, unit),
+        Stepping::Seed => super::seed_batch::drive(specs, model, &params, options, unit),
     }
 }

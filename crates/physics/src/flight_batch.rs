@@ -7,25 +7,28 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::flight::{ordinary_step, FlightLent, FlightRun, Limits, Reach};
-use super::integrate::{rk4_soa_in_place, LaneStates};
+use super::integrate::{rk4_soa_on, LaneStates};
 use super::lane_driver::{self, Ledger};
 use super::lane_records::{LaneRecords, OrdinarySteps};
-use super::lanes::{on_widest_vectors, Loans, LANES};
+use super::lanes::{Loans, LANES};
 use super::model::Model;
 use super::options::SimOptions;
+use super::simd::{on_widest_vectors, Simd, VectorUnit, VectorWork};
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
 
 /// Simulates every serve under the event-located `model`, [`LANES`] at a time on this
-/// thread.
+/// thread, on vector unit `unit`.
 pub(super) fn drive(
     specs: &[ServeSpec],
     model: &Model,
     params: &AeroParams,
     options: &SimOptions,
+    unit: VectorUnit,
 ) -> Vec<Result<Trajectory, SimError>> {
     let ledger = FlightLedger {
         params,
+        unit,
         limits: Limits::of(model, options),
         records: LaneRecords::EMPTY,
         t_s: [0.0; LANES],
@@ -40,6 +43,8 @@ pub(super) fn drive(
 /// changes run for all lanes at once.
 struct FlightLedger<'a> {
     params: &'a AeroParams,
+    /// The vector unit the steps run on.
+    unit: VectorUnit,
     limits: Limits,
     /// The records, phases and peaks.
     records: LaneRecords,
@@ -138,18 +143,42 @@ impl<'a> Ledger<FlightRun<'a>> for FlightLedger<'_> {
         step: &mut OrdinarySteps,
     ) {
         self.before = *states;
-        let params = self.params;
         on_widest_vectors(
-            #[inline(always)]
-            || {
-                rk4_soa_in_place(params, states, hs);
-                self.ordinary_steps(states, hs, step);
+            self.unit,
+            FlightStep {
+                ledger: self,
+                states,
+                hs,
+                step,
             },
         );
     }
 
     fn records(&mut self) -> &mut LaneRecords {
         &mut self.records
+    }
+}
+
+/// A step of every lane on the vector unit: the RK4 step, then which lanes' were ordinary.
+struct FlightStep<'l, 'a> {
+    ledger: &'l mut FlightLedger<'a>,
+    states: &'l mut LaneStates<LANES>,
+    hs: &'l mut [f64; LANES],
+    step: &'l mut OrdinarySteps,
+}
+
+impl VectorWork for FlightStep<'_, '_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, simd: S) {
+        let Self {
+            ledger,
+            states,
+            hs,
+            step,
+        } = self;
+        rk4_soa_on(simd, ledger.params, states, hs);
+        ledger.ordinary_steps(states, hs, step);
     }
 }
 

@@ -8,6 +8,7 @@
 use glam::DVec3;
 
 use super::aero::{AeroModel, AeroParams};
+use super::simd::{one_lane, Simd, Wide};
 
 /// Three components for `N` lanes.
 #[derive(Clone, Copy, Debug)]
@@ -27,55 +28,110 @@ impl<const N: usize> Lanes3<N> {
         y: [0.0; N],
         z: [0.0; N],
     };
+}
+
+/// Three components of a register of lanes ([`Wide`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Wide3<S: Simd> {
+    /// x components.
+    pub x: Wide<S>,
+    /// y components.
+    pub y: Wide<S>,
+    /// z components.
+    pub z: Wide<S>,
+}
+
+impl<S: Simd> Wide3<S> {
+    /// The first lanes of `lanes` from lane `first` on (as many as a register holds).
+    #[inline(always)]
+    pub fn load<const N: usize>(simd: S, lanes: &Lanes3<N>, first: usize) -> Self {
+        Self {
+            x: Wide::load(simd, &lanes.x[first..]),
+            y: Wide::load(simd, &lanes.y[first..]),
+            z: Wide::load(simd, &lanes.z[first..]),
+        }
+    }
+
+    /// Writes the lanes into `lanes` from lane `first` on.
+    #[inline(always)]
+    pub fn store<const N: usize>(self, lanes: &mut Lanes3<N>, first: usize) {
+        self.x.store(&mut lanes.x[first..]);
+        self.y.store(&mut lanes.y[first..]);
+        self.z.store(&mut lanes.z[first..]);
+    }
 
     /// `self + 2·k` per lane.
     #[inline(always)]
-    #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-    pub fn plus_twice(&self, k: &Self) -> Self {
-        let mut out = Self::ZERO;
-        for i in 0..N {
-            out.x[i] = self.x[i] + 2.0 * k.x[i];
-            out.y[i] = self.y[i] + 2.0 * k.y[i];
-            out.z[i] = self.z[i] + 2.0 * k.z[i];
+    pub fn plus_twice(self, k: Self) -> Self {
+        let two = Wide::splat(k.x.simd(), 2.0);
+        Self {
+            x: self.x + two * k.x,
+            y: self.y + two * k.y,
+            z: self.z + two * k.z,
         }
-        out
     }
 
     /// `self + k` per lane.
     #[inline(always)]
-    #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-    pub fn plus(&self, k: &Self) -> Self {
-        let mut out = Self::ZERO;
-        for i in 0..N {
-            out.x[i] = self.x[i] + k.x[i];
-            out.y[i] = self.y[i] + k.y[i];
-            out.z[i] = self.z[i] + k.z[i];
+    pub fn plus(self, k: Self) -> Self {
+        Self {
+            x: self.x + k.x,
+            y: self.y + k.y,
+            z: self.z + k.z,
         }
-        out
     }
 
-    /// `self + factor[i]·rate` per lane.
+    /// `self + factor·rate` per lane.
     #[inline(always)]
-    #[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-    pub fn plus_scaled(&self, factor: &[f64; N], rate: &Self) -> Self {
-        let mut out = Self::ZERO;
-        for i in 0..N {
-            out.x[i] = self.x[i] + factor[i] * rate.x[i];
-            out.y[i] = self.y[i] + factor[i] * rate.y[i];
-            out.z[i] = self.z[i] + factor[i] * rate.z[i];
+    pub fn plus_scaled(self, factor: Wide<S>, rate: Self) -> Self {
+        Self {
+            x: self.x + factor * rate.x,
+            y: self.y + factor * rate.y,
+            z: self.z + factor * rate.z,
         }
-        out
     }
-}
 
-/// An array built lane by lane; small enough to become one vector instruction.
-#[inline(always)]
-fn lanes<const N: usize>(f: impl Fn(usize) -> f64) -> [f64; N] {
-    let mut out = [0.0; N];
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = f(i);
+    /// `factor·self` per lane.
+    #[inline(always)]
+    fn scaled(self, factor: Wide<S>) -> Self {
+        Self {
+            x: factor * self.x,
+            y: factor * self.y,
+            z: factor * self.z,
+        }
     }
-    out
+
+    /// The wind subtracted, component by component (`WINDLESS`: the wind is +0.0 in every
+    /// component, and x − (+0.0) is x, bit for bit, so nothing is subtracted).
+    #[inline(always)]
+    fn relative_to<const WINDLESS: bool>(self, wind: DVec3) -> Self {
+        if WINDLESS {
+            return self;
+        }
+        let simd = self.x.simd();
+        Self {
+            x: self.x - Wide::splat(simd, wind.x),
+            y: self.y - Wide::splat(simd, wind.y),
+            z: self.z - Wide::splat(simd, wind.z),
+        }
+    }
+
+    /// |self|² as ((x² + y²) + z²).
+    #[inline(always)]
+    fn length_squared(self) -> Wide<S> {
+        self.x * self.x + self.y * self.y + self.z * self.z
+    }
+
+    /// `w × u` with `self` = w.
+    #[inline(always)]
+    fn cross(self, u: Self) -> Self {
+        let w = self;
+        Self {
+            x: w.y * u.z - u.y * w.z,
+            y: w.z * u.x - u.z * w.x,
+            z: w.x * u.y - u.x * w.y,
+        }
+    }
 }
 
 /// Cross 2020's lift cap: C_L = min(0.6·S, 0.35), so the cap applies above S = 0.35/0.6.
@@ -95,22 +151,89 @@ pub struct SeedSpin<const N: usize> {
 }
 
 impl<const N: usize> SeedSpin<N> {
+    /// The terms for spins `w`, lane by lane ([`SeedSpinWide::of`]).
+    pub fn of(p: &AeroParams, w: &Lanes3<N>) -> Self {
+        let mut out = Self {
+            w_len: [0.0; N],
+            r_w: [0.0; N],
+            two_r_w: [0.0; N],
+        };
+        let one = one_lane();
+        for i in 0..N {
+            let spin = SeedSpinWide::of(p, Wide3::load(one, w, i));
+            spin.w_len.store(&mut out.w_len[i..]);
+            spin.r_w.store(&mut out.r_w[i..]);
+            spin.two_r_w.store(&mut out.two_r_w[i..]);
+        }
+        out
+    }
+}
+
+/// [`SeedSpin`] of a register of lanes.
+#[derive(Clone, Copy, Debug)]
+pub struct SeedSpinWide<S: Simd> {
+    /// |ω| (rad/s).
+    pub w_len: Wide<S>,
+    /// R|ω| (m/s).
+    pub r_w: Wide<S>,
+    /// 2R|ω| (m/s).
+    pub two_r_w: Wide<S>,
+}
+
+impl<S: Simd> SeedSpinWide<S> {
     /// The terms for spins `w`.
     #[inline(always)]
-    pub fn of(p: &AeroParams, w: &Lanes3<N>) -> Self {
-        let w_len = lanes::<N>(|i| (w.x[i] * w.x[i] + w.y[i] * w.y[i] + w.z[i] * w.z[i]).sqrt());
-        let r_w = lanes::<N>(|i| p.radius_m * w_len[i]);
-        let two_r_w = lanes::<N>(|i| 2.0 * r_w[i]);
+    pub fn of(p: &AeroParams, w: Wide3<S>) -> Self {
+        let simd = w.x.simd();
+        let w_len = w.length_squared().sqrt();
+        let r_w = Wide::splat(simd, p.radius_m) * w_len;
+        let two_r_w = Wide::splat(simd, 2.0) * r_w;
         Self {
             w_len,
             r_w,
             two_r_w,
         }
     }
+
+    /// Lanes `first ..` of `spin`.
+    #[inline(always)]
+    pub fn load<const N: usize>(simd: S, spin: &SeedSpin<N>, first: usize) -> Self {
+        Self {
+            w_len: Wide::load(simd, &spin.w_len[first..]),
+            r_w: Wide::load(simd, &spin.r_w[first..]),
+            two_r_w: Wide::load(simd, &spin.two_r_w[first..]),
+        }
+    }
 }
 
-/// The seed model's acceleration of every lane (m/s²), and its speed relative to the air
-/// (m/s), for velocities `v`, spins `w` and those spins' [`SeedSpin`] terms.
+/// The drag coefficient of a model whose C_D does not depend on spin (or the override).
+#[inline(always)]
+fn constant_drag(p: &AeroParams) -> f64 {
+    p.drag_override
+        .or(p.model.constant_drag())
+        .unwrap_or_default()
+}
+
+/// `scale·c − drag·u − g ẑ`: lift along `c` (ω × u, scaled), drag along the air velocity
+/// `u`, gravity, as every model adds them.
+#[inline(always)]
+fn total<S: Simd>(
+    p: &AeroParams,
+    scale: Wide<S>,
+    c: Wide3<S>,
+    drag: Wide<S>,
+    u: Wide3<S>,
+) -> Wide3<S> {
+    let g = Wide::splat(scale.simd(), p.gravity_mps2);
+    Wide3 {
+        x: scale * c.x - drag * u.x,
+        y: scale * c.y - drag * u.y,
+        z: (scale * c.z - drag * u.z) - g,
+    }
+}
+
+/// The seed model's acceleration of a register of lanes (m/s²), and their speed relative to
+/// the air (m/s), for velocities `v`, spins `w` and those spins' [`SeedSpinWide`] terms.
 ///
 /// `WINDLESS` skips subtracting the wind, for a caller that has checked that every wind
 /// component is +0.0 (x − (+0.0) is x, bit for bit, for every x).
@@ -118,174 +241,81 @@ impl<const N: usize> SeedSpin<N> {
 /// C_L = 1/(2 + |u|/(R|ω|)) = R|ω|/(2R|ω| + |u|), with the full |ω|, along unit(ω × u): one
 /// division instead of three.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub fn seed_accelerations<const N: usize, const WINDLESS: bool>(
+pub fn seed_accelerations<S: Simd, const WINDLESS: bool>(
     p: &AeroParams,
-    v: &Lanes3<N>,
-    w: &Lanes3<N>,
-    spin: &SeedSpin<N>,
-) -> (Lanes3<N>, [f64; N]) {
-    let mut a = Lanes3::ZERO;
-    let mut speeds = [0.0; N];
-    let (k, wind, g) = (p.k_per_m, p.wind_mps, p.gravity_mps2);
-    let cd = p
-        .drag_override
-        .or(p.model.constant_drag())
-        .unwrap_or_default();
-    for i in 0..N {
-        let (ux, uy, uz) = if WINDLESS {
-            (v.x[i], v.y[i], v.z[i])
-        } else {
-            (v.x[i] - wind.x, v.y[i] - wind.y, v.z[i] - wind.z)
-        };
-        let (wx, wy, wz) = (w.x[i], w.y[i], w.z[i]);
-        let s2 = ux * ux + uy * uy + uz * uz;
-        let speed = s2.sqrt();
-        let (cx, cy, cz) = (wy * uz - uy * wz, wz * ux - uz * wx, wx * uy - ux * wy);
-        let c2 = cx * cx + cy * cy + cz * cz;
-        let (w_len, r_w) = (spin.w_len[i], spin.r_w[i]);
-        let lifting = k * s2 * r_w / ((spin.two_r_w[i] + speed) * c2.sqrt());
-        let scale = if w_len > 0.0 && c2 > 0.0 {
-            lifting
-        } else {
-            0.0
-        };
-        let drag = k * cd * speed;
-        a.x[i] = scale * cx - drag * ux;
-        a.y[i] = scale * cy - drag * uy;
-        a.z[i] = (scale * cz - drag * uz) - g;
-        speeds[i] = speed;
-    }
-    (a, speeds)
+    v: Wide3<S>,
+    w: Wide3<S>,
+    spin: &SeedSpinWide<S>,
+) -> (Wide3<S>, Wide<S>) {
+    let simd = v.x.simd();
+    let splat = |x| Wide::splat(simd, x);
+    let u = v.relative_to::<WINDLESS>(p.wind_mps);
+    let s2 = u.length_squared();
+    let speed = s2.sqrt();
+    let c = w.cross(u);
+    let c2 = c.length_squared();
+    let k = splat(p.k_per_m);
+    let lifting = k * s2 * spin.r_w / ((spin.two_r_w + speed) * c2.sqrt());
+    let zero = splat(0.0);
+    let scale = (spin.w_len.gt(zero) & c2.gt(zero)).select(lifting, zero);
+    let drag = splat(p.k_per_m * constant_drag(p)) * speed;
+    (total(p, scale, c, drag, u), speed)
 }
 
-/// Acceleration (m/s²) and spin rate of change (rad/s²) of every lane, for velocities `v`
-/// and spins `w`.
+/// Acceleration (m/s²) and spin rate of change (rad/s²) of a register of lanes, for
+/// velocities `v` and spins `w`.
 ///
 /// m dv/dt = m g − ½ρA C_D |u| u + ½ρA C_L |u|²·unit(ω × u) with u = v − wind, and
 /// dω/dt = −k_s |u| ω. With k = ρA/(2m) and S = R|ω × u|/|u|², Cross 2020's lift below its cap
 /// is k·0.6S·|u|²·unit(ω × u) = 0.6·k·R·(ω × u): no square root, no division.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub fn accelerations<const N: usize>(
-    p: &AeroParams,
-    v: &Lanes3<N>,
-    w: &Lanes3<N>,
-) -> (Lanes3<N>, Lanes3<N>) {
-    let mut a = Lanes3::ZERO;
-    let mut dw = Lanes3::ZERO;
+pub fn accelerations<S: Simd>(p: &AeroParams, v: Wide3<S>, w: Wide3<S>) -> (Wide3<S>, Wide3<S>) {
+    let simd = v.x.simd();
+    let splat = |x| Wide::splat(simd, x);
     let (k, r) = (p.k_per_m, p.radius_m);
-    let (wind, g, decay) = (p.wind_mps, p.gravity_mps2, p.spin_decay_per_m);
-    // Štěpánek's C_D depends on S and is computed per lane below.
-    let cd = p
-        .drag_override
-        .or(p.model.constant_drag())
-        .unwrap_or_default();
-    // One lane's relative velocity, speed and ω × u, shared by every model.
-    macro_rules! lane_common {
-        ($i:expr) => {{
-            let (ux, uy, uz) = (v.x[$i] - wind.x, v.y[$i] - wind.y, v.z[$i] - wind.z);
-            let (wx, wy, wz) = (w.x[$i], w.y[$i], w.z[$i]);
-            let s2 = ux * ux + uy * uy + uz * uz;
-            let speed = s2.sqrt();
-            let (cx, cy, cz) = (wy * uz - uy * wz, wz * ux - uz * wx, wx * uy - ux * wy);
-            let c2 = cx * cx + cy * cy + cz * cz;
-            (ux, uy, uz, s2, speed, cx, cy, cz, c2)
-        }};
-    }
-    macro_rules! lane_store {
-        ($i:expr, $cd:expr, $scale:expr, $u:expr, $c:expr, $speed:expr) => {{
-            let (ux, uy, uz) = $u;
-            let (cx, cy, cz) = $c;
-            let drag = k * $cd * $speed;
-            a.x[$i] = $scale * cx - drag * ux;
-            a.y[$i] = $scale * cy - drag * uy;
-            a.z[$i] = ($scale * cz - drag * uz) - g;
-            let spin_down = -decay * $speed;
-            dw.x[$i] = spin_down * w.x[$i];
-            dw.y[$i] = spin_down * w.y[$i];
-            dw.z[$i] = spin_down * w.z[$i];
-        }};
-    }
-    match p.model {
+    let (a, speed) = match p.model {
         AeroModel::Cross2020 => {
-            // Whole-array steps, one operation at a time, compile to one vector instruction
-            // each (four lanes per 256-bit register).
-            let ux = lanes::<N>(|i| v.x[i] - wind.x);
-            let uy = lanes::<N>(|i| v.y[i] - wind.y);
-            let uz = lanes::<N>(|i| v.z[i] - wind.z);
-            let s2 = lanes::<N>(|i| ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
-            let speed = lanes::<N>(|i| s2[i].sqrt());
-            let cx = lanes::<N>(|i| w.y[i] * uz[i] - uy[i] * w.z[i]);
-            let cy = lanes::<N>(|i| w.z[i] * ux[i] - uz[i] * w.x[i]);
-            let cz = lanes::<N>(|i| w.x[i] * uy[i] - ux[i] * w.y[i]);
-            let drag = lanes::<N>(|i| k * cd * speed[i]);
-            let uncapped = 0.6 * k * r;
-            a.x = lanes::<N>(|i| uncapped * cx[i] - drag[i] * ux[i]);
-            a.y = lanes::<N>(|i| uncapped * cy[i] - drag[i] * uy[i]);
-            a.z = lanes::<N>(|i| (uncapped * cz[i] - drag[i] * uz[i]) - g);
-            let spin_down = lanes::<N>(|i| -decay * speed[i]);
-            dw.x = lanes::<N>(|i| spin_down[i] * w.x[i]);
-            dw.y = lanes::<N>(|i| spin_down[i] * w.y[i]);
-            dw.z = lanes::<N>(|i| spin_down[i] * w.z[i]);
-            let c2 = lanes::<N>(|i| cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i]);
+            let u = v.relative_to::<false>(p.wind_mps);
+            let s2 = u.length_squared();
+            let speed = s2.sqrt();
+            let c = w.cross(u);
+            let drag = splat(k * constant_drag(p)) * speed;
+            let uncapped = splat(0.6 * k * r);
+            let c2 = c.length_squared();
             // Rarely taken: the lanes above the cap get C_L = 0.35, i.e. a lift of
-            // 0.35·k·|u|²/|ω × u| per unit of ω × u.
-            // After the bounce a ball spinning at thousands of rpm flies slowly enough for the
-            // cap to apply (S > 0.58); before it, hardly ever. The cheap test runs for all
-            // lanes first, and the square root and division only where some lane needs them.
-            let capped_lane = lanes::<N>(|i| {
-                let below_cap = r * r * c2[i] <= S_CAP * S_CAP * s2[i] * s2[i];
-                if below_cap {
-                    0.0
-                } else {
-                    1.0
-                }
-            });
-            if capped_lane.iter().any(|&c| c != 0.0) {
-                // Every lane at once: a square root and a division per lane, selected where the
-                // cap applies (the uncapped lanes keep exactly what they had).
-                let scale = lanes::<N>(|i| {
-                    let capped = 0.35 * k * s2[i] / c2[i].sqrt();
-                    if capped_lane[i] != 0.0 {
-                        capped
-                    } else {
-                        uncapped
-                    }
-                });
-                a.x = lanes::<N>(|i| scale[i] * cx[i] - drag[i] * ux[i]);
-                a.y = lanes::<N>(|i| scale[i] * cy[i] - drag[i] * uy[i]);
-                a.z = lanes::<N>(|i| (scale[i] * cz[i] - drag[i] * uz[i]) - g);
-            }
+            // 0.35·k·|u|²/|ω × u| per unit of ω × u. After the bounce a ball spinning at
+            // thousands of rpm flies slowly enough for the cap to apply (S > 0.58); before
+            // it, hardly ever. The cheap test runs for all lanes first, and the square root
+            // and division only where some lane needs them.
+            let below_cap = (splat(r * r) * c2).le(splat(S_CAP * S_CAP) * s2 * s2);
+            let capped = !below_cap;
+            let scale = if capped.any() {
+                capped.select(splat(0.35 * k) * s2 / c2.sqrt(), uncapped)
+            } else {
+                uncapped
+            };
+            (total(p, scale, c, drag, u), speed)
         }
-        AeroModel::Seed => {
-            let speed;
-            (a, speed) = seed_accelerations::<N, false>(p, v, w, &SeedSpin::of(p, w));
-            for i in 0..N {
-                let spin_down = -decay * speed[i];
-                dw.x[i] = spin_down * w.x[i];
-                dw.y[i] = spin_down * w.y[i];
-                dw.z[i] = spin_down * w.z[i];
-            }
-        }
+        AeroModel::Seed => seed_accelerations::<S, false>(p, v, w, &SeedSpinWide::of(p, w)),
         AeroModel::Stepanek1988 => {
-            for i in 0..N {
-                let (ux, uy, uz, s2, speed, cx, cy, cz, c2) = lane_common!(i);
-                let c_len = c2.sqrt();
-                let s = if s2 > 0.0 { r * c_len / s2 } else { 0.0 };
-                let cd = p
-                    .drag_override
-                    .unwrap_or_else(|| AeroModel::Stepanek1988.drag_coefficient(s));
-                let scale = if c_len > 0.0 {
-                    k * AeroModel::Stepanek1988.lift_coefficient(s) * s2 / c_len
-                } else {
-                    0.0
-                };
-                lane_store!(i, cd, scale, (ux, uy, uz), (cx, cy, cz), speed);
-            }
+            let u = v.relative_to::<false>(p.wind_mps);
+            let s2 = u.length_squared();
+            let speed = s2.sqrt();
+            let c = w.cross(u);
+            let c_len = c.length_squared().sqrt();
+            let zero = splat(0.0);
+            let s = s2.gt(zero).select(splat(r) * c_len / s2, zero);
+            let cd = match p.drag_override {
+                Some(cd) => splat(cd),
+                None => s.map(|s| AeroModel::Stepanek1988.drag_coefficient(s)),
+            };
+            let lift = s.map(|s| AeroModel::Stepanek1988.lift_coefficient(s));
+            let scale = c_len.gt(zero).select(splat(k) * lift * s2 / c_len, zero);
+            (total(p, scale, c, splat(k) * cd * speed, u), speed)
         }
-    }
-    (a, dw)
+    };
+    let spin_down = splat(-p.spin_decay_per_m) * speed;
+    (a, w.scaled(spin_down))
 }
 
 impl AeroParams {
@@ -293,22 +323,14 @@ impl AeroParams {
     /// (the force law of [`accelerations`], for one ball).
     #[inline]
     pub fn derivatives(&self, v: DVec3, w: DVec3) -> (DVec3, DVec3) {
-        let (a, dw) = accelerations::<1>(
-            self,
-            &Lanes3 {
-                x: [v.x],
-                y: [v.y],
-                z: [v.z],
-            },
-            &Lanes3 {
-                x: [w.x],
-                y: [w.y],
-                z: [w.z],
-            },
-        );
-        (
-            DVec3::new(a.x[0], a.y[0], a.z[0]),
-            DVec3::new(dw.x[0], dw.y[0], dw.z[0]),
-        )
+        let one = one_lane();
+        let lane = |d: DVec3| Wide3 {
+            x: Wide::splat(one, d.x),
+            y: Wide::splat(one, d.y),
+            z: Wide::splat(one, d.z),
+        };
+        let (a, dw) = accelerations(self, lane(v), lane(w));
+        let vec = |l: Wide3<_>| DVec3::new(l.x.lane0(), l.y.lane0(), l.z.lane0());
+        (vec(a), vec(dw))
     }
 }

@@ -4,7 +4,8 @@
 use glam::DVec3;
 
 use super::aero::{AeroModel, AeroParams};
-use super::forces::{accelerations, seed_accelerations, Lanes3, SeedSpin};
+use super::forces::{accelerations, seed_accelerations, Lanes3, SeedSpin, SeedSpinWide, Wide3};
+use super::simd::{each_register, on_widest_vectors, one_lane, Simd, VectorUnit, VectorWork, Wide};
 
 /// The integrated state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -74,13 +75,41 @@ impl<const N: usize> LaneStates<N> {
     }
 }
 
+/// One register of lanes' states ([`Wide`]).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct WideState<S: Simd> {
+    p: Wide3<S>,
+    v: Wide3<S>,
+    w: Wide3<S>,
+}
+
+impl<S: Simd> WideState<S> {
+    /// The lanes of `lanes` from lane `first` on (as many as a register holds).
+    #[inline(always)]
+    fn load<const N: usize>(simd: S, lanes: &LaneStates<N>, first: usize) -> Self {
+        Self {
+            p: Wide3::load(simd, &lanes.p, first),
+            v: Wide3::load(simd, &lanes.v, first),
+            w: Wide3::load(simd, &lanes.w, first),
+        }
+    }
+
+    /// Writes the lanes into `lanes` from lane `first` on.
+    #[inline(always)]
+    fn store<const N: usize>(self, lanes: &mut LaneStates<N>, first: usize) {
+        self.p.store(&mut lanes.p, first);
+        self.v.store(&mut lanes.v, first);
+        self.w.store(&mut lanes.w, first);
+    }
+}
+
 /// Classical RK4 steps of `N` independent states at once, each with its own step length.
 ///
-/// Stage by stage across the lanes, on component arrays, so the lanes' force evaluations run
-/// side by side in vector registers. Each lane's arithmetic is the same, operation for
-/// operation, whatever `N` is, so a serve gets the same bits alone or in a batch.
+/// A register of lanes at a time ([`Wide`], explicit SIMD on the widest vector unit), the
+/// lanes a register does not fill one by one. Each lane's arithmetic is the same, operation
+/// for operation, whatever the register's width, so a serve gets the same bits alone or in a
+/// batch.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
 pub fn rk4_soa<const N: usize>(
     params: &AeroParams,
     s: &LaneStates<N>,
@@ -94,14 +123,76 @@ pub fn rk4_soa<const N: usize>(
 /// [`rk4_soa`], replacing the states with their steps' results (no copy of the lanes).
 #[inline(always)]
 pub fn rk4_soa_in_place<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) {
-    if seed_shortcut_applies(params) && rk4_seed_soa(params, s, h) {
-        return;
+    struct Step<'a, const N: usize> {
+        params: &'a AeroParams,
+        s: &'a mut LaneStates<N>,
+        h: &'a [f64; N],
     }
-    rk4_general_soa(params, s, h);
+    impl<const N: usize> VectorWork for Step<'_, N> {
+        type Output = ();
+        #[inline(always)]
+        fn run<S: Simd>(self, simd: S) {
+            rk4_soa_on(simd, self.params, self.s, self.h);
+        }
+    }
+    if N == 1 {
+        // A lone ball: one lane, nothing to dispatch.
+        return rk4_soa_on(one_lane(), params, s, h);
+    }
+    on_widest_vectors(VectorUnit::detect(), Step { params, s, h });
 }
 
-/// Whether [`rk4_seed_soa_with`] may stand in for the general step: the seed's force law
-/// with no spin decay (`spin_decay_per_m` = +0.0).
+/// [`rk4_soa_in_place`] on vector unit `simd` (a caller already running on it).
+#[inline(always)]
+pub(super) fn rk4_soa_on<S: Simd, const N: usize>(
+    simd: S,
+    params: &AeroParams,
+    s: &mut LaneStates<N>,
+    h: &[f64; N],
+) {
+    each_register!(simd, N, |unit, first| {
+        let h = Wide::load(unit, &h[first..]);
+        let state = WideState::load(unit, s, first);
+        let shortcut = seed_shortcut_applies(params)
+            .then(|| {
+                let spin = SeedSpinWide::of(params, state.w);
+                rk4_seed_wide(params, state, h, StageFractionsWide::of(h), &spin)
+            })
+            .flatten();
+        shortcut
+            .unwrap_or_else(|| rk4_general_wide(params, state, h))
+            .store(s, first);
+    });
+}
+
+/// The seed's RK4 step of every lane on vector unit `simd` (a caller already running on it),
+/// with the steps' [`StageFractions`] and the spins' [`SeedSpin`] terms given: they must be
+/// those of `h` and `s.w`. [`rk4_seed_wide`] where it applies, else the general step.
+#[inline(always)]
+pub(super) fn rk4_seed_on<S: Simd, const N: usize>(
+    simd: S,
+    params: &AeroParams,
+    s: &mut LaneStates<N>,
+    h: &[f64; N],
+    fractions: &StageFractions<N>,
+    spin: &SeedSpin<N>,
+) {
+    let shortcut = seed_shortcut_applies(params);
+    each_register!(simd, N, |unit, first| {
+        let state = WideState::load(unit, s, first);
+        let h = Wide::load(unit, &h[first..]);
+        let fractions = StageFractionsWide::load(unit, fractions, first);
+        let spin = SeedSpinWide::load(unit, spin, first);
+        shortcut
+            .then(|| rk4_seed_wide(params, state, h, fractions, &spin))
+            .flatten()
+            .unwrap_or_else(|| rk4_general_wide(params, state, h))
+            .store(s, first);
+    });
+}
+
+/// Whether [`rk4_seed_wide`] may stand in for the general step: the seed's force law with no
+/// spin decay (`spin_decay_per_m` = +0.0).
 #[inline(always)]
 pub(super) fn seed_shortcut_applies(params: &AeroParams) -> bool {
     params.model == AeroModel::Seed && params.spin_decay_per_m.to_bits() == 0
@@ -109,24 +200,13 @@ pub(super) fn seed_shortcut_applies(params: &AeroParams) -> bool {
 
 /// `y + h/6·(k1 + 2k2 + 2k3 + k4)` per lane, component by component.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-fn rk4_combine<const N: usize>(
-    sixth: &[f64; N],
-    y: &Lanes3<N>,
-    [k1, k2, k3, k4]: [&Lanes3<N>; 4],
-) -> Lanes3<N> {
-    let mut out = Lanes3::<N>::ZERO;
-    for i in 0..N {
-        out.x[i] = y.x[i] + sixth[i] * (k1.x[i] + 2.0 * k2.x[i] + 2.0 * k3.x[i] + k4.x[i]);
-        out.y[i] = y.y[i] + sixth[i] * (k1.y[i] + 2.0 * k2.y[i] + 2.0 * k3.y[i] + k4.y[i]);
-        out.z[i] = y.z[i] + sixth[i] * (k1.z[i] + 2.0 * k2.z[i] + 2.0 * k3.z[i] + k4.z[i]);
-    }
-    out
+fn rk4_combine<S: Simd>(sixth: Wide<S>, y: Wide3<S>, [k1, k2, k3, k4]: [Wide3<S>; 4]) -> Wide3<S> {
+    y.plus_scaled(sixth, k1.plus_twice(k2).plus_twice(k3).plus(k4))
 }
 
-/// [`rk4_general_soa`] for the seed model (no spin decay, `spin_decay_per_m` = +0.0), with
-/// the same bits and less work, in place; `false` (and the states untouched) where a lane's
-/// step is not finite, for the caller to take the general path.
+/// [`rk4_general_wide`] for the seed model (no spin decay, `spin_decay_per_m` = +0.0), with
+/// the same bits and less work; `None` where a lane's step is not finite, for the caller to
+/// take the general path.
 ///
 /// With k_s = +0.0 every dω/dt is (−0.0·|u|)·ω = ±0.0 while |u| and ω are finite, so the RK4
 /// stages see the spin unchanged except for the sign of a zero component. Component by
@@ -134,57 +214,44 @@ fn rk4_combine<const N: usize>(
 /// becomes +0.0); ω₃ = ω + h/2·dω₂ = ω (dω₂ = −0.0·ω₂ = −0.0); ω₄ = ω + h·dω₃ = ω + 0.0; and
 /// the step ends at ω + h/6·(dω₁ + 2dω₂ + 2dω₃ + dω₄) = ω + 0.0 (for ω = −0.0 the sum is
 /// ((+0 − 0) + 0) − 0 = +0). Those stage spins are passed as they are, so the forces see the
-/// same bits; |ω| (which squares away a zero's sign) is computed once per step instead of
-/// four times, and a wind of +0.0 is not subtracted. A lane whose end velocity is not finite may have had an infinite or NaN speed
-/// at some stage (where dω/dt is NaN, not ±0.0): that, a spin that is not finite, or a step
-/// that is not positive and finite gives `false`.
+/// same bits; |ω| (which squares away a zero's sign) comes once per step in `spin` (a seed
+/// batch keeps it from step to step, with the step's `fractions`: its spins and step lengths
+/// rarely change, and the division and square root behind them are the dearest operations of
+/// a step), and a wind of +0.0 is not subtracted. A lane whose end velocity is not finite may
+/// have had an infinite or NaN speed at some stage (where dω/dt is NaN, not ±0.0): that, a
+/// spin that is not finite, or a step that is not positive and finite gives `None`.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-fn rk4_seed_soa<const N: usize>(params: &AeroParams, s: &mut LaneStates<N>, h: &[f64; N]) -> bool {
-    let fractions = StageFractions::of(h);
-    let spin = SeedSpin::of(params, &s.w);
-    rk4_seed_soa_with(params, s, h, &fractions, &spin)
-}
-
-/// [`rk4_seed_soa`] with the steps' [`StageFractions`] and the spins' [`SeedSpin`] terms
-/// given (a seed batch keeps them from step to step: its spins and step lengths rarely
-/// change, and the division and square root behind them are the dearest operations of a
-/// step). They must be those of `h` and `s.w`.
-#[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub(super) fn rk4_seed_soa_with<const N: usize>(
+pub(super) fn rk4_seed_wide<S: Simd>(
     params: &AeroParams,
-    s: &mut LaneStates<N>,
-    h: &[f64; N],
-    fractions: &StageFractions<N>,
-    spin: &SeedSpin<N>,
-) -> bool {
-    let (p, v, w) = (&s.p, &s.v, &s.w);
-    let (half, sixth) = (fractions.half, fractions.sixth);
-    let mut w_plus_zero = Lanes3::<N>::ZERO;
-    for i in 0..N {
-        w_plus_zero.x[i] = w.x[i] + 0.0;
-        w_plus_zero.y[i] = w.y[i] + 0.0;
-        w_plus_zero.z[i] = w.z[i] + 0.0;
-    }
+    s: WideState<S>,
+    h: Wide<S>,
+    fractions: StageFractionsWide<S>,
+    spin: &SeedSpinWide<S>,
+) -> Option<WideState<S>> {
+    let (p, v, w) = (s.p, s.v, s.w);
+    let zero = Wide::splat(h.simd(), 0.0);
+    let w_plus_zero = w.plus(Wide3 {
+        x: zero,
+        y: zero,
+        z: zero,
+    });
     let windless = params.wind_mps.to_array().map(f64::to_bits) == [0; 3];
     // k1 + 2k2 + 2k3 + k4 of the velocity (the accelerations) and of the position (the
     // stage velocities), summed as each stage ends, in the order `rk4_combine` adds them
     // (the same bits), so that no stage's values stay live to the end of the step.
-    let (mut sum_a, mut sum_v);
+    let (half, sixth) = (fractions.half, fractions.sixth);
+    let (sum_a, sum_v);
     macro_rules! stages {
         ($windless:literal) => {{
-            let (mut a, _) = seed_accelerations::<N, $windless>(params, v, w, spin);
-            (sum_a, sum_v) = (a, *v);
-            let v2 = v.plus_scaled(&half, &a);
-            (a, _) = seed_accelerations::<N, $windless>(params, &v2, &w_plus_zero, spin);
-            (sum_a, sum_v) = (sum_a.plus_twice(&a), sum_v.plus_twice(&v2));
-            let v3 = v.plus_scaled(&half, &a);
-            (a, _) = seed_accelerations::<N, $windless>(params, &v3, w, spin);
-            (sum_a, sum_v) = (sum_a.plus_twice(&a), sum_v.plus_twice(&v3));
-            let v4 = v.plus_scaled(h, &a);
-            (a, _) = seed_accelerations::<N, $windless>(params, &v4, &w_plus_zero, spin);
-            (sum_a, sum_v) = (sum_a.plus(&a), sum_v.plus(&v4));
+            let (a, _) = seed_accelerations::<S, $windless>(params, v, w, spin);
+            let v2 = v.plus_scaled(half, a);
+            let (a2, _) = seed_accelerations::<S, $windless>(params, v2, w_plus_zero, spin);
+            let v3 = v.plus_scaled(half, a2);
+            let (a3, _) = seed_accelerations::<S, $windless>(params, v3, w, spin);
+            let v4 = v.plus_scaled(h, a3);
+            let (a4, _) = seed_accelerations::<S, $windless>(params, v4, w_plus_zero, spin);
+            sum_a = a.plus_twice(a2).plus_twice(a3).plus(a4);
+            sum_v = v.plus_twice(v2).plus_twice(v3).plus(v4);
         }};
     }
     if windless {
@@ -192,73 +259,104 @@ pub(super) fn rk4_seed_soa_with<const N: usize>(
     } else {
         stages!(false);
     }
-    let next_v = v.plus_scaled(&sixth, &sum_a);
-    // x·0.0 is ±0.0 for a finite x and NaN otherwise: the sum is ±0.0 when every lane is fine
-    // (whole-array arithmetic, no branch per lane).
-    let mut not_finite = [0.0; N];
-    for i in 0..N {
-        let step_ok = if h[i] > 0.0 { 0.0 } else { f64::NAN };
-        not_finite[i] = next_v.x[i] * 0.0
-            + next_v.y[i] * 0.0
-            + next_v.z[i] * 0.0
-            + w.x[i] * 0.0
-            + w.y[i] * 0.0
-            + w.z[i] * 0.0
-            + h[i] * 0.0
-            + step_ok;
+    let next_v = v.plus_scaled(sixth, sum_a);
+    // x·0.0 is ±0.0 for a finite x and NaN otherwise: the sum is ±0.0 when the lane is fine.
+    let step_ok = h.gt(zero).select(zero, Wide::splat(h.simd(), f64::NAN));
+    let not_finite = next_v.x * zero
+        + next_v.y * zero
+        + next_v.z * zero
+        + w.x * zero
+        + w.y * zero
+        + w.z * zero
+        + h * zero
+        + step_ok;
+    if (!not_finite.eq(zero)).any() {
+        return None;
     }
-    if not_finite.iter().sum::<f64>() != 0.0 {
-        return false;
-    }
-    s.p = p.plus_scaled(&sixth, &sum_v);
-    s.v = next_v;
-    s.w = w_plus_zero;
-    true
+    Some(WideState {
+        p: p.plus_scaled(sixth, sum_v),
+        v: next_v,
+        w: w_plus_zero,
+    })
 }
 
 /// h/2 and h/6 of every lane's step, as both RK4 steps weight their stages.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StageFractions<const N: usize> {
     /// h/2 (s).
-    pub(super) half: [f64; N],
+    half: [f64; N],
     /// h/6 (s).
-    pub(super) sixth: [f64; N],
+    sixth: [f64; N],
 }
 
 impl<const N: usize> StageFractions<N> {
+    /// The fractions of steps `h`, lane by lane ([`StageFractionsWide::of`]).
+    pub(super) fn of(h: &[f64; N]) -> Self {
+        let mut out = Self {
+            half: [0.0; N],
+            sixth: [0.0; N],
+        };
+        for i in 0..N {
+            let f = StageFractionsWide::of(Wide::load(one_lane(), &h[i..]));
+            f.half.store(&mut out.half[i..]);
+            f.sixth.store(&mut out.sixth[i..]);
+        }
+        out
+    }
+}
+
+/// [`StageFractions`] of a register of lanes.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct StageFractionsWide<S: Simd> {
+    half: Wide<S>,
+    sixth: Wide<S>,
+}
+
+impl<S: Simd> StageFractionsWide<S> {
     /// The fractions of steps `h`.
     #[inline(always)]
-    pub(super) fn of(h: &[f64; N]) -> Self {
+    pub(super) fn of(h: Wide<S>) -> Self {
         Self {
-            half: h.map(|h| 0.5 * h),
-            sixth: h.map(|h| h / 6.0),
+            half: Wide::splat(h.simd(), 0.5) * h,
+            sixth: h / Wide::splat(h.simd(), 6.0),
+        }
+    }
+
+    /// Lanes `first ..` of `fractions`.
+    #[inline(always)]
+    pub(super) fn load<const N: usize>(
+        simd: S,
+        fractions: &StageFractions<N>,
+        first: usize,
+    ) -> Self {
+        Self {
+            half: Wide::load(simd, &fractions.half[first..]),
+            sixth: Wide::load(simd, &fractions.sixth[first..]),
         }
     }
 }
 
-/// [`rk4_soa`] for any force law.
+/// One classical RK4 step of a register of lanes, for any force law.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // Index loops over lanes are what vectorizes.
-pub(super) fn rk4_general_soa<const N: usize>(
+pub(super) fn rk4_general_wide<S: Simd>(
     params: &AeroParams,
-    s: &mut LaneStates<N>,
-    h: &[f64; N],
-) {
-    let (p, v, w) = (&s.p, &s.v, &s.w);
-    let StageFractions { half, sixth } = StageFractions::of(h);
+    s: WideState<S>,
+    h: Wide<S>,
+) -> WideState<S> {
+    let (p, v, w) = (s.p, s.v, s.w);
+    let StageFractionsWide { half, sixth } = StageFractionsWide::of(h);
     let (a1, dw1) = accelerations(params, v, w);
-    let v2 = v.plus_scaled(&half, &a1);
-    let (a2, dw2) = accelerations(params, &v2, &w.plus_scaled(&half, &dw1));
-    let v3 = v.plus_scaled(&half, &a2);
-    let (a3, dw3) = accelerations(params, &v3, &w.plus_scaled(&half, &dw2));
-    let v4 = v.plus_scaled(h, &a3);
-    let (a4, dw4) = accelerations(params, &v4, &w.plus_scaled(h, &dw3));
-    let next = LaneStates {
-        p: rk4_combine(&sixth, p, [v, &v2, &v3, &v4]),
-        v: rk4_combine(&sixth, v, [&a1, &a2, &a3, &a4]),
-        w: rk4_combine(&sixth, w, [&dw1, &dw2, &dw3, &dw4]),
-    };
-    *s = next;
+    let v2 = v.plus_scaled(half, a1);
+    let (a2, dw2) = accelerations(params, v2, w.plus_scaled(half, dw1));
+    let v3 = v.plus_scaled(half, a2);
+    let (a3, dw3) = accelerations(params, v3, w.plus_scaled(half, dw2));
+    let v4 = v.plus_scaled(h, a3);
+    let (a4, dw4) = accelerations(params, v4, w.plus_scaled(h, dw3));
+    WideState {
+        p: rk4_combine(sixth, p, [v, v2, v3, v4]),
+        v: rk4_combine(sixth, v, [a1, a2, a3, a4]),
+        w: rk4_combine(sixth, w, [dw1, dw2, dw3, dw4]),
+    }
 }
 
 /// [`rk4_soa`] on states given one by one.
@@ -436,6 +534,43 @@ mod tests {
             .flatten()
             .map(f64::to_bits)
             .collect()
+    }
+
+    /// The seed shortcut of every lane, register by register on this processor's widest
+    /// unit; `false` (the lanes untouched) if any register's step is not finite.
+    fn rk4_seed_soa(params: &AeroParams, s: &mut LaneStates<16>, h: &[f64; 16]) -> bool {
+        struct Shortcut<'a>(&'a AeroParams, &'a mut LaneStates<16>, &'a [f64; 16]);
+        impl VectorWork for Shortcut<'_> {
+            type Output = bool;
+            fn run<S: Simd>(self, simd: S) -> bool {
+                let Self(params, s, h) = self;
+                let mut next = *s;
+                let mut ok = true;
+                each_register!(simd, 16, |unit, first| {
+                    let state = WideState::load(unit, s, first);
+                    let h = Wide::load(unit, &h[first..]);
+                    let spin = SeedSpinWide::of(params, state.w);
+                    match rk4_seed_wide(params, state, h, StageFractionsWide::of(h), &spin) {
+                        Some(done) => done.store(&mut next, first),
+                        None => ok = false,
+                    }
+                });
+                if ok {
+                    *s = next;
+                }
+                ok
+            }
+        }
+        on_widest_vectors(VectorUnit::detect(), Shortcut(params, s, h))
+    }
+
+    /// The general step of every lane, one lane at a time.
+    fn rk4_general_soa(params: &AeroParams, s: &mut LaneStates<16>, h: &[f64; 16]) {
+        for first in 0..16 {
+            let unit = one_lane();
+            let state = WideState::load(unit, s, first);
+            rk4_general_wide(params, state, Wide::load(unit, &h[first..])).store(s, first);
+        }
     }
 
     #[test]

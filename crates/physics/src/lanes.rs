@@ -5,7 +5,7 @@
 //! processor overlap their chains; each serve's arithmetic is exactly what it would be alone,
 //! so results are bit-identical to [`super::simulate_with`]. What both steppings' batch
 //! drivers (`flight_batch`, `seed_batch`) share lives here: which lane steps which run, the
-//! loans of what ordinary steps touch, and the vector-unit dispatch.
+//! loans of what ordinary steps touch.
 
 use super::aero::AeroParams;
 use super::error::SimError;
@@ -18,36 +18,6 @@ use super::trajectory::Trajectory;
 
 /// How many serves a batch steps side by side.
 pub const LANES: usize = 16;
-
-/// Runs `work` compiled for the widest vector unit the processor has: AVX-512F, AVX2, or
-/// the baseline. IEEE arithmetic gives the same bits on each (no fused multiply-adds are
-/// enabled), so only the speed differs. `work` is inlined into the feature-enabled copies.
-#[inline(always)]
-pub(super) fn on_widest_vectors(work: impl FnOnce()) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor has just been checked for AVX-512F.
-        return unsafe { with_avx512(work) };
-    }
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the processor has just been checked for AVX2.
-        return unsafe { with_avx2(work) };
-    }
-    work();
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn with_avx512(work: impl FnOnce()) {
-    work();
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn with_avx2(work: impl FnOnce()) {
-    work();
-}
 
 /// Which run each lane of a batch steps, and which runs are still to start.
 pub(super) struct LaneRuns {

@@ -11,8 +11,9 @@
 //! # Layers
 //! The modules import each other without cycles (`tests/layering.rs` checks it); each imports
 //! only from the layers above it in this list:
-//! 1. Values: `accepted` (every accepted range), `units`, `vector`, `error`, `court` (geometry), `ball`, `aero` (coefficients),
-//!    `options` ([`SimOptions`]).
+//! 1. Values: `accepted` (every accepted range), `units`, `vector`, `simd` (the lanes of a
+//!    vector register, on the widest vector unit), `error`, `court` (geometry), `ball`, `aero`
+//!    (coefficients), `options` ([`SimOptions`]).
 //! 2. Inputs and laws: `air`, `spec` (a serve's launch), `surface`, `forces` (the force law).
 //! 3. Contact and integration: `bounce` (Cross's model, [`Bounce`]), `seed_bounce`,
 //!    `integrate` (RK4, events located inside a step).
@@ -53,6 +54,7 @@ mod run;
 mod seed;
 mod seed_batch;
 mod seed_bounce;
+pub mod simd;
 pub mod spec;
 pub mod surface;
 pub mod trajectory;
@@ -97,7 +99,19 @@ pub fn simulate_batch(
     model: &Model,
     options: &SimOptions,
 ) -> Vec<Result<Trajectory, SimError>> {
-    batch::run_batch(specs, model, options)
+    batch::run_batch(specs, model, options, simd::VectorUnit::detect())
+}
+
+/// [`simulate_batch`] on a vector unit of the caller's choice ([`simd::VectorUnit::all`]):
+/// how the tests check that every unit of this processor gives the same bits.
+pub fn simulate_batch_on(
+    unit: simd::VectorUnit,
+    specs: &[ServeSpec],
+    model: &Model,
+    options: &SimOptions,
+) -> Vec<Result<Trajectory, SimError>> {
+    batch::run_batch(specs, model, options, unit)
 }
 
 pub use lanes::LANES;
+pub use simd::{vector_path, VectorPath};

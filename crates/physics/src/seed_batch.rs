@@ -9,31 +9,33 @@
 use super::aero::AeroParams;
 use super::error::SimError;
 use super::forces::SeedSpin;
-use super::integrate::{
-    rk4_general_soa, rk4_seed_soa_with, seed_shortcut_applies, LaneStates, StageFractions,
-};
+use super::integrate::{rk4_seed_on, LaneStates, StageFractions};
 use super::lane_driver::{self, Ledger};
 use super::lane_records::{LaneRecords, OrdinarySteps};
-use super::lanes::{on_widest_vectors, Loans, LANES};
+use super::lanes::{Loans, LANES};
 use super::model::Model;
 use super::options::SimOptions;
 use super::seed::{ordinary_step, Lent, SeedRun};
+use super::simd::{on_widest_vectors, Simd, VectorUnit, VectorWork};
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
 
-/// Simulates every serve under the seed `model`, [`LANES`] at a time on this thread.
+/// Simulates every serve under the seed `model`, [`LANES`] at a time on this thread, on vector
+/// unit `unit`.
 pub(super) fn drive(
     specs: &[ServeSpec],
     model: &Model,
     params: &AeroParams,
     options: &SimOptions,
+    unit: VectorUnit,
 ) -> Vec<Result<Trajectory, SimError>> {
     // Every seed step is dt long, idle lanes' too (an idle lane with h = 0 would send the
-    // whole batch down the general path, see `rk4_seed_soa_with`), so the stage fractions
+    // lanes of its register down the general path, see `rk4_seed_wide`), so the stage fractions
     // are the same for good.
     let hs = [model.dt_s; LANES];
     let ledger = SeedLedger {
         params,
+        unit,
         dt_s: model.dt_s,
         time_cap_s: options.time_cap_s,
         fractions: StageFractions::of(&hs),
@@ -51,6 +53,8 @@ pub(super) fn drive(
 /// step changes (see [`Lent`]) run for all lanes at once.
 struct SeedLedger<'a> {
     params: &'a AeroParams,
+    /// The vector unit the steps run on.
+    unit: VectorUnit,
     dt_s: f64,
     time_cap_s: f64,
     /// The RK4 stage fractions of the seed's step.
@@ -138,7 +142,7 @@ impl<'a> Ledger<SeedRun<'a>> for SeedLedger<'_> {
         self.dt_s
     }
 
-    /// The seed's RK4 step (see [`rk4_seed_soa_with`]) and [`Self::ordinary_steps`].
+    /// The seed's RK4 step (see [`rk4_seed_on`]) and [`Self::ordinary_steps`].
     #[inline(always)]
     fn step_lanes(
         &mut self,
@@ -151,25 +155,50 @@ impl<'a> Ledger<SeedRun<'a>> for SeedLedger<'_> {
             hs.iter().all(|h| h.to_bits() == self.dt_s.to_bits()),
             "a seed run steps dt"
         );
-        let params = self.params;
         if runs_changed {
-            self.spin = SeedSpin::of(params, &states.w);
+            self.spin = SeedSpin::of(self.params, &states.w);
         }
         on_widest_vectors(
-            #[inline(always)]
-            || {
-                let shortcut = seed_shortcut_applies(params)
-                    && rk4_seed_soa_with(params, states, hs, &self.fractions, &self.spin);
-                if !shortcut {
-                    rk4_general_soa(params, states, hs);
-                }
-                self.ordinary_steps(states, step);
+            self.unit,
+            SeedStep {
+                ledger: self,
+                states,
+                step,
             },
         );
     }
 
     fn records(&mut self) -> &mut LaneRecords {
         &mut self.records
+    }
+}
+
+/// A step of every lane on the vector unit: the RK4 step, then which lanes' were ordinary.
+struct SeedStep<'l, 'a> {
+    ledger: &'l mut SeedLedger<'a>,
+    states: &'l mut LaneStates<LANES>,
+    step: &'l mut OrdinarySteps,
+}
+
+impl VectorWork for SeedStep<'_, '_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: Simd>(self, simd: S) {
+        let Self {
+            ledger,
+            states,
+            step,
+        } = self;
+        let hs = [ledger.dt_s; LANES];
+        rk4_seed_on(
+            simd,
+            ledger.params,
+            states,
+            &hs,
+            &ledger.fractions,
+            &ledger.spin,
+        );
+        ledger.ordinary_steps(states, step);
     }
 }
 
