@@ -275,10 +275,15 @@ pub fn scatter_ms(
 }
 
 /// Times `spinlab sweep --preset flat --x speed_kmh=150:230:101 --y topspin_rpm=0:4000:101
-/// --output net_clearance_m`'s work (10,201 paths, dt 1 ms, each to its first bounce) on
-/// `threads` threads, at least [`WINDOWS`] times and for about `budget`; the median.
-pub fn sweep_101_ms(threads: usize, budget: Duration) -> Result<MapTiming, SimError> {
-    use crate::analysis::sweep::{sweep, SweepAxis, SweepOutput};
+/// --output net_clearance_m`'s work (10,201 paths, each to its first bounce; `steps`: at
+/// dt 1 ms as the command flies them, or the window panel's faster model) on `threads`
+/// threads, at least [`WINDOWS`] times and for about `budget`; the median.
+pub fn sweep_101_ms(
+    threads: usize,
+    budget: Duration,
+    steps: crate::analysis::sweep::SweepSteps,
+) -> Result<MapTiming, SimError> {
+    use crate::analysis::sweep::{sweep_with, SweepAxis, SweepOutput};
     let layers = [crate::serve_file::presets::layer("flat").map_err(|e| {
         SimError::Input(crate::physics::InputError::new(
             "preset",
@@ -297,7 +302,8 @@ pub fn sweep_101_ms(threads: usize, budget: Duration) -> Result<MapTiming, SimEr
         axis("topspin_rpm", 0.0, 4000.0),
     );
     let run = || {
-        sweep(&layers, &x, &y, SweepOutput::NetClearanceM, threads).map_err(|e| match e {
+        sweep_with(&layers, &x, &y, SweepOutput::NetClearanceM, threads, steps).map_err(|e| match e
+        {
             crate::analysis::sweep::SweepError::Sim(e) => e,
             other => SimError::Input(crate::physics::InputError::new(
                 "sweep",

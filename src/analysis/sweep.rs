@@ -8,7 +8,7 @@
 use serde::Serialize;
 
 use crate::physics::{court, simulate_batch, SimError, SimOptions, Trajectory};
-use crate::serve_file::{resolve, NamedServe, ServeFileError, ServeLayer};
+use crate::serve_file::{resolve, ServeFileError, ServeLayer};
 
 /// Values per axis a sweep takes.
 pub const STEPS_RANGE: (usize, usize) = (2, 401);
@@ -198,16 +198,16 @@ pub fn layer_setting(key: &str, value: f64) -> Result<ServeLayer, ServeFileError
     }
 }
 
-/// The serve `layers` describe with the two inputs set.
-fn cell_serve(
-    layers: &[ServeLayer],
-    x: (&str, f64),
-    y: (&str, f64),
-) -> Result<NamedServe, ServeFileError> {
-    let mut all = layers.to_vec();
-    all.push(layer_setting(x.0, x.1)?);
-    all.push(layer_setting(y.0, y.1)?);
-    resolve(&all)
+/// How a sweep's cells are flown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SweepSteps {
+    /// As `spinlab simulate` flies each cell's serve (its model's own step): what the
+    /// command reports.
+    AsSimulated,
+    /// With the service window's faster model ([`crate::analysis::window::sweep_model`]:
+    /// RK4 at 10 ms with the net crossing and bounce located inside the step): the window's
+    /// live panel, which must follow a drag.
+    Fast,
 }
 
 /// Sweeps `x` and `y` over the serve `layers` describe (lowest first, as `resolve` takes
@@ -219,18 +219,30 @@ pub fn sweep(
     output: SweepOutput,
     threads: usize,
 ) -> Result<Sweep, SweepError> {
+    sweep_with(layers, x, y, output, threads, SweepSteps::AsSimulated)
+}
+
+/// [`sweep`], its cells flown as `steps` says.
+pub fn sweep_with(
+    layers: &[ServeLayer],
+    x: &SweepAxis,
+    y: &SweepAxis,
+    output: SweepOutput,
+    threads: usize,
+    steps: SweepSteps,
+) -> Result<Sweep, SweepError> {
     let serve = resolve(layers)?;
-    // Every cell's serve first (a key or a value no file takes is refused before flying).
-    let mut serves = Vec::with_capacity(x.steps * y.steps);
-    for row in 0..y.steps {
-        for column in 0..x.steps {
-            serves.push(cell_serve(
-                layers,
-                (&x.key, x.value(column)),
-                (&y.key, y.value(row)),
-            )?);
-        }
-    }
+    // Each axis value's setting once (a key or a value no file takes is refused here, before
+    // anything flies); each cell is the serve's layers with its column's and row's on top.
+    let settings = |axis: &SweepAxis| {
+        (0..axis.steps)
+            .map(|i| layer_setting(&axis.key, axis.value(i)))
+            .collect::<Result<Vec<_>, _>>()
+    };
+    let (columns, rows) = (settings(x)?, settings(y)?);
+    let cells: Vec<(usize, usize)> = (0..y.steps)
+        .flat_map(|row| (0..x.steps).map(move |column| (row, column)))
+        .collect();
     // Only the height past the receiver needs the path after the bounce and its steps; the
     // rest is known at the first bounce from its events alone (the same values either way).
     let after_bounce = output == SweepOutput::HeightAtReceiverM;
@@ -239,12 +251,29 @@ pub fn sweep(
         record_steps: after_bounce,
         ..SimOptions::default()
     };
-    let values = super::parallel::parallel(&serves, threads, |part| {
+    let values = super::parallel::parallel(&cells, threads, |part| {
         let mut out = Vec::with_capacity(part.len());
+        let mut all = layers.to_vec();
+        let base = all.len();
+        let mut serves = Vec::with_capacity(part.len());
+        for &(row, column) in part {
+            all.truncate(base);
+            all.push(columns[column].clone());
+            all.push(rows[row].clone());
+            // A cell no file takes fails the whole sweep: its error stands for the part.
+            let mut serve = match resolve(&all) {
+                Ok(serve) => serve,
+                Err(e) => return vec![Err(SweepError::from(e))],
+            };
+            if steps == SweepSteps::Fast {
+                serve.model = crate::analysis::window::sweep_model(&serve.model);
+            }
+            serves.push(serve);
+        }
         // Serves of one model fly together, a few lanes' worth at a time (their paths are
         // read and dropped batch by batch); a model varied by the sweep flies each serve in
         // its own batch.
-        let batches = part
+        let batches = serves
             .chunk_by(|a, b| a.model == b.model)
             .flat_map(|group| group.chunks(16 * crate::physics::LANES));
         for group in batches {
@@ -252,13 +281,13 @@ pub fn sweep(
             out.extend(
                 simulate_batch(&specs, &group[0].model, &options)
                     .into_iter()
-                    .map(|r| r.map(|t| output.of(&t))),
+                    .map(|r| r.map(|t| output.of(&t)).map_err(SweepError::from)),
             );
         }
         out
     })
     .into_iter()
-    .collect::<Result<Vec<_>, SimError>>()?;
+    .collect::<Result<Vec<_>, SweepError>>()?;
     let own_of = |key: &str| own_value(layers, key);
     Ok(Sweep {
         serve: serve.name,

@@ -60,6 +60,12 @@ impl Running {
                 AnalysisRequest::Aim { serve, target_m } => {
                     self.analysis.request_aim(serve, target_m);
                 }
+                AnalysisRequest::Sweep(request) => {
+                    self.analysis.request_sweep(*request);
+                }
+                AnalysisRequest::Scatter(request) => {
+                    self.analysis.request_scatter(request);
+                }
             }
         }
         if let Some(shot) = self.ui.export.screenshot.take() {

@@ -4,6 +4,7 @@ use std::time::Duration;
 
 use clap::Args;
 
+use spinlab::analysis::sweep::SweepSteps;
 use spinlab::analysis::window::{default_threads, DEFAULT_GRID};
 use spinlab::bench::{
     batch_serves_per_second, machine_description, serves_per_second, variations, window_map_ms,
@@ -87,7 +88,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         default_threads(),
         budget,
     )?;
-    let sweep = spinlab::bench::sweep_101_ms(default_threads(), budget)?;
+    let sweep = spinlab::bench::sweep_101_ms(default_threads(), budget, SweepSteps::AsSimulated)?;
+    // The window's panel: its analysis thread leaves a core to the frames.
+    let panel_threads = default_threads().saturating_sub(1).max(1);
+    let sweep_panel = spinlab::bench::sweep_101_ms(panel_threads, budget, SweepSteps::Fast)?;
     let (fit_per_s, fit_serves) = spinlab::bench::fit_serves_per_second(default_threads(), budget);
     const MATCH_SERVES: usize = 200;
     let import_ms = spinlab::bench::import_match_ms(MATCH_SERVES, budget)
@@ -120,6 +124,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "window_map_201_full_ms": map_full.median_ms,
             "scatter_10k_ms": scatter.median_ms,
             "sweep_101_ms": sweep.median_ms,
+            "sweep_101_window_panel_ms": sweep_panel.median_ms,
+            "sweep_101_window_panel_threads": sweep_panel.threads,
             "map_201_full_ms": full_map.median_ms,
             "map_201_adaptive_ms": adaptive_map.median_ms,
             "window_map_201_min_ms": map.min_ms,
@@ -180,6 +186,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "sweep: {:.1} ms median for 101x101 cells (flat, speed x topspin, net clearance; dt 1 ms to the first bounce) on {} threads",
             sweep.median_ms,
             sweep.threads
+        )?;
+        say!(
+            "sweep panel: {:.1} ms median for the same 101x101 cells as the window's Sweep panel flies them (RK4 10 ms, events located in the step) on {} thread(s)",
+            sweep_panel.median_ms,
+            sweep_panel.threads
         )?;
         say!(
             "fit: {fit_per_s:.0} tracked serves/s (launch fitted to net and bounce; {fit_serves} serves of the validation sample, {} threads)",

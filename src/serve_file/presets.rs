@@ -64,12 +64,25 @@ pub fn names() -> Vec<&'static str> {
 }
 
 /// The layer of the preset called `name`.
+///
+/// Each preset is parsed once per run and then copied: every serve resolves on top of
+/// `flat` (`super::resolve`), and a sweep resolves ten thousand (the parse was most of a
+/// 101×101 sweep's time).
 pub fn layer(name: &str) -> Result<ServeLayer, ServeFileError> {
-    let (_, text) = PRESETS
+    static PARSED: std::sync::OnceLock<Vec<Option<ServeLayer>>> = std::sync::OnceLock::new();
+    let parse = |(name, text): &(&str, &str)| {
+        ServeLayer::parse(text, &format!("assets/serves/{name}.toml"))
+    };
+    let at = PRESETS
         .iter()
-        .find(|(n, _)| *n == name)
+        .position(|(n, _)| *n == name)
         .ok_or_else(|| ServeFileError::UnknownPreset(name.to_string()))?;
-    ServeLayer::parse(text, &format!("assets/serves/{name}.toml"))
+    let parsed = PARSED.get_or_init(|| PRESETS.iter().map(|p| parse(p).ok()).collect());
+    match &parsed[at] {
+        Some(layer) => Ok(layer.clone()),
+        // A shipped preset that does not parse (a bug the tests catch): its own error.
+        None => parse(&PRESETS[at]),
+    }
 }
 
 /// The preset `name`, resolved.

@@ -1,4 +1,5 @@
-//! The analysis thread: the window's service-window maps and click-to-aim solves.
+//! The analysis thread: the window's service-window maps, sweeps over two inputs, launch
+//! scatters and click-to-aim solves.
 //!
 //! Same rules as the simulation thread: requests are latest-wins per kind (a burst of slider
 //! moves leaves only the newest map to compute; a newer click replaces an older one), the UI
@@ -18,8 +19,10 @@ use glam::DVec2;
 use super::worker::{SpawnError, Worker};
 
 use crate::analysis::aim::{solve_aim, AimSolution};
+use crate::analysis::scatter::{scatter, Scatter, ScatterSpread};
+use crate::analysis::sweep::{sweep_with, Sweep, SweepAxis, SweepOutput, SweepSteps};
 use crate::analysis::window::{default_threads, service_window_adaptive, ServiceWindow};
-use crate::serve_file::NamedServe;
+use crate::serve_file::{NamedServe, ServeLayer};
 
 /// The thread's name.
 pub const THREAD_NAME: &str = "spinlab-analysis";
@@ -53,6 +56,59 @@ pub struct AimResult {
     pub solution: Result<AimSolution, String>,
 }
 
+/// What a sweep is asked for: the serve (as a serve file's layer, which the axes' keys
+/// are set on top of), its two axes and the output read off each cell.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepRequest {
+    /// The serve.
+    pub layer: ServeLayer,
+    /// The input varied across.
+    pub x: SweepAxis,
+    /// The input varied up.
+    pub y: SweepAxis,
+    /// What each cell reads.
+    pub output: SweepOutput,
+}
+
+/// A finished sweep (the window's panel flies it with the faster model, [`SweepSteps::Fast`]).
+#[derive(Clone, Debug)]
+pub struct SweepResult {
+    /// The request's generation.
+    pub generation: u64,
+    /// What was asked.
+    pub request: SweepRequest,
+    /// The sweep, or why it could not be made.
+    pub sweep: Result<Sweep, String>,
+    /// Wall time of the computation (ms).
+    pub compute_ms: f64,
+}
+
+/// What a scatter is asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScatterRequest {
+    /// The serve sampled around.
+    pub serve: NamedServe,
+    /// How much its launch varies.
+    pub spread: ScatterSpread,
+    /// Launches sampled.
+    pub samples: usize,
+    /// The samples' seed.
+    pub seed: u64,
+}
+
+/// A finished scatter.
+#[derive(Clone, Debug)]
+pub struct ScatterResult {
+    /// The request's generation.
+    pub generation: u64,
+    /// What was asked.
+    pub request: ScatterRequest,
+    /// What the samples did, or why they could not be flown.
+    pub scatter: Result<Scatter, String>,
+    /// Wall time of the computation (ms).
+    pub compute_ms: f64,
+}
+
 /// What the thread publishes.
 #[derive(Clone, Debug)]
 pub enum AnalysisResult {
@@ -60,6 +116,10 @@ pub enum AnalysisResult {
     Window(Arc<WindowResult>),
     /// An aim.
     Aim(Arc<AimResult>),
+    /// A sweep.
+    Sweep(Arc<SweepResult>),
+    /// A scatter.
+    Scatter(Arc<ScatterResult>),
 }
 
 enum Command {
@@ -72,6 +132,14 @@ enum Command {
         generation: u64,
         serve: NamedServe,
         target_m: DVec2,
+    },
+    Sweep {
+        generation: u64,
+        request: Box<SweepRequest>,
+    },
+    Scatter {
+        generation: u64,
+        request: ScatterRequest,
     },
 }
 
@@ -123,6 +191,22 @@ impl AnalysisThread {
         })
     }
 
+    /// Asks for a sweep. Never blocks.
+    pub fn request_sweep(&mut self, request: SweepRequest) -> u64 {
+        self.send(|generation| Command::Sweep {
+            generation,
+            request: Box::new(request),
+        })
+    }
+
+    /// Asks for a scatter. Never blocks.
+    pub fn request_scatter(&mut self, request: ScatterRequest) -> u64 {
+        self.send(|generation| Command::Scatter {
+            generation,
+            request,
+        })
+    }
+
     /// Everything published since the last call, oldest first. Never blocks.
     pub fn poll(&self) -> Vec<AnalysisResult> {
         self.worker.poll()
@@ -137,7 +221,7 @@ impl AnalysisThread {
     pub fn failure(&mut self) -> Option<String> {
         self.worker
             .failure()
-            .map(|why| format!("{why}: service windows and aims will not update"))
+            .map(|why| format!("{why}: service windows, sweeps, scatters and aims will not update"))
     }
 }
 
@@ -145,6 +229,8 @@ fn result_generation(result: &AnalysisResult) -> u64 {
     match result {
         AnalysisResult::Window(w) => w.generation,
         AnalysisResult::Aim(a) => a.generation,
+        AnalysisResult::Sweep(s) => s.generation,
+        AnalysisResult::Scatter(s) => s.generation,
     }
 }
 
@@ -166,17 +252,20 @@ fn lower_priority() {
 }
 
 /// Answers one batch of requests: the newest of each kind, the aim first (a click wants its
-/// answer now), each map on `threads` threads.
+/// answer now), each map, sweep and scatter on `threads` threads.
 fn answer(batch: Vec<Command>, threads: usize, publish: &mut dyn FnMut(AnalysisResult) -> bool) {
-    let mut window = None;
-    let mut aim = None;
+    let (mut window, mut aim, mut sweep, mut scattering) = (None, None, None, None);
     for command in batch {
         match command {
             c @ Command::Window { .. } => window = Some(c),
             c @ Command::Aim { .. } => aim = Some(c),
+            c @ Command::Sweep { .. } => sweep = Some(c),
+            c @ Command::Scatter { .. } => scattering = Some(c),
         }
     }
-    for command in [aim, window].into_iter().flatten() {
+    for command in [aim, window, sweep, scattering].into_iter().flatten() {
+        let started = Instant::now();
+        let elapsed_ms = || started.elapsed().as_secs_f64() * 1e3;
         let result = match command {
             Command::Aim {
                 generation,
@@ -204,14 +293,56 @@ fn answer(batch: Vec<Command>, threads: usize, publish: &mut dyn FnMut(AnalysisR
                 serve,
                 grid,
             } => {
-                let started = Instant::now();
                 let window = service_window_adaptive(&serve.spec, &serve.model, grid, threads)
                     .map_err(|e| e.to_string());
                 AnalysisResult::Window(Arc::new(WindowResult {
                     generation,
                     serve,
                     window,
-                    compute_ms: started.elapsed().as_secs_f64() * 1e3,
+                    compute_ms: elapsed_ms(),
+                }))
+            }
+            Command::Sweep {
+                generation,
+                request,
+            } => {
+                let sweep = sweep_with(
+                    std::slice::from_ref(&request.layer),
+                    &request.x,
+                    &request.y,
+                    request.output,
+                    threads,
+                    SweepSteps::Fast,
+                )
+                .map_err(|e| e.to_string());
+                AnalysisResult::Sweep(Arc::new(SweepResult {
+                    generation,
+                    request: *request,
+                    sweep,
+                    compute_ms: elapsed_ms(),
+                }))
+            }
+            Command::Scatter {
+                generation,
+                request,
+            } => {
+                let serve = &request.serve;
+                let scatter = request.spread.check().and_then(|()| {
+                    scatter(
+                        &serve.spec,
+                        &serve.model,
+                        &request.spread,
+                        request.samples,
+                        request.seed,
+                        threads,
+                    )
+                    .map_err(|e| e.to_string())
+                });
+                AnalysisResult::Scatter(Arc::new(ScatterResult {
+                    generation,
+                    request,
+                    scatter,
+                    compute_ms: elapsed_ms(),
                 }))
             }
         };

@@ -3,7 +3,8 @@
 //! the selected serve, with the service window's landing cloud.
 
 use crate::render::{Scene, SceneServe, SurfaceLook};
-use crate::ui::window_panel::landing_cloud;
+use crate::ui::consistency_panel::scatter_cloud;
+use crate::ui::window_panel::{landing_cloud, AnalysisTab};
 use crate::ui::SpinLabUi;
 
 /// The scene of the newest result for serves `shown` at playback time `time_s`, seen in the
@@ -43,13 +44,23 @@ pub fn window_scene<'a>(
         .players
         .players_for(court_serve.and_then(|i| ui.trajectory(i)));
     scene.dress_for(view == Some(crate::render::ViewName::Call), players);
-    // The service window's landing cloud, in the panes that show the selected serve.
-    if ui.state.window_panel.open
-        && ui.state.window_panel.show_cloud
-        && shown.contains(&ui.state.selected)
-    {
-        if let Some((window, _, _)) = ui.service_window() {
-            scene.landing_cloud = landing_cloud(window, CLOUD_MAX_DOTS);
+    // The landing cloud of the analysis tab shown (the service window's map, or the
+    // Consistency tab's sampled launches), in the panes that show the selected serve.
+    let panel = &ui.state.window_panel;
+    if panel.open && shown.contains(&ui.state.selected) {
+        match panel.tab {
+            AnalysisTab::Window if panel.show_cloud => {
+                if let Some((window, _, _)) = ui.service_window() {
+                    scene.landing_cloud = landing_cloud(window, CLOUD_MAX_DOTS);
+                }
+            }
+            AnalysisTab::Consistency if panel.consistency.show_cloud => {
+                let scatter = ui.shown.scatter.as_ref();
+                if let Some(Ok(scatter)) = scatter.map(|r| &r.scatter) {
+                    scene.landing_cloud = scatter_cloud(scatter, CLOUD_MAX_DOTS);
+                }
+            }
+            _ => {}
         }
     }
     scene

@@ -31,6 +31,8 @@ pub enum Command {
         /// Azimuth (degrees).
         azimuth_deg: f64,
     },
+    /// Set two inputs of the selected serve (a click on the sweep's map).
+    SetInputs(super::sweep_panel::SetInputs),
     /// Move every camera smoothly to this named view.
     GoToView(ViewName),
     /// Show or hide the shortcut help.

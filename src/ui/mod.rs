@@ -11,6 +11,7 @@ pub mod camera_rig;
 pub mod command;
 pub mod compare_table;
 pub mod conditions;
+pub mod consistency_panel;
 mod edit_names;
 pub mod editor;
 pub mod export_panel;
@@ -27,6 +28,7 @@ mod serve_list_ops;
 pub mod set_loading;
 pub mod shortcuts;
 mod state;
+pub mod sweep_panel;
 pub mod timeline;
 mod top_bar;
 pub mod undo;
@@ -160,6 +162,26 @@ impl SpinLabUi {
                     self.shown.window = Some(w);
                 }
             }
+            AnalysisResult::Sweep(result) => {
+                if self
+                    .shown
+                    .sweep
+                    .as_ref()
+                    .is_none_or(|old| result.generation >= old.generation)
+                {
+                    self.shown.sweep = Some(result);
+                }
+            }
+            AnalysisResult::Scatter(result) => {
+                if self
+                    .shown
+                    .scatter
+                    .as_ref()
+                    .is_none_or(|old| result.generation >= old.generation)
+                {
+                    self.shown.scatter = Some(result);
+                }
+            }
             AnalysisResult::Aim(a) => match self.analysis.take_aim(&a) {
                 Some(Ok((index, elevation_deg, azimuth_deg))) => {
                     self.aimed(index, elevation_deg, azimuth_deg, a.target_m);
@@ -217,6 +239,28 @@ impl SpinLabUi {
         true
     }
 
+    /// Sets two inputs of the selected serve (a click on the sweep's map), one undoable edit.
+    fn set_inputs(&mut self, inputs: &sweep_panel::SetInputs) {
+        let index = self.state.selected;
+        let (Some(x), Some(y)) = (
+            sweep_panel::input(&inputs.x.0),
+            sweep_panel::input(&inputs.y.0),
+        ) else {
+            return;
+        };
+        let Some(serve) = self.state.serves.get_mut(index) else {
+            return;
+        };
+        let what = format!(
+            "{} {:.4} {} and {} {:.4} {} of {}",
+            x.label, inputs.x.1, x.unit, y.label, inputs.y.1, y.unit, serve.name
+        );
+        (x.set)(serve, inputs.x.1);
+        (y.set)(serve, inputs.y.1);
+        self.undo.name_next(format!("the sweep's {what}"));
+        self.notice.say(format!("set {what} (Ctrl+Z undoes)"));
+    }
+
     /// Asks the app for a screenshot with the export settings (the S key, the button).
     pub fn request_screenshot(&mut self) {
         self.export.request_screenshot(&self.state.export);
@@ -244,6 +288,7 @@ impl SpinLabUi {
                 } => {
                     self.set_aim(self.state.selected, elevation_deg, azimuth_deg);
                 }
+                Command::SetInputs(inputs) => self.set_inputs(&inputs),
                 Command::GoToView(view) => self.go_to_view(view),
                 Command::ToggleHelp => self.show_help = !self.show_help,
                 Command::ToggleExport => self.export.open = !self.export.open,

@@ -25,6 +25,10 @@ pub struct ViewState {
     pub results: Option<Arc<SimResult>>,
     /// The newest service-window map received.
     pub window: Option<Arc<WindowResult>>,
+    /// The newest sweep received.
+    pub sweep: Option<Arc<crate::sim::analysis::SweepResult>>,
+    /// The newest scatter received.
+    pub scatter: Option<Arc<crate::sim::analysis::ScatterResult>>,
     /// Clicking the court aims the selected serve there (also Ctrl + click).
     pub aim_mode: bool,
     /// The serves last handed to the simulation, to tell when to send again.
@@ -39,6 +43,8 @@ impl ViewState {
             pane_rigs: Vec::new(),
             results: None,
             window: None,
+            sweep: None,
+            scatter: None,
             aim_mode: false,
             last_sent: None,
         }

@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::window::{Outcome, ServiceWindow};
 use crate::charts::window_map::outcome_colour;
+use crate::sim::analysis::{ScatterRequest, SweepRequest};
 
 use super::command::{Command, Commands};
 use super::view_state::ViewState;
@@ -18,24 +19,60 @@ use super::{ServeEdit, UiState};
 /// Grid sizes offered (launches per side).
 pub const GRID_CHOICES: [usize; 3] = [51, 101, 201];
 
+/// The analysis panel's tabs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AnalysisTab {
+    /// The service window: which launch angles land in the box.
+    #[default]
+    Window,
+    /// Any output against two varied inputs.
+    Sweep,
+    /// How often the serve goes in when its launch varies a little.
+    Consistency,
+}
+
+impl AnalysisTab {
+    /// Every tab, in the panel's order.
+    pub const ALL: [Self; 3] = [Self::Window, Self::Sweep, Self::Consistency];
+
+    /// Its name on the tab.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Window => "Window",
+            Self::Sweep => "Sweep",
+            Self::Consistency => "Consistency",
+        }
+    }
+}
+
 /// What the panel remembers.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct WindowPanelState {
-    /// Show the panel (and compute maps).
+    /// Show the panel (and compute what its tab shows).
     pub open: bool,
+    /// The tab shown.
+    pub tab: AnalysisTab,
     /// Launches per side.
     pub grid: usize,
     /// Draw the landing points on the court as a cloud.
     pub show_cloud: bool,
+    /// The Sweep tab's choices.
+    pub sweep: super::sweep_panel::SweepPanelState,
+    /// The Consistency tab's spreads.
+    pub consistency: super::consistency_panel::ConsistencyPanelState,
 }
 
 impl Default for WindowPanelState {
     fn default() -> Self {
         Self {
             open: false,
+            tab: AnalysisTab::Window,
             grid: 101,
             show_cloud: true,
+            sweep: Default::default(),
+            consistency: Default::default(),
         }
     }
 }
@@ -264,6 +301,10 @@ pub enum AnalysisRequest {
         /// The point (m).
         target_m: glam::DVec2,
     },
+    /// A sweep over two inputs.
+    Sweep(Box<SweepRequest>),
+    /// A scatter of launches.
+    Scatter(ScatterRequest),
 }
 
 /// What the UI knows of the analysis thread's work, and what it asks of it next.
@@ -277,6 +318,12 @@ pub struct AnalysisLink {
     last_requested: Option<(crate::serve_file::NamedServe, usize)>,
     /// The serve (index, as sent) of the click-to-aim being solved.
     pending_aim: Option<(usize, crate::serve_file::NamedServe)>,
+    /// The Sweep tab's texture cache.
+    pub sweep_panel: super::sweep_panel::SweepPanel,
+    /// The last sweep asked for.
+    last_sweep: Option<SweepRequest>,
+    /// The last scatter asked for.
+    last_scatter: Option<ScatterRequest>,
 }
 
 impl AnalysisLink {
@@ -301,6 +348,22 @@ impl AnalysisLink {
     ) {
         self.pending_aim = Some((index, serve.clone()));
         self.outgoing.push(AnalysisRequest::Aim { serve, target_m });
+    }
+
+    /// Asks for `request` unless it was the last sweep asked for.
+    pub fn want_sweep(&mut self, request: SweepRequest) {
+        if self.last_sweep.as_ref() != Some(&request) {
+            self.last_sweep = Some(request.clone());
+            self.outgoing.push(AnalysisRequest::Sweep(Box::new(request)));
+        }
+    }
+
+    /// Asks for `request` unless it was the last scatter asked for.
+    pub fn want_scatter(&mut self, request: ScatterRequest) {
+        if self.last_scatter.as_ref() != Some(&request) {
+            self.last_scatter = Some(request.clone());
+            self.outgoing.push(AnalysisRequest::Scatter(request));
+        }
     }
 
     /// Forgets the last map request, so the next frame asks again (after a grid change).
@@ -341,9 +404,9 @@ impl AnalysisLink {
 }
 
 impl AnalysisLink {
-    /// The service-window panel, docked beside the 3D view while `state` has it open: asks for the
-    /// selected serve's map, shows the newest one `shown` holds, and asks in `commands` for the
-    /// aim a click on the map picks.
+    /// The analysis panel, docked beside the 3D view while `state` has it open: its tab's
+    /// analysis of the selected serve (the service window, a sweep, a scatter), asked for and
+    /// shown as the newest one `shown` holds, and in `commands` what a click asks.
     pub fn window_ui(
         &mut self,
         ui: &mut egui::Ui,
@@ -354,16 +417,34 @@ impl AnalysisLink {
         if !state.window_panel.open {
             return;
         }
-        let selected = state.serves.get(state.selected).map(ServeEdit::to_named);
-        if let Some(named) = &selected {
-            self.want_window(named, state.window_panel.grid);
+        let edit = state.serves.get(state.selected);
+        let selected = edit.map(ServeEdit::to_named);
+        let mut panel = state.window_panel.clone();
+        // Only the shown tab's analysis is asked for (and recomputed as the serve changes).
+        let mut problem = None;
+        match (panel.tab, edit, &selected) {
+            (AnalysisTab::Window, _, Some(named)) => self.want_window(named, panel.grid),
+            (AnalysisTab::Sweep, Some(edit), _) => match panel.sweep.request(edit) {
+                Ok(request) => self.want_sweep(request),
+                Err(e) => problem = Some(e),
+            },
+            (AnalysisTab::Consistency, _, Some(named)) => {
+                match panel.consistency.request(named.clone()) {
+                    Ok(request) => self.want_scatter(request),
+                    Err(e) => problem = Some(e),
+                }
+            }
+            _ => {}
         }
         let mut open = true;
-        let mut panel = state.window_panel.clone();
         let mut action = None;
-        // The result's Arc, not the map: no copy of 40,000 cells per frame.
+        let mut set_inputs = None;
+        // The results' Arcs, not their contents: no copy of 40,000 cells per frame.
         let map = shown.window.clone();
+        let sweep = shown.sweep.clone();
+        let scatter = shown.scatter.clone();
         let stale = selected.as_ref().is_some_and(|s| shown.is_stale(s));
+        let lengths = state.units.lengths();
         // Docked beside the view, between it and the readouts: floating, it covered the very
         // box where its landing cloud is drawn.
         let docked = egui::Panel::right("service window")
@@ -373,30 +454,81 @@ impl AnalysisLink {
             .show(ui, |ui| {
                 ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
                 ui.horizontal(|ui| {
-                    ui.heading("Service window");
+                    for tab in AnalysisTab::ALL {
+                        ui.selectable_value(&mut panel.tab, tab, tab.label());
+                    }
                     if ui
                         .small_button("close")
-                        .on_hover_text("Close the service window (W)")
+                        .on_hover_text("Close the analysis panel (W)")
                         .clicked()
                     {
                         open = false;
                     }
                 });
+                ui.separator();
                 egui::ScrollArea::vertical()
                     .auto_shrink([false, false])
-                    .show(ui, |ui| {
-                        ui.label("Launch angles that land in the box (click to aim there)");
-                        let window = map
-                            .as_ref()
-                            .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
-                        action =
-                            self.panel
-                                .show(ui, &mut panel, window, stale, state.units.lengths());
-                        ui.checkbox(
-                            &mut shown.aim_mode,
-                            "click the court to aim (or Ctrl + click)",
-                        );
+                    .show(ui, |ui| match panel.tab {
+                        AnalysisTab::Window => {
+                            ui.heading("Service window");
+                            ui.label("Launch angles that land in the box (click to aim there)");
+                            let window = map
+                                .as_ref()
+                                .and_then(|r| r.window.as_ref().ok().map(|w| (w, r.generation)));
+                            action = self.panel.show(ui, &mut panel, window, stale, lengths);
+                            ui.checkbox(
+                                &mut shown.aim_mode,
+                                "click the court to aim (or Ctrl + click)",
+                            );
+                        }
+                        AnalysisTab::Sweep => {
+                            ui.heading("Sweep");
+                            ui.label("Any output against two inputs of the selected serve (click to set both)");
+                            let asked = self.last_sweep.as_ref();
+                            let result = sweep.as_ref();
+                            if let Some(Err(e)) = result.map(|r| &r.sweep) {
+                                ui.colored_label(Color32::from_rgb(200, 60, 40), e);
+                            }
+                            let finished = result
+                                .and_then(|r| r.sweep.as_ref().ok().map(|s| (s, r.generation)));
+                            let sweep_stale =
+                                result.is_some_and(|r| Some(&r.request) != asked);
+                            set_inputs = self.sweep_panel.show(
+                                ui,
+                                &mut panel.sweep,
+                                finished,
+                                sweep_stale,
+                                edit,
+                            );
+                            if let Some(r) = result {
+                                ui.label(format!("computed in {:.0} ms", r.compute_ms));
+                            }
+                        }
+                        AnalysisTab::Consistency => {
+                            ui.heading("Consistency");
+                            let asked = self.last_scatter.as_ref();
+                            let result = scatter.as_ref();
+                            if let Some(Err(e)) = result.map(|r| &r.scatter) {
+                                ui.colored_label(Color32::from_rgb(200, 60, 40), e);
+                            }
+                            let finished = result.and_then(|r| r.scatter.as_ref().ok());
+                            let scatter_stale =
+                                result.is_some_and(|r| Some(&r.request) != asked);
+                            super::consistency_panel::show(
+                                ui,
+                                &mut panel.consistency,
+                                finished,
+                                scatter_stale,
+                                lengths,
+                            );
+                            if let Some(r) = result {
+                                ui.label(format!("computed in {:.0} ms", r.compute_ms));
+                            }
+                        }
                     });
+                if let Some(problem) = &problem {
+                    ui.colored_label(Color32::from_rgb(200, 60, 40), problem);
+                }
             });
         state.layout.window_panel_width = docked.response.rect.width();
         if panel.grid != state.window_panel.grid {
@@ -413,6 +545,9 @@ impl AnalysisLink {
                 elevation_deg,
                 azimuth_deg,
             });
+        }
+        if let Some(inputs) = set_inputs {
+            commands.push(Command::SetInputs(inputs));
         }
     }
 }
