@@ -266,6 +266,12 @@ mod tests {
             ("distance_m = ", "distance_m = nan", "camera.distance_m"),
             ("rate = ", "rate = inf", "playback.rate"),
             ("grid = ", "grid = 1000000", "window_panel.grid"),
+            ("steps = ", "steps = 100000", "window_panel.sweep.steps"),
+            (
+                "sigma_spin_rpm = ",
+                "sigma_spin_rpm = nan",
+                "window_panel.consistency.sigma_spin_rpm",
+            ),
             ("speed_mps = ", "speed_mps = 1e300", "serves[0]"),
         ];
         for (key, replacement, field) in cases {

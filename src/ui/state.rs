@@ -236,6 +236,38 @@ impl UiState {
             self.window_panel.grid as f64,
             (lo as f64, hi as f64),
         )?;
+        let sweep = &self.window_panel.sweep;
+        let steps = super::sweep_panel::STEP_CHOICES;
+        within(
+            "window_panel.sweep.steps",
+            sweep.steps as f64,
+            (steps[0] as f64, steps[steps.len() - 1] as f64),
+        )?;
+        for (name, axis) in [("x", &sweep.x), ("y", &sweep.y)] {
+            for (end, v) in [("lo", axis.lo), ("hi", axis.hi)] {
+                within(&format!("window_panel.sweep.{name}.{end}"), v, (-1e6, 1e6))?;
+            }
+        }
+        let c = &self.window_panel.consistency;
+        let max = crate::analysis::scatter::SIGMA_MAX;
+        for (name, v, hi) in [
+            (
+                "sigma_elevation_deg",
+                c.sigma_elevation_deg,
+                max.elevation_deg,
+            ),
+            ("sigma_azimuth_deg", c.sigma_azimuth_deg, max.azimuth_deg),
+            ("sigma_speed_kmh", c.sigma_speed_kmh, max.speed_kmh),
+            ("sigma_spin_rpm", c.sigma_spin_rpm, max.spin_rpm),
+        ] {
+            within(&format!("window_panel.consistency.{name}"), v, (0.0, hi))?;
+        }
+        let samples = super::consistency_panel::SAMPLE_CHOICES;
+        within(
+            "window_panel.consistency.samples",
+            c.samples as f64,
+            (samples[0] as f64, samples[samples.len() - 1] as f64),
+        )?;
         Ok(())
     }
 

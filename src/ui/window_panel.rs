@@ -354,7 +354,8 @@ impl AnalysisLink {
     pub fn want_sweep(&mut self, request: SweepRequest) {
         if self.last_sweep.as_ref() != Some(&request) {
             self.last_sweep = Some(request.clone());
-            self.outgoing.push(AnalysisRequest::Sweep(Box::new(request)));
+            self.outgoing
+                .push(AnalysisRequest::Sweep(Box::new(request)));
         }
     }
 
