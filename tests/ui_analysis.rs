@@ -286,3 +286,25 @@ fn the_consistency_tab_shows_the_in_share_and_draws_the_cloud() {
         shown.in_share
     );
 }
+
+/// Bad input in the Sweep tab: an axis whose "from" is not below its "to", or the same input on
+/// both axes, is named in the panel with what is accepted, and nothing is asked of the thread.
+#[test]
+fn a_bad_sweep_axis_is_named_and_not_flown() {
+    use spinlab::ui::window_panel::AnalysisTab;
+    let mut state = paused();
+    state.window_panel.open = true;
+    state.window_panel.tab = AnalysisTab::Sweep;
+    state.window_panel.sweep.x.lo = 300.0;
+    let mut harness = harness(state);
+    let mut thread = AnalysisThread::spawn(|| {}).unwrap();
+    harness.run_steps(2);
+    assert_eq!(pump(&mut harness, &mut thread), 0, "nothing flown");
+    harness.get_by_label_contains("x speed_kmh: 'from' must be below 'to' (got 300 to 230)");
+    let sweep = &mut harness.state_mut().state.window_panel.sweep;
+    sweep.x.lo = 150.0;
+    sweep.y.key = "speed_kmh".into();
+    harness.run_steps(2);
+    assert_eq!(pump(&mut harness, &mut thread), 0, "nothing flown");
+    harness.get_by_label_contains("x and y both vary speed_kmh: pick two inputs");
+}
