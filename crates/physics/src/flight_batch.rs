@@ -13,7 +13,7 @@ use super::lane_records::{LaneRecords, OrdinarySteps};
 use super::lanes::{Loans, LANES};
 use super::model::Model;
 use super::options::SimOptions;
-use super::simd::{on_widest_vectors, Simd, VectorUnit, VectorWork};
+use super::simd::{on_vector_unit, Simd, VectorUnit, VectorWork};
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
 
@@ -143,7 +143,7 @@ impl<'a> Ledger<FlightRun<'a>> for FlightLedger<'_> {
         step: &mut OrdinarySteps,
     ) {
         self.before = *states;
-        on_widest_vectors(
+        on_vector_unit(
             self.unit,
             FlightStep {
                 ledger: self,

@@ -5,7 +5,7 @@ use glam::DVec3;
 
 use super::aero::{AeroModel, AeroParams};
 use super::forces::{accelerations, seed_accelerations, Lanes3, SeedSpin, SeedSpinWide, Wide3};
-use super::simd::{each_register, on_widest_vectors, one_lane, Simd, VectorUnit, VectorWork, Wide};
+use super::simd::{each_register, on_vector_unit, one_lane, Simd, VectorUnit, VectorWork, Wide};
 
 /// The integrated state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -139,7 +139,7 @@ pub fn rk4_soa_in_place<const N: usize>(params: &AeroParams, s: &mut LaneStates<
         // A lone ball: one lane, nothing to dispatch.
         return rk4_soa_on(one_lane(), params, s, h);
     }
-    on_widest_vectors(VectorUnit::detect(), Step { params, s, h });
+    on_vector_unit(VectorUnit::detect(), Step { params, s, h });
 }
 
 /// [`rk4_soa_in_place`] on vector unit `simd` (a caller already running on it).
@@ -561,7 +561,7 @@ mod tests {
                 ok
             }
         }
-        on_widest_vectors(VectorUnit::detect(), Shortcut(params, s, h))
+        on_vector_unit(VectorUnit::detect(), Shortcut(params, s, h))
     }
 
     /// The general step of every lane, one lane at a time.

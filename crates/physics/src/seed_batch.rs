@@ -16,7 +16,7 @@ use super::lanes::{Loans, LANES};
 use super::model::Model;
 use super::options::SimOptions;
 use super::seed::{ordinary_step, Lent, SeedRun};
-use super::simd::{on_widest_vectors, Simd, VectorUnit, VectorWork};
+use super::simd::{on_vector_unit, Simd, VectorUnit, VectorWork};
 use super::spec::ServeSpec;
 use super::trajectory::Trajectory;
 
@@ -158,7 +158,7 @@ impl<'a> Ledger<SeedRun<'a>> for SeedLedger<'_> {
         if runs_changed {
             self.spin = SeedSpin::of(self.params, &states.w);
         }
-        on_widest_vectors(
+        on_vector_unit(
             self.unit,
             SeedStep {
                 ledger: self,

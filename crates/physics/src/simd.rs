@@ -1,8 +1,8 @@
 //! Explicit SIMD: [`Wide`], as many lanes as one vector register holds, on the widest vector
 //! unit the processor has. The force law and RK4 (`forces`, `integrate`) are written once on
-//! it; [`on_widest_vectors`] runs them with AVX-512 (8 lanes of f64), AVX2 (4) or NEON (2),
-//! as the processor says at run time, or one lane at a time where there is none (the
-//! `pulp` crate's dispatch), and a lone ball is the one-lane case of the same code.
+//! it; [`on_vector_unit`] runs them with AVX-512 (8 lanes of f64), AVX2 (4, registers taken in
+//! pairs) or NEON (2), as the processor says at run time, or one lane at a time where there is
+//! none (the `pulp` crate's dispatch), and a lone ball is the one-lane case of the same code.
 //!
 //! Only IEEE operations that are exactly rounded in every vector unit are used (add, sub,
 //! mul, div, sqrt, compares and selects; no fused multiply-add and no approximate
@@ -170,7 +170,7 @@ lane_op!(Sub, sub, sub_f64s);
 lane_op!(Mul, mul, mul_f64s);
 lane_op!(Div, div, div_f64s);
 
-/// Work to run on a vector unit: [`on_widest_vectors`] calls `run` with the unit's token,
+/// Work to run on a vector unit: [`on_vector_unit`] calls `run` with the unit's token,
 /// compiled for that unit's instructions (everything `run` inlines is).
 pub trait VectorWork {
     /// What the work gives back.
@@ -243,7 +243,7 @@ impl<W: VectorWork> pulp::WithSimd for Paired<W> {
 
 /// Runs `work` on `unit`.
 #[inline(always)]
-pub fn on_widest_vectors<W: VectorWork>(unit: VectorUnit, work: W) -> W::Output {
+pub fn on_vector_unit<W: VectorWork>(unit: VectorUnit, work: W) -> W::Output {
     match unit.0 {
         #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         Unit::Widest(pulp::Arch::V3(v3)) => Simd::vectorize(v3, Paired(work, v3)),
@@ -264,7 +264,7 @@ pub struct VectorPath {
     pub f64_lanes: usize,
 }
 
-/// The vector path [`on_widest_vectors`] takes on this processor.
+/// The vector path [`on_vector_unit`] takes on this processor.
 pub fn vector_path() -> VectorPath {
     struct Which;
     impl VectorWork for Which {
@@ -288,7 +288,7 @@ pub fn vector_path() -> VectorPath {
             }
         }
     }
-    on_widest_vectors(VectorUnit::detect(), Which)
+    on_vector_unit(VectorUnit::detect(), Which)
 }
 
 /// The f64 lanes of a register of `simd`.
@@ -370,7 +370,7 @@ mod tests {
                 }
             }
         }
-        on_widest_vectors(VectorUnit::detect(), Check);
+        on_vector_unit(VectorUnit::detect(), Check);
         Check.run(one_lane());
     }
 }
