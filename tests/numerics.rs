@@ -284,7 +284,7 @@ fn a_batch_of_every_kind_of_serve_gives_each_its_result_alone() {
         },
     ];
     // Both steppings, and the force laws' other paths: Štěpánek's coefficients (computed
-    // lane by lane), a wind, spin decay under the seed's law (its general step).
+    // lane by lane), and a wind under each stepping (the seed's shortcut then subtracts it).
     let stepanek = Model {
         aero: spinlab::physics::aero::AeroModel::Stepanek1988,
         ..Model::validated()

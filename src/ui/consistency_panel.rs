@@ -136,7 +136,12 @@ pub fn show(
                     ui.selectable_value(&mut state.samples, n, n.to_string());
                 }
             });
-        ui.add(egui::DragValue::new(&mut state.seed).prefix("seed "));
+        // A TOML integer holds it (the state file).
+        ui.add(
+            egui::DragValue::new(&mut state.seed)
+                .range(0..=u64::from(u32::MAX))
+                .prefix("seed "),
+        );
         ui.checkbox(&mut state.show_cloud, "landing cloud");
     });
     let Some(scatter) = shown else {

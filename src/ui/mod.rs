@@ -255,8 +255,14 @@ impl SpinLabUi {
             "{} {:.4} {} and {} {:.4} {} of {}",
             x.label, inputs.x.1, x.unit, y.label, inputs.y.1, y.unit, serve.name
         );
+        let before = serve.clone();
         (x.set)(serve, inputs.x.1);
         (y.set)(serve, inputs.y.1);
+        // A click on the serve's own cell changes nothing: no step to name or undo.
+        if *serve == before {
+            self.notice.say(format!("{what}: already so"));
+            return;
+        }
         self.undo.name_next(format!("the sweep's {what}"));
         self.notice.say(format!("set {what} (Ctrl+Z undoes)"));
     }

@@ -27,8 +27,9 @@ pub struct SweepInput {
     pub unit: &'static str,
     /// The range a new axis spans.
     pub default_range: (f64, f64),
-    /// The serve's value, in the key's unit.
-    pub get: fn(&ServeEdit) -> f64,
+    /// The serve's value, in the key's unit (`None`: the serve has none, as a drag
+    /// coefficient under a model whose C_D varies with spin).
+    pub get: fn(&ServeEdit) -> Option<f64>,
     /// Sets the serve's value.
     pub set: fn(&mut ServeEdit, f64),
 }
@@ -40,7 +41,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "speed",
         unit: "km/h",
         default_range: (150.0, 230.0),
-        get: |e| e.speed_mps * 3.6,
+        get: |e| Some(e.speed_mps * 3.6),
         set: |e, v| e.speed_mps = v / 3.6,
     },
     SweepInput {
@@ -48,7 +49,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "elevation",
         unit: "°",
         default_range: (-12.0, 0.0),
-        get: |e| e.elevation_deg,
+        get: |e| Some(e.elevation_deg),
         set: |e, v| e.elevation_deg = v,
     },
     SweepInput {
@@ -56,7 +57,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "azimuth",
         unit: "°",
         default_range: (-12.0, 12.0),
-        get: |e| e.azimuth_deg,
+        get: |e| Some(e.azimuth_deg),
         set: |e, v| e.azimuth_deg = v,
     },
     SweepInput {
@@ -64,7 +65,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "topspin",
         unit: "rpm",
         default_range: (0.0, 4000.0),
-        get: |e| e.topspin_rpm,
+        get: |e| Some(e.topspin_rpm),
         set: |e, v| e.topspin_rpm = v,
     },
     SweepInput {
@@ -72,7 +73,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "sidespin",
         unit: "rpm",
         default_range: (-3000.0, 3000.0),
-        get: |e| e.sidespin_rpm,
+        get: |e| Some(e.sidespin_rpm),
         set: |e, v| e.sidespin_rpm = v,
     },
     SweepInput {
@@ -80,7 +81,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "gyro spin",
         unit: "rpm",
         default_range: (-2000.0, 2000.0),
-        get: |e| e.gyro_rpm,
+        get: |e| Some(e.gyro_rpm),
         set: |e, v| e.gyro_rpm = v,
     },
     SweepInput {
@@ -88,10 +89,7 @@ pub const SWEEP_INPUTS: [SweepInput; 7] = [
         label: "drag coefficient",
         unit: "",
         default_range: (0.45, 0.65),
-        get: |e| {
-            e.drag_coefficient
-                .unwrap_or(e.aero.constant_drag().unwrap_or(0.55))
-        },
+        get: |e| e.drag_coefficient.or(e.aero.constant_drag()),
         set: |e, v| e.drag_coefficient = Some(v),
     },
 ];
@@ -248,13 +246,17 @@ fn axis_editor(ui: &mut egui::Ui, label: &str, choice: &mut AxisChoice) {
         }
         let unit = input(&choice.key).map_or("", |i| i.unit);
         let speed = ((choice.hi - choice.lo).abs() / 200.0).max(1e-3);
+        // The state file's check takes ±1e6 (`UiState::check`).
+        let range = -1e6..=1e6;
         ui.add(
             egui::DragValue::new(&mut choice.lo)
+                .range(range.clone())
                 .speed(speed)
                 .prefix("from "),
         );
         ui.add(
             egui::DragValue::new(&mut choice.hi)
+                .range(range)
                 .speed(speed)
                 .prefix("to ")
                 .suffix(format!(" {unit}")),
@@ -340,7 +342,7 @@ impl SweepPanel {
             (row.min(y.steps - 1), column.min(x.steps - 1))
         };
         // The serve's own point.
-        let own = serve.and_then(|s| Some(((input(&x.key)?.get)(s), (input(&y.key)?.get)(s))));
+        let own = serve.and_then(|s| Some(((input(&x.key)?.get)(s)?, (input(&y.key)?.get)(s)?)));
         if let Some((vx, vy)) = own {
             let p = to_point(vx, vy);
             if rect.contains(p) {
@@ -370,7 +372,8 @@ impl SweepPanel {
                 unit(&y.key),
                 output.name()
             );
-            if response.clicked() {
+            // A map of an older version of the serve or of other axes is not clicked on.
+            if response.clicked() && !stale {
                 action = Some(SetInputs {
                     x: (x.key.clone(), vx),
                     y: (y.key.clone(), vy),

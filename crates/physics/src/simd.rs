@@ -12,7 +12,8 @@ use std::ops::{Add, BitAnd, Div, Mul, Not, Sub};
 
 pub use pulp::Simd;
 
-/// A vector register of f64 lanes of the vector unit `S`.
+/// A vector register of f64 lanes of the vector unit `S` (for AVX2 taken in pairs, two ymm
+/// registers: pulp's `V3_512b`).
 #[derive(Clone, Copy, Debug)]
 pub struct Wide<S: Simd> {
     simd: S,
@@ -189,8 +190,9 @@ impl<W: VectorWork> pulp::WithSimd for Dispatched<W> {
     }
 }
 
-/// A vector unit of this processor to run lanes on: the widest, found once ([`Self::detect`]),
-/// or any other it has ([`Self::all`], which tests run every batch on).
+/// A vector unit of this processor to run lanes on: the widest ([`Self::detect`], a few cached
+/// feature tests; a batch asks once), or any other it has ([`Self::all`], which the tests run
+/// every batch on).
 #[derive(Clone, Copy, Debug)]
 pub struct VectorUnit(Unit);
 
@@ -201,6 +203,10 @@ enum Unit {
     /// AVX2 one register at a time.
     #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
     Avx2Single(pulp::x86::V3),
+    /// AVX2 in pairs of registers, as the widest unit of an AVX2 processor (tested beside
+    /// AVX-512 on one that has both).
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    Avx2Paired(pulp::x86::V3),
     /// One lane at a time, as on a processor with no vector unit.
     OneLane,
 }
@@ -214,9 +220,13 @@ impl VectorUnit {
 
     /// Every unit this processor can run, the widest first: each gives the same bits.
     pub fn all() -> Vec<Self> {
-        let mut units = vec![Self::detect()];
+        let widest = Self::detect();
+        let mut units = vec![widest];
         #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         if let Some(v3) = pulp::x86::V3::try_new() {
+            if !matches!(widest.0, Unit::Widest(pulp::Arch::V3(_))) {
+                units.push(Self(Unit::Avx2Paired(v3)));
+            }
             units.push(Self(Unit::Avx2Single(v3)));
         }
         units.push(Self(Unit::OneLane));
@@ -248,6 +258,8 @@ pub fn on_vector_unit<W: VectorWork>(unit: VectorUnit, work: W) -> W::Output {
         #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         Unit::Widest(pulp::Arch::V3(v3)) => Simd::vectorize(v3, Paired(work, v3)),
         Unit::Widest(arch) => arch.dispatch(Dispatched(work)),
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        Unit::Avx2Paired(v3) => Simd::vectorize(v3, Paired(work, v3)),
         #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         Unit::Avx2Single(v3) => Simd::vectorize(v3, Dispatched(work)),
         Unit::OneLane => work.run(one_lane()),
