@@ -67,7 +67,10 @@ impl ConsistencyPanelState {
         Ok(ScatterRequest {
             serve,
             spread,
-            samples: self.samples.clamp(SAMPLE_CHOICES[0], SAMPLE_CHOICES[2]),
+            samples: {
+                let (lo, hi) = super::sweep_panel::choice_range(&SAMPLE_CHOICES);
+                self.samples.clamp(lo, hi)
+            },
             seed: self.seed,
         })
     }

@@ -237,15 +237,20 @@ impl UiState {
             (lo as f64, hi as f64),
         )?;
         let sweep = &self.window_panel.sweep;
-        let steps = super::sweep_panel::STEP_CHOICES;
+        let as_f64 = |(lo, hi): (usize, usize)| (lo as f64, hi as f64);
+        let steps = super::sweep_panel::choice_range(&super::sweep_panel::STEP_CHOICES);
         within(
             "window_panel.sweep.steps",
             sweep.steps as f64,
-            (steps[0] as f64, steps[steps.len() - 1] as f64),
+            as_f64(steps),
         )?;
         for (name, axis) in [("x", &sweep.x), ("y", &sweep.y)] {
             for (end, v) in [("lo", axis.lo), ("hi", axis.hi)] {
-                within(&format!("window_panel.sweep.{name}.{end}"), v, (-1e6, 1e6))?;
+                within(
+                    &format!("window_panel.sweep.{name}.{end}"),
+                    v,
+                    super::sweep_panel::AXIS_RANGE,
+                )?;
             }
         }
         let c = &self.window_panel.consistency;
@@ -262,11 +267,11 @@ impl UiState {
         ] {
             within(&format!("window_panel.consistency.{name}"), v, (0.0, hi))?;
         }
-        let samples = super::consistency_panel::SAMPLE_CHOICES;
+        let samples = super::sweep_panel::choice_range(&super::consistency_panel::SAMPLE_CHOICES);
         within(
             "window_panel.consistency.samples",
             c.samples as f64,
-            (samples[0] as f64, samples[samples.len() - 1] as f64),
+            as_f64(samples),
         )?;
         Ok(())
     }

@@ -102,6 +102,14 @@ pub fn input(key: &str) -> Option<&'static SweepInput> {
 /// Cells per side offered.
 pub const STEP_CHOICES: [usize; 2] = [51, 101];
 
+/// The values an axis may run between (what the editor allows and the state file takes back).
+pub const AXIS_RANGE: (f64, f64) = (-1e6, 1e6);
+
+/// The smallest and largest of `choices` (sorted), as a range.
+pub fn choice_range(choices: &[usize]) -> (usize, usize) {
+    (choices[0], choices[choices.len() - 1])
+}
+
 /// One axis as the panel keeps it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AxisChoice {
@@ -171,7 +179,10 @@ impl SweepPanelState {
                 key: choice.key.clone(),
                 lo: choice.lo,
                 hi: choice.hi,
-                steps: self.steps.clamp(STEP_CHOICES[0], STEP_CHOICES[1]),
+                steps: {
+                    let (lo, hi) = choice_range(&STEP_CHOICES);
+                    self.steps.clamp(lo, hi)
+                },
             })
         };
         if self.x.key == self.y.key {
@@ -246,8 +257,7 @@ fn axis_editor(ui: &mut egui::Ui, label: &str, choice: &mut AxisChoice) {
         }
         let unit = input(&choice.key).map_or("", |i| i.unit);
         let speed = ((choice.hi - choice.lo).abs() / 200.0).max(1e-3);
-        // The state file's check takes ±1e6 (`UiState::check`).
-        let range = -1e6..=1e6;
+        let range = AXIS_RANGE.0..=AXIS_RANGE.1;
         ui.add(
             egui::DragValue::new(&mut choice.lo)
                 .range(range.clone())

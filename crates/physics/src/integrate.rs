@@ -153,15 +153,10 @@ pub(super) fn rk4_soa_on<S: Simd, const N: usize>(
     each_register!(simd, N, |unit, first| {
         let h = Wide::load(unit, &h[first..]);
         let state = WideState::load(unit, s, first);
-        let shortcut = seed_shortcut_applies(params)
-            .then(|| {
-                let spin = SeedSpinWide::of(params, state.w);
-                rk4_seed_wide(params, state, h, StageFractionsWide::of(h), &spin)
-            })
-            .flatten();
-        shortcut
-            .unwrap_or_else(|| rk4_general_wide(params, state, h))
-            .store(s, first);
+        // The seed's terms only where its shortcut applies (the general step makes its own).
+        let terms = seed_shortcut_applies(params)
+            .then(|| (StageFractionsWide::of(h), SeedSpinWide::of(params, state.w)));
+        seed_or_general(params, state, h, terms).store(s, first);
     });
 }
 
@@ -183,12 +178,22 @@ pub(super) fn rk4_seed_on<S: Simd, const N: usize>(
         let h = Wide::load(unit, &h[first..]);
         let fractions = StageFractionsWide::load(unit, fractions, first);
         let spin = SeedSpinWide::load(unit, spin, first);
-        shortcut
-            .then(|| rk4_seed_wide(params, state, h, fractions, &spin))
-            .flatten()
-            .unwrap_or_else(|| rk4_general_wide(params, state, h))
-            .store(s, first);
+        seed_or_general(params, state, h, shortcut.then_some((fractions, spin))).store(s, first);
     });
+}
+
+/// [`rk4_seed_wide`] with the step's fractions and the spins' terms (`Some` where the
+/// shortcut applies) when its step is finite, else [`rk4_general_wide`].
+#[inline(always)]
+fn seed_or_general<S: Simd>(
+    params: &AeroParams,
+    state: WideState<S>,
+    h: Wide<S>,
+    seed_terms: Option<(StageFractionsWide<S>, SeedSpinWide<S>)>,
+) -> WideState<S> {
+    seed_terms
+        .and_then(|(fractions, spin)| rk4_seed_wide(params, state, h, fractions, &spin))
+        .unwrap_or_else(|| rk4_general_wide(params, state, h))
 }
 
 /// Whether [`rk4_seed_wide`] may stand in for the general step: the seed's force law with no
