@@ -145,8 +145,9 @@ pub fn show(
                 .range(0..=u64::from(u32::MAX))
                 .prefix("seed "),
         );
-        ui.checkbox(&mut state.show_cloud, "landing cloud");
     });
+    // On a line of its own: beside the launches and the seed it wrapped letter by letter.
+    ui.checkbox(&mut state.show_cloud, "landing cloud on the court");
     let Some(scatter) = shown else {
         ui.label("sampling the serve…");
         return;
